@@ -1,4 +1,29 @@
-# Placeholder until the module's sources land.
-add_library(cosim INTERFACE)
-target_include_directories(cosim INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(cosim INTERFACE Eigen3::Eigen)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_path(SUMO_INCLUDE_DIR libsumo/libsumo.h REQUIRED)
+find_library(SUMO_LIBSUMO sumocpp REQUIRED)
+find_library(SUMO_LIBTRACI tracicpp REQUIRED)
+find_path(TINYXML2_INCLUDE_DIR tinyxml2.h REQUIRED)
+find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
+
+add_library(cosim STATIC
+  atomic_file.cpp
+  chase.cpp
+  libsumo_source.cpp
+  link.cpp
+  metrics.cpp
+  placement.cpp
+  scenario.cpp
+  sumocfg.cpp
+  team.cpp
+  traci_source.cpp
+  trajectory_source.cpp
+  uav_agent.cpp
+)
+target_include_directories(cosim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${SUMO_INCLUDE_DIR} ${TINYXML2_INCLUDE_DIR})
+target_link_libraries(cosim
+  PUBLIC tracking guidance sumo_net render nlohmann_json::nlohmann_json Eigen3::Eigen
+  PRIVATE yaml-cpp ${SUMO_LIBSUMO} ${SUMO_LIBTRACI} ${TINYXML2_LIBRARY})
+target_compile_definitions(cosim PRIVATE
+  STANDOFF_DEFAULT_NET="${PROJECT_SOURCE_DIR}/sumo_net/default/urban.net.xml.gz"
+  STANDOFF_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,22 @@
+#pragma once
+// Each `standoff` sub-command registers its options on the parser and returns the action to run.
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace standoff::app {
+
+using Action = std::function<int()>;
+
+// Exit statuses of the contract.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitSimulationFailed = 3;
+
+Action addRunCommand(CLI::App& app);
+Action addRenderCommand(CLI::App& app);
+
+// Prints "standoff: <message>" on stderr (one line).
+void printError(const std::string& message);
+
+}  // namespace standoff::app

@@ -1,0 +1,45 @@
+// standoff: SUMO drives a car; simulated UAVs track it from a standoff distance.
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "app/commands.h"
+
+namespace standoff::app {
+
+void printError(const std::string& message) {
+  std::string line = message;
+  for (char& c : line)
+    if (c == '\n') c = ' ';
+  std::fprintf(stderr, "standoff: %s\n", line.c_str());
+}
+
+}  // namespace standoff::app
+
+int main(int argc, char** argv) {
+  using namespace standoff::app;
+  // A closed ffmpeg pipe or TraCI socket must surface as an error, not kill the process.
+  std::signal(SIGPIPE, SIG_IGN);
+  CLI::App app{"standoff: coordinated standoff tracking of a SUMO-driven car by simulated UAVs"};
+  app.set_version_flag("--version", std::string(STANDOFF_VERSION));
+  app.require_subcommand(1);
+  const Action run = addRunCommand(app);
+  const Action render = addRenderCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // One line naming the option, as the contract asks, instead of CLI11's usage dump.
+    printError(e.what());
+    return kExitBadInput;
+  }
+  try {
+    if (app.got_subcommand("run")) return run();
+    if (app.got_subcommand("render")) return render();
+  } catch (const std::exception& e) {
+    printError(std::string("internal error: ") + e.what());
+    return 1;
+  }
+  return kExitBadInput;
+}

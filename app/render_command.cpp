@@ -1,0 +1,109 @@
+// `standoff render RUN_DIR`: the video (and figures) of a finished run, from its recorded outputs.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "cosim/scenario.h"
+#include "render/chase_video.h"
+#include "render/figures.h"
+#include "render/timeseries.h"
+#include "sumo_net/road_network.h"
+
+namespace standoff::app {
+namespace {
+namespace fs = std::filesystem;
+
+struct RenderArgs {
+  std::string run_dir;
+  std::string out;
+  std::string guidance = "both";
+  std::string size = "1280x720";
+  double fps = 30;
+  double speed = 4;
+  std::string frames_dir;
+  bool whole_network = false;
+  bool figures = false;
+};
+
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+nlohmann::json readSummary(const fs::path& run_dir) {
+  const fs::path p = run_dir / "summary.json";
+  std::ifstream in(p);
+  if (!in) throw BadInput(p.string() + ": cannot open (is " + run_dir.string() + " a finished run?)");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw BadInput(p.string() + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+int execute(const RenderArgs& a) {
+  try {
+    const fs::path dir(a.run_dir);
+    if (!fs::is_directory(dir)) throw BadInput(a.run_dir + ": no such run directory");
+    const nlohmann::json summary = readSummary(dir);
+    const cosim::Scenario scenario = cosim::loadScenario((dir / "scenario.yaml").string());
+    const std::string net_path = summary.value("/network/path"_json_pointer, std::string());
+    if (net_path.empty()) throw BadInput(a.run_dir + ": the run has no road network to draw");
+    const sumo_net::RoadNetwork network = sumo_net::loadRoadNetwork(net_path);
+    const auto rows = render::readTimeseries((dir / "timeseries.csv").string());
+
+    render::RenderOptions o;
+    o.output_path = a.out.empty() ? (dir / "chase.mp4").string() : a.out;
+    if (std::sscanf(a.size.c_str(), "%dx%d", &o.width, &o.height) != 2)
+      throw BadInput("--size '" + a.size + "': expected WIDTHxHEIGHT");
+    o.fps = a.fps;
+    o.speed = a.speed;
+    o.frames_dir = a.frames_dir;
+    if (a.whole_network) o.camera = render::CameraMode::kWholeNetwork;
+    if (const std::string bad = o.validate(); !bad.empty()) throw BadInput(bad);
+    std::vector<std::string> laws;
+    if (a.guidance == "nmpc" || a.guidance == "lvfg")
+      laws = {a.guidance};
+    else if (a.guidance != "both")
+      throw BadInput("--guidance '" + a.guidance + "': expected nmpc, lvfg or both");
+    render::renderRecording(network, rows, o, scenario.rd, laws);
+    std::fprintf(stderr, "standoff: wrote %s\n", o.output_path.c_str());
+    if (a.figures) {
+      render::writeFigures(a.run_dir, (dir / "figures").string());
+      std::fprintf(stderr, "standoff: figures in %s\n", (dir / "figures").c_str());
+    }
+    return kExitOk;
+  } catch (const BadInput& e) {
+    printError(e.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    printError(e.what());
+    return kExitBadInput;
+  } catch (const std::runtime_error& e) {
+    // Unreadable recordings, networks and scenarios are all input problems here.
+    printError(e.what());
+    return kExitBadInput;
+  }
+}
+
+}  // namespace
+
+Action addRenderCommand(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand("render", "re-render a finished run's video from its recorded outputs");
+  cmd->add_option("RUN_DIR", args->run_dir, "the output directory of a `standoff run`")->required();
+  cmd->add_option("--out", args->out, "video path (default RUN_DIR/chase.mp4)");
+  cmd->add_option("--guidance", args->guidance, "nmpc, lvfg or both (side by side)")->capture_default_str();
+  cmd->add_option("--size", args->size, "frame size WxH")->capture_default_str();
+  cmd->add_option("--fps", args->fps, "frames per second")->capture_default_str();
+  cmd->add_option("--speed", args->speed, "simulated seconds per video second")->capture_default_str();
+  cmd->add_option("--frames", args->frames_dir, "also write every frame as PNG into this directory");
+  cmd->add_flag("--whole-network", args->whole_network, "show the whole network instead of following the target");
+  cmd->add_flag("--figures", args->figures, "also write the paper's figures into RUN_DIR/figures");
+  return [args] { return execute(*args); };
+}
+
+}  // namespace standoff::app

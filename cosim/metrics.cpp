@@ -1,0 +1,101 @@
+#include "cosim/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace standoff::cosim {
+
+double slotGap(const Eigen::Vector2d& centre, const Eigen::Vector2d& uav,
+               const Eigen::Vector2d& ccw_neighbour) {
+  const Eigen::Vector2d a = uav - centre, b = ccw_neighbour - centre;
+  double gap = std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x());
+  gap = std::fmod(gap, 2 * M_PI);
+  if (gap < 0) gap += 2 * M_PI;
+  return gap;
+}
+
+MetricsAccumulator::MetricsAccumulator(int uavs, const MetricsOptions& options)
+    : uavs_(uavs),
+      options_(options),
+      uv_(uavs, 0.0),
+      uw_(uavs, 0.0),
+      min_sep_(std::numeric_limits<double>::infinity()),
+      sum_own2_(uavs, 0.0),
+      n_own_(uavs, 0) {}
+
+void MetricsAccumulator::add(double t, const Eigen::Vector2d& target_true,
+                             const std::vector<UavSample>& uavs) {
+  // Separation counts from the very first step: a collision during warm-up is still a collision.
+  for (int i = 0; i < uavs_; ++i)
+    for (int j = i + 1; j < uavs_; ++j)
+      if (!uavs[i].lost && !uavs[j].lost)
+        min_sep_ = std::min(min_sep_, (uavs[i].position - uavs[j].position).norm());
+  if (t + 1e-9 < options_.warmup_s) return;
+  ++steps_;
+  std::vector<int> alive;
+  for (int i = 0; i < uavs_; ++i)
+    if (!uavs[i].lost) alive.push_back(i);
+  for (int i : alive) {
+    const UavSample& u = uavs[i];
+    const double err = std::fabs((u.position - target_true).norm() - options_.rd);
+    sum_err_ += err;
+    sum_err2_ += err * err;
+    ++n_err_;
+    uv_[i] += std::fabs(u.flown.x() - options_.v0) * options_.Ts;
+    uw_[i] += std::fabs(u.flown.y()) * options_.Ts;
+    if (u.has_estimate) {
+      sum_fused2_ += (u.fused_estimate - target_true).squaredNorm();
+      ++n_fused_;
+      sum_own2_[i] += (u.own_estimate - target_true).squaredNorm();
+      ++n_own_[i];
+    }
+    const bool outside = std::fabs(u.command.x() - options_.v0) > options_.vmax + 1e-9 ||
+                         std::fabs(u.command.y()) > options_.wmax + 1e-9;
+    violations_ += outside;
+    ++commands_;
+    solve_us_.push_back(u.solve_us);
+  }
+  const int n = static_cast<int>(alive.size());
+  if (n >= 2) {
+    const double desired = 2 * M_PI / n;
+    // For two UAVs the two gaps mirror each other; count the pair once (the paper's definition).
+    const int gaps = n == 2 ? 1 : n;
+    for (int k = 0; k < gaps; ++k) {
+      const double gap = slotGap(target_true, uavs[alive[k]].position,
+                                 uavs[alive[(k + 1) % n]].position);
+      sum_phase_ += std::fabs(gap - desired) * 180.0 / M_PI;
+      ++n_phase_;
+    }
+  }
+}
+
+LawMetrics MetricsAccumulator::result() const {
+  LawMetrics m;
+  m.steps = steps_;
+  if (n_err_ > 0) {
+    m.mean_standoff_error_m = sum_err_ / n_err_;
+    m.rms_standoff_error_m = std::sqrt(sum_err2_ / n_err_);
+  }
+  if (n_phase_ > 0) m.mean_phase_error_deg = sum_phase_ / n_phase_;
+  for (int i = 0; i < uavs_; ++i) {
+    m.uv_consumption += uv_[i] / uavs_;
+    m.uw_consumption += uw_[i] / uavs_;
+    m.target_rmse_single_m.push_back(n_own_[i] ? std::sqrt(sum_own2_[i] / n_own_[i]) : 0.0);
+  }
+  m.min_separation_m = std::isfinite(min_sep_) ? min_sep_ : 0.0;
+  if (n_fused_) m.target_rmse_m = std::sqrt(sum_fused2_ / n_fused_);
+  if (commands_) m.limit_violation_frac = static_cast<double>(violations_) / commands_;
+  if (!solve_us_.empty()) {
+    std::vector<double> s = solve_us_;
+    double sum = 0;
+    for (double v : s) sum += v;
+    m.solve_us_mean = sum / s.size();
+    const size_t k = std::min(s.size() - 1, static_cast<size_t>(std::ceil(0.99 * s.size())) - 1);
+    std::nth_element(s.begin(), s.begin() + k, s.end());
+    m.solve_us_p99 = s[k];
+  }
+  return m;
+}
+
+}  // namespace standoff::cosim

@@ -1,0 +1,69 @@
+#pragma once
+// The run's figures of merit, per guidance law, exactly as defined in design/contract.md:
+// over control steps with t >= warmup_s, all UAVs pooled (min separation: the whole run).
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace standoff::cosim {
+
+// One UAV at one control step, as the metrics see it.
+struct UavSample {
+  Eigen::Vector2d position;
+  Eigen::Vector2d command;        // the law's own command (u_v, u_omega), before saturation
+  Eigen::Vector2d flown;          // what the aircraft flew
+  Eigen::Vector2d fused_estimate;  // target position the UAV's guidance used
+  Eigen::Vector2d own_estimate;    // the UAV's own EKF, before fusion
+  bool has_estimate = false;
+  double solve_us = 0;
+  bool lost = false;
+};
+
+struct MetricsOptions {
+  double warmup_s = 60;
+  double Ts = 0.5;
+  double rd = 500;
+  double v0 = 40, vmax = 10, wmax = 0.2;
+};
+
+struct LawMetrics {
+  double mean_standoff_error_m = 0, rms_standoff_error_m = 0, mean_phase_error_deg = 0;
+  double uv_consumption = 0, uw_consumption = 0;
+  double min_separation_m = 0;
+  double target_rmse_m = 0;
+  std::vector<double> target_rmse_single_m;
+  double limit_violation_frac = 0;
+  double solve_us_mean = 0, solve_us_p99 = 0;
+  int steps = 0;
+};
+
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator(int uavs, const MetricsOptions& options);
+  void add(double t, const Eigen::Vector2d& target_true, const std::vector<UavSample>& uavs);
+  LawMetrics result() const;
+
+ private:
+  int uavs_;
+  MetricsOptions options_;
+  int steps_ = 0;
+  double sum_err_ = 0, sum_err2_ = 0;
+  long n_err_ = 0;
+  double sum_phase_ = 0;
+  long n_phase_ = 0;
+  std::vector<double> uv_, uw_;
+  double min_sep_;
+  double sum_fused2_ = 0;
+  long n_fused_ = 0;
+  std::vector<double> sum_own2_;
+  std::vector<long> n_own_;
+  long violations_ = 0, commands_ = 0;
+  std::vector<double> solve_us_;
+};
+
+// Phase gap of UAV i to its counter-clockwise slot neighbour i+1, in [0, 2pi), measured around
+// the given centre. Slots are fixed at the start: UAVs are numbered counter-clockwise.
+double slotGap(const Eigen::Vector2d& centre, const Eigen::Vector2d& uav,
+               const Eigen::Vector2d& ccw_neighbour);
+
+}  // namespace standoff::cosim

@@ -1,0 +1,331 @@
+#include "cosim/scenario.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <variant>
+
+#include <yaml-cpp/yaml.h>
+
+namespace standoff::cosim {
+namespace {
+
+using DoubleField = double Scenario::*;
+using IntField = int Scenario::*;
+using BoolField = bool Scenario::*;
+using StringField = std::string Scenario::*;
+using ListField = std::vector<double> Scenario::*;
+using Field = std::variant<DoubleField, IntField, BoolField, StringField, ListField>;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One scenario key: where it lives, and the range (or the choices) it accepts.
+struct Key {
+  const char* name;
+  Field field;
+  double min = -kInf;
+  double max = kInf;
+  bool min_exclusive = false;
+  std::vector<std::string> choices = {};
+  const char* doc = "";
+};
+
+const std::vector<Key>& keyTable() {
+  static const std::vector<Key> keys = {
+      {"name", &Scenario::name, -kInf, kInf, false, {}, "scenario name (free text)"},
+      {"control.Ts", &Scenario::Ts, 0, 10, true, {}, "control and radar period, s"},
+      {"control.sumo_step_s", &Scenario::sumo_step_s, 0, 1, true, {}, "SUMO step, s"},
+      {"control.warmup_s", &Scenario::warmup_s, 0, kInf, false, {}, "metrics start at t >= warmup_s"},
+      {"target_model.alpha", &Scenario::alpha, 0, 100, true, {}, "Singer correlation, 1/s"},
+      {"target_model.sigma_a", &Scenario::sigma_a, 0, 100, true, {}, "Singer acceleration sigma, m/s^2"},
+      {"radar.sigma_r_m", &Scenario::radar_sigma_r_m, 0, 1e4, true, {}, "range noise per UAV, m"},
+      {"radar.sigma_phi_deg", &Scenario::radar_sigma_phi_deg, 0, 90, true, {}, "azimuth noise per UAV, deg"},
+      {"radar.max_range_m", &Scenario::radar_max_range_m, 0, kInf, false, {}, "0 = unlimited"},
+      {"radar.detection_probability", &Scenario::radar_detection_probability, 0, 1, true},
+      {"ekf.init_velocity_sigma_mps", &Scenario::ekf_init_velocity_sigma_mps, 0, 1e3, true},
+      {"ekf.init_acceleration_sigma_mps2", &Scenario::ekf_init_acceleration_sigma_mps2, 0, 1e3, true},
+      {"ekf.gate_probability", &Scenario::ekf_gate_probability, 0, 1, false, {}, "0 = no gate"},
+      {"fusion.enabled", &Scenario::fusion},
+      {"uav.count", &Scenario::uavs, 2, 16},
+      {"uav.v0", &Scenario::v0, 0, 500, true, {}, "nominal speed, m/s"},
+      {"uav.vmax", &Scenario::vmax, 0, 500, true, {}, "|u_v - v0| limit, m/s"},
+      {"uav.wmax", &Scenario::wmax, 0, 10, true, {}, "|u_omega| limit, rad/s"},
+      {"uav.tau_v", &Scenario::tau_v, 0, 100, true},
+      {"uav.tau_w", &Scenario::tau_w, 0, 100, true},
+      {"uav.hard_limits", &Scenario::hard_limits, -kInf, kInf, false, {}, "the aircraft saturates commands"},
+      {"uav.truth_substeps", &Scenario::truth_substeps, 1, 1000},
+      {"standoff.rd", &Scenario::rd, 0, 1e5, true, {}, "desired standoff distance, m"},
+      {"standoff.rc", &Scenario::rc, 0, 1e4, true, {}, "collision radius, m"},
+      {"nmpc.horizon", &Scenario::nmpc_horizon, 1, 32, false, {}, "N"},
+      {"nmpc.solver", &Scenario::nmpc_solver, -kInf, kInf, false, {"paper", "lm"}},
+      {"nmpc.prediction", &Scenario::nmpc_prediction, -kInf, kInf, false, {"euler", "exact_lag"}},
+      {"nmpc.pr", &Scenario::nmpc_pr, 0, kInf},
+      {"nmpc.pd", &Scenario::nmpc_pd, 0, kInf},
+      {"nmpc.qr", &Scenario::nmpc_qr, -1, kInf, false, {}, "-1 = pr/N"},
+      {"nmpc.qd", &Scenario::nmpc_qd, -1, kInf, false, {}, "-1 = pd/N"},
+      {"nmpc.rv", &Scenario::nmpc_rv, 0, kInf},
+      {"nmpc.rw", &Scenario::nmpc_rw, 0, kInf},
+      {"nmpc.mu_v", &Scenario::nmpc_mu_v, 0, kInf},
+      {"nmpc.mu_w", &Scenario::nmpc_mu_w, 0, kInf},
+      {"nmpc.mu_c", &Scenario::nmpc_mu_c, 0, kInf},
+      {"nmpc.max_iterations", &Scenario::nmpc_max_iterations, 1, 100000},
+      {"nmpc.tolerance", &Scenario::nmpc_tolerance, 0, 1, true},
+      {"nmpc.initial_step", &Scenario::nmpc_initial_step, 0, kInf, true},
+      {"nmpc.step_shrink", &Scenario::nmpc_step_shrink, 0, 1, true},
+      {"lvfg.kv", &Scenario::lvfg_kv, 0, kInf},
+      {"lvfg.kw", &Scenario::lvfg_kw, 0, kInf},
+      {"lvfg.exact_heading_rate", &Scenario::lvfg_exact_heading_rate},
+      {"link.delay_steps", &Scenario::link_delay_steps, 0, 1000},
+      {"link.loss_probability", &Scenario::link_loss_probability, 0, 1},
+      {"placement.min_range_factor", &Scenario::placement_min_range_factor, 0, 100, true},
+      {"placement.max_range_factor", &Scenario::placement_max_range_factor, 0, 100, true},
+      {"placement.min_phase_gap_deg", &Scenario::placement_min_phase_gap_deg, 0, 180},
+      {"traffic.period_s", &Scenario::traffic_period_s, 0, kInf, false, {}, "0 = no background traffic"},
+      {"traffic.warmup_s", &Scenario::traffic_warmup_s, 0, kInf},
+      {"traffic.target_min_route_m", &Scenario::target_min_route_m, 0, kInf},
+      {"traffic.target_continuous", &Scenario::target_continuous},
+      {"traffic.time_to_teleport_s", &Scenario::time_to_teleport_s, -1, kInf},
+  };
+  return keys;
+}
+
+const Key* findKey(const std::string& name) {
+  for (const Key& k : keyTable())
+    if (name == k.name) return &k;
+  return nullptr;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  const auto e = s.find_last_not_of(" \t");
+  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+double parseDouble(const std::string& key, const std::string& text) {
+  const std::string t = trim(text);
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(v))
+    throw ScenarioError("scenario key '" + key + "': '" + text + "' is not a finite number");
+  return v;
+}
+
+int parseInt(const std::string& key, const std::string& text) {
+  const double v = parseDouble(key, text);
+  if (v != std::floor(v) || std::fabs(v) > 1e9)
+    throw ScenarioError("scenario key '" + key + "': '" + text + "' is not an integer");
+  return static_cast<int>(v);
+}
+
+bool parseBool(const std::string& key, const std::string& text) {
+  const std::string t = trim(text);
+  if (t == "true" || t == "1" || t == "yes" || t == "on") return true;
+  if (t == "false" || t == "0" || t == "no" || t == "off") return false;
+  throw ScenarioError("scenario key '" + key + "': '" + text + "' is not true or false");
+}
+
+// Sets one key from its textual value (lists: comma separated).
+void setFromText(Scenario& s, const Key& key, const std::string& text) {
+  std::visit(
+      [&](auto field) {
+        using F = decltype(field);
+        if constexpr (std::is_same_v<F, DoubleField>) {
+          s.*field = parseDouble(key.name, text);
+        } else if constexpr (std::is_same_v<F, IntField>) {
+          s.*field = parseInt(key.name, text);
+        } else if constexpr (std::is_same_v<F, BoolField>) {
+          s.*field = parseBool(key.name, text);
+        } else if constexpr (std::is_same_v<F, StringField>) {
+          s.*field = trim(text);
+        } else {
+          std::vector<double> values;
+          std::stringstream in(text);
+          std::string item;
+          while (std::getline(in, item, ',')) values.push_back(parseDouble(key.name, item));
+          s.*field = values;
+        }
+      },
+      key.field);
+}
+
+[[noreturn]] void unknownKey(const std::string& name, const std::string& where) {
+  std::string msg = where + "unknown scenario key '" + name + "'";
+  // Suggest the keys of the same section, the commonest slip being a misspelt leaf.
+  const auto dot = name.find('.');
+  std::string section = dot == std::string::npos ? "" : name.substr(0, dot + 1);
+  std::string near;
+  for (const Key& k : keyTable())
+    if (!section.empty() && std::string(k.name).rfind(section, 0) == 0)
+      near += (near.empty() ? "" : ", ") + std::string(k.name);
+  if (!near.empty()) msg += " (known in this section: " + near + ")";
+  throw ScenarioError(msg);
+}
+
+void applyYamlNode(Scenario& s, const YAML::Node& node, const std::string& prefix,
+                   const std::string& file) {
+  for (const auto& item : node) {
+    const std::string name = prefix + item.first.as<std::string>();
+    const YAML::Node& value = item.second;
+    const Key* key = findKey(name);
+    if (value.IsMap() && !key) {
+      applyYamlNode(s, value, name + ".", file);
+      continue;
+    }
+    if (!key) unknownKey(name, file + ": ");
+    if (value.IsSequence()) {
+      if (!std::holds_alternative<ListField>(key->field))
+        throw ScenarioError(file + ": scenario key '" + name + "' takes a single value, not a list");
+      std::string joined;
+      for (const auto& v : value) joined += (joined.empty() ? "" : ",") + v.as<std::string>();
+      setFromText(s, *key, joined);
+    } else if (value.IsScalar()) {
+      try {
+        setFromText(s, *key, value.as<std::string>());
+      } catch (const ScenarioError& e) {
+        throw ScenarioError(file + ": " + e.what());
+      }
+    } else {
+      throw ScenarioError(file + ": scenario key '" + name + "' has no value");
+    }
+  }
+}
+
+std::string formatDouble(double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+
+std::string valueText(const Scenario& s, const Key& key) {
+  return std::visit(
+      [&](auto field) -> std::string {
+        using F = decltype(field);
+        if constexpr (std::is_same_v<F, DoubleField>) {
+          return formatDouble(s.*field);
+        } else if constexpr (std::is_same_v<F, IntField>) {
+          return std::to_string(s.*field);
+        } else if constexpr (std::is_same_v<F, BoolField>) {
+          return s.*field ? "true" : "false";
+        } else if constexpr (std::is_same_v<F, StringField>) {
+          return "\"" + s.*field + "\"";
+        } else {
+          std::string out = "[";
+          for (size_t i = 0; i < (s.*field).size(); ++i)
+            out += (i ? ", " : "") + formatDouble((s.*field)[i]);
+          return out + "]";
+        }
+      },
+      key.field);
+}
+
+void checkRange(const Key& key, double v) {
+  const bool below = key.min_exclusive ? v <= key.min : v < key.min;
+  if (below || v > key.max) {
+    std::string range = std::string(key.min_exclusive ? "(" : "[") + formatDouble(key.min) + ", " +
+                        formatDouble(key.max) + "]";
+    throw ScenarioError("scenario key '" + std::string(key.name) + "' = " + formatDouble(v) +
+                        " is out of range " + range);
+  }
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path + ": cannot open scenario file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ": invalid YAML: " + e.what());
+  }
+  Scenario s;
+  if (root.IsNull()) return s;
+  if (!root.IsMap()) throw ScenarioError(path + ": a scenario file must be a YAML mapping of keys");
+  try {
+    applyYamlNode(s, root, "", path);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ": invalid value: " + e.what());
+  }
+  return s;
+}
+
+void applyOverride(Scenario& s, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ScenarioError("--set '" + assignment + "': expected KEY=VALUE");
+  const std::string name = trim(assignment.substr(0, eq));
+  const Key* key = findKey(name);
+  if (!key) unknownKey(name, "--set: ");
+  setFromText(s, *key, assignment.substr(eq + 1));
+}
+
+void validateScenario(const Scenario& s) {
+  for (const Key& key : keyTable()) {
+    std::visit(
+        [&](auto field) {
+          using F = decltype(field);
+          if constexpr (std::is_same_v<F, DoubleField> || std::is_same_v<F, IntField>) {
+            checkRange(key, static_cast<double>(s.*field));
+          } else if constexpr (std::is_same_v<F, StringField>) {
+            if (!key.choices.empty()) {
+              bool ok = false;
+              std::string list;
+              for (const auto& c : key.choices) {
+                ok = ok || c == s.*field;
+                list += (list.empty() ? "" : ", ") + c;
+              }
+              if (!ok)
+                throw ScenarioError("scenario key '" + std::string(key.name) + "' = '" + s.*field +
+                                    "' is not one of: " + list);
+            }
+          } else if constexpr (std::is_same_v<F, ListField>) {
+            if ((s.*field).empty())
+              throw ScenarioError("scenario key '" + std::string(key.name) + "' needs at least one value");
+            for (double v : s.*field) checkRange(key, v);
+          }
+        },
+        key.field);
+  }
+  if (s.placement_max_range_factor < s.placement_min_range_factor)
+    throw ScenarioError("scenario key 'placement.max_range_factor' is below placement.min_range_factor");
+  if (s.placement_min_phase_gap_deg * s.uavs > 360.0 * 0.9)
+    throw ScenarioError("scenario key 'placement.min_phase_gap_deg' is too large for uav.count");
+  const double steps = s.Ts / s.sumo_step_s;
+  if (std::fabs(steps - std::round(steps)) > 1e-9)
+    throw ScenarioError("scenario key 'control.Ts' must be a whole multiple of control.sumo_step_s");
+}
+
+std::string scenarioToYaml(const Scenario& s) {
+  std::ostringstream out;
+  out << "# standoff effective scenario: `standoff run --config THIS_FILE --seed N` repeats the run\n";
+  std::string section;
+  for (const Key& key : keyTable()) {
+    const std::string name = key.name;
+    const auto dot = name.find('.');
+    if (dot == std::string::npos) {
+      out << name << ": " << valueText(s, key) << "\n";
+      continue;
+    }
+    const std::string sec = name.substr(0, dot);
+    if (sec != section) {
+      out << sec << ":\n";
+      section = sec;
+    }
+    out << "  " << name.substr(dot + 1) << ": " << valueText(s, key);
+    if (*key.doc) out << "  # " << key.doc;
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::vector<std::string> scenarioKeys() {
+  std::vector<std::string> names;
+  for (const Key& k : keyTable()) names.push_back(k.name);
+  return names;
+}
+
+}  // namespace standoff::cosim

@@ -1,0 +1,38 @@
+#pragma once
+// A team of UAV agents flying one guidance law, and the link between them. One control step:
+// every agent senses, all send, each receives what the link delivers, decides, then all fly.
+#include <vector>
+
+#include "cosim/link.h"
+#include "cosim/scenario.h"
+#include "cosim/uav_agent.h"
+
+namespace standoff::cosim {
+
+// The module options of agent `id` of a team flying `law`, from the scenario.
+AgentConfig agentConfig(const Scenario& s, Law law, int id);
+
+class Team {
+ public:
+  Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& initial, uint64_t seed);
+
+  // One control step at the true target position; returns each agent's decision. The agents'
+  // states before flying are available through agent(i).state() until fly() is called.
+  const std::vector<AgentDecision>& decide(int step, const Eigen::Vector2d& target_true);
+  // Every agent flies its decision over Ts.
+  void fly();
+
+  Law law() const { return law_; }
+  int size() const { return static_cast<int>(agents_.size()); }
+  const UavAgent& agent(int i) const { return agents_[i]; }
+  double estimationSeconds() const { return estimation_s_; }
+
+ private:
+  Law law_;
+  std::vector<UavAgent> agents_;
+  Link link_;
+  std::vector<AgentDecision> decisions_;
+  double estimation_s_ = 0;
+};
+
+}  // namespace standoff::cosim
