@@ -1,5 +1,6 @@
 // standoff: SUMO drives a car; simulated UAVs track it from a standoff distance.
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   using namespace standoff::app;
   // A closed ffmpeg pipe or TraCI socket must surface as an error, not kill the process.
   std::signal(SIGPIPE, SIG_IGN);
+  // SUMO looks for its XML schemas under SUMO_HOME; without it, it would try the network.
+  setenv("SUMO_HOME", "/usr/share/sumo", 0);
   CLI::App app{"standoff: coordinated standoff tracking of a SUMO-driven car by simulated UAVs"};
   app.set_version_flag("--version", std::string(STANDOFF_VERSION));
   app.require_subcommand(1);

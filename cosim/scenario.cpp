@@ -1,5 +1,6 @@
 #include "cosim/scenario.h"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -192,11 +193,12 @@ void applyYamlNode(Scenario& s, const YAML::Node& node, const std::string& prefi
   }
 }
 
+// Shortest text that reads back to the same double (0.1, not 0.10000000000000001).
 std::string formatDouble(double v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << v;
-  return out.str();
+  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
 }
 
 std::string valueText(const Scenario& s, const Key& key) {

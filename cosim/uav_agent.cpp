@@ -189,7 +189,7 @@ AgentDecision UavAgent::decideLvfg(const tracking::Track& fused, int step) {
       guidance::lvfgCommand(state_, target, target_vel, gap, 2 * M_PI / n, config_.lvfg,
                             config_.limits);
   AgentDecision d;
-  d.command = cmd.u;
+  d.command = cmd.commanded;  // before saturation: limit_violation_frac reports how often LVFG asks for more
   // The LVFG "plan" sent to partners is its current command held over the horizon.
   plan_.colwise() = d.command;
   d.solve_us = microsecondsSince(start);

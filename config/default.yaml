@@ -1,0 +1,65 @@
+name: "default"
+control:
+  Ts: 0.5  # control and radar period, s
+  sumo_step_s: 0.1  # SUMO step, s
+  warmup_s: 60  # metrics start at t >= warmup_s
+target_model:
+  alpha: 0.6  # Singer correlation, 1/s
+  sigma_a: 0.66  # Singer acceleration sigma, m/s^2
+radar:
+  sigma_r_m: [5, 7.5]  # range noise per UAV, m
+  sigma_phi_deg: [3.5, 2]  # azimuth noise per UAV, deg
+  max_range_m: 0  # 0 = unlimited
+  detection_probability: 1
+ekf:
+  init_velocity_sigma_mps: 10
+  init_acceleration_sigma_mps2: 2
+  gate_probability: 0  # 0 = no gate
+fusion:
+  enabled: true
+uav:
+  count: 2
+  v0: 40  # nominal speed, m/s
+  vmax: 10  # |u_v - v0| limit, m/s
+  wmax: 0.2  # |u_omega| limit, rad/s
+  tau_v: 0.3333333333333333
+  tau_w: 0.3333333333333333
+  hard_limits: true  # the aircraft saturates commands
+  truth_substeps: 10
+standoff:
+  rd: 500  # desired standoff distance, m
+  rc: 30  # collision radius, m
+nmpc:
+  horizon: 12  # N
+  solver: "lm"
+  prediction: "exact_lag"
+  pr: 2e+05
+  pd: 5e+06
+  qr: -1  # -1 = pr/N
+  qd: -1  # -1 = pd/N
+  rv: 100
+  rw: 50
+  mu_v: 1000
+  mu_w: 1000
+  mu_c: 1000
+  max_iterations: 30
+  tolerance: 1e-09
+  initial_step: 0.3
+  step_shrink: 0.8
+lvfg:
+  kv: 0.12
+  kw: 2
+  exact_heading_rate: false
+link:
+  delay_steps: 0
+  loss_probability: 0
+placement:
+  min_range_factor: 1.4
+  max_range_factor: 2.2
+  min_phase_gap_deg: 60
+traffic:
+  period_s: 2  # 0 = no background traffic
+  warmup_s: 120
+  target_min_route_m: 2000
+  target_continuous: true
+  time_to_teleport_s: 300

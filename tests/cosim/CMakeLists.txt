@@ -1,0 +1,4 @@
+standoff_test(cosim_test
+  SOURCES scenario_test.cpp link_test.cpp metrics_test.cpp trajectory_source_test.cpp
+          placement_test.cpp team_test.cpp
+  LIBS cosim)

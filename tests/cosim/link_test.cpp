@@ -1,0 +1,72 @@
+#include "cosim/link.h"
+
+#include <gtest/gtest.h>
+
+namespace standoff::cosim {
+namespace {
+
+AgentMessage from(int sender, int step) {
+  AgentMessage m;
+  m.sender = sender;
+  m.sent_step = step;
+  m.state.setZero();
+  return m;
+}
+
+TEST(Link, IdealLinkDeliversTheSameStepToEveryoneButTheSender) {
+  Link link(3, LinkOptions{}, 1);
+  link.send(from(0, 5), 5);
+  EXPECT_TRUE(link.deliver(0, 5).empty());
+  ASSERT_EQ(link.deliver(1, 5).size(), 1u);
+  ASSERT_EQ(link.deliver(2, 5).size(), 1u);
+  EXPECT_TRUE(link.deliver(1, 6).empty());  // delivered once
+}
+
+TEST(Link, DelayHoldsMessagesForThatManySteps) {
+  Link link(2, LinkOptions{2, 0.0}, 1);
+  link.send(from(0, 0), 0);
+  EXPECT_TRUE(link.deliver(1, 0).empty());
+  EXPECT_TRUE(link.deliver(1, 1).empty());
+  const auto got = link.deliver(1, 2);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].sent_step, 0);
+}
+
+TEST(Link, OnlyTheNewestMessageOfASenderIsDelivered) {
+  Link link(2, LinkOptions{1, 0.0}, 1);
+  link.send(from(0, 0), 0);
+  link.send(from(0, 1), 1);
+  const auto got = link.deliver(1, 3);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].sent_step, 1);
+}
+
+TEST(Link, LossRateMatchesTheProbabilityAndIsSeeded) {
+  auto losses = [](uint64_t seed) {
+    Link link(2, LinkOptions{0, 0.3}, seed);
+    int lost = 0;
+    for (int k = 0; k < 10000; ++k) {
+      link.send(from(0, k), k);
+      lost += link.deliver(1, k).empty();
+    }
+    return lost;
+  };
+  const int a = losses(7);
+  EXPECT_NEAR(a / 10000.0, 0.3, 0.02);
+  EXPECT_EQ(a, losses(7));
+  EXPECT_NE(a, losses(8));
+}
+
+TEST(Link, SilencedAgentNeitherSendsNorReceives) {
+  Link link(3, LinkOptions{}, 1);
+  link.silence(2);
+  link.send(from(2, 0), 0);
+  link.send(from(0, 0), 0);
+  EXPECT_TRUE(link.deliver(2, 0).empty());
+  const auto got = link.deliver(1, 0);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].sender, 0);
+}
+
+}  // namespace
+}  // namespace standoff::cosim

@@ -1,0 +1,127 @@
+#include "cosim/scenario.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+namespace standoff::cosim {
+namespace {
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, DefaultsAreValidAndMatchTableOne) {
+  Scenario s;
+  EXPECT_NO_THROW(validateScenario(s));
+  EXPECT_DOUBLE_EQ(s.Ts, 0.5);
+  EXPECT_DOUBLE_EQ(s.rd, 500);
+  EXPECT_DOUBLE_EQ(s.nmpc_pr, 2e5);
+  EXPECT_DOUBLE_EQ(s.nmpcQr(), 2e5 / s.nmpc_horizon);
+  EXPECT_TRUE(s.hard_limits);
+}
+
+TEST(Scenario, YamlRoundTripReproducesEveryKey) {
+  Scenario s;
+  s.nmpc_horizon = 7;
+  s.radar_sigma_r_m = {1.5, 2.5, 3.5};
+  s.lvfg_exact_heading_rate = true;
+  s.nmpc_solver = "paper";
+  const std::string path = writeTemp("roundtrip.yaml", scenarioToYaml(s));
+  const Scenario back = loadScenario(path);
+  EXPECT_EQ(scenarioToYaml(back), scenarioToYaml(s));
+}
+
+TEST(Scenario, UnknownKeyInFileIsNamed) {
+  const std::string path = writeTemp("unknown.yaml", "nmpc:\n  horizn: 4\n");
+  const std::string msg = errorOf([&] { loadScenario(path); });
+  EXPECT_NE(msg.find("nmpc.horizn"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+}
+
+TEST(Scenario, InvalidYamlNamesTheFile) {
+  const std::string path = writeTemp("invalid.yaml", "nmpc: [1, 2\n");
+  const std::string msg = errorOf([&] { loadScenario(path); });
+  EXPECT_NE(msg.find("invalid YAML"), std::string::npos) << msg;
+}
+
+TEST(Scenario, MissingFileIsAnError) {
+  EXPECT_NE(errorOf([] { loadScenario("/nonexistent/standoff.yaml"); }).find("cannot open"),
+            std::string::npos);
+}
+
+TEST(Scenario, SetOverridesOneKey) {
+  Scenario s;
+  applyOverride(s, "nmpc.horizon=16");
+  applyOverride(s, "radar.sigma_phi_deg=1,2");
+  EXPECT_EQ(s.nmpc_horizon, 16);
+  ASSERT_EQ(s.radar_sigma_phi_deg.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.radar_sigma_phi_deg[1], 2.0);
+}
+
+TEST(Scenario, SetRejectsUnknownKeyMalformedAndNonNumeric) {
+  Scenario s;
+  EXPECT_NE(errorOf([&] { applyOverride(s, "nmpc.nope=1"); }).find("nmpc.nope"), std::string::npos);
+  EXPECT_NE(errorOf([&] { applyOverride(s, "nmpc.horizon"); }).find("KEY=VALUE"), std::string::npos);
+  EXPECT_NE(errorOf([&] { applyOverride(s, "standoff.rd=abc"); }).find("standoff.rd"), std::string::npos);
+  EXPECT_NE(errorOf([&] { applyOverride(s, "nmpc.horizon=2.5"); }).find("integer"), std::string::npos);
+  EXPECT_NE(errorOf([&] { applyOverride(s, "uav.hard_limits=maybe"); }).find("true or false"),
+            std::string::npos);
+}
+
+TEST(Scenario, OutOfRangeValuesNameTheKey) {
+  struct Case {
+    const char* set;
+    const char* key;
+  };
+  for (const Case& c : {Case{"nmpc.horizon=0", "nmpc.horizon"}, Case{"standoff.rd=0", "standoff.rd"},
+                        Case{"control.Ts=-1", "control.Ts"}, Case{"radar.sigma_r_m=-5", "radar.sigma_r_m"},
+                        Case{"radar.sigma_phi_deg=1,-2", "radar.sigma_phi_deg"},
+                        Case{"link.loss_probability=1.5", "link.loss_probability"},
+                        Case{"nmpc.solver=ipopt", "nmpc.solver"}, Case{"uav.count=1", "uav.count"}}) {
+    Scenario s;
+    applyOverride(s, c.set);
+    const std::string msg = errorOf([&] { validateScenario(s); });
+    EXPECT_NE(msg.find(c.key), std::string::npos) << c.set << " -> " << msg;
+  }
+}
+
+TEST(Scenario, ControlPeriodMustBeWholeSumoSteps) {
+  Scenario s;
+  s.Ts = 0.55;
+  s.sumo_step_s = 0.1;
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("control.Ts"), std::string::npos);
+}
+
+TEST(Scenario, ShippedScenarioFilesLoadAndValidate) {
+  for (const char* name : {"default.yaml", "paper.yaml"}) {
+    const Scenario s = loadScenario(std::string(STANDOFF_SOURCE_DIR) + "/config/" + name);
+    EXPECT_NO_THROW(validateScenario(s)) << name;
+  }
+  const Scenario paper = loadScenario(std::string(STANDOFF_SOURCE_DIR) + "/config/paper.yaml");
+  EXPECT_EQ(paper.nmpc_horizon, 4);
+  EXPECT_FALSE(paper.hard_limits);
+  EXPECT_EQ(paper.nmpc_solver, "paper");
+  EXPECT_DOUBLE_EQ(paper.nmpcQr(), 5e4);  // pr / N, Table 1
+  EXPECT_DOUBLE_EQ(paper.nmpcQd(), 1.25e6);
+}
+
+TEST(Scenario, ShippedDefaultFileEqualsBuiltInDefaults) {
+  const Scenario s = loadScenario(std::string(STANDOFF_SOURCE_DIR) + "/config/default.yaml");
+  EXPECT_EQ(scenarioToYaml(s), scenarioToYaml(Scenario{}));
+}
+
+}  // namespace
+}  // namespace standoff::cosim

@@ -1,0 +1,155 @@
+// `standoff run` end to end on the bundled network, with real SUMO (libsumo and TraCI).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "e2e/cli_harness.h"
+#include "render/timeseries.h"
+
+namespace standoff::test {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr const char* kShortRun = "--duration 90 --set control.warmup_s=30 --set traffic.warmup_s=60";
+
+// One chase shared by several tests (SUMO runs are the slow part of this suite).
+const std::string& bundledRun() {
+  static const std::string dir = [] {
+    const std::string d = freshDir("bundled");
+    const CliResult r = runStandoff(std::string("run --seed 3 --no-progress ") + kShortRun + " --out " + d);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return d;
+  }();
+  return dir;
+}
+
+TEST(RunE2E, BothLawsOnTheBundledNetworkWriteTheContractOutputs) {
+  const std::string dir = bundledRun();
+  const nlohmann::json s = readJson(dir + "/summary.json");
+  EXPECT_EQ(s["schema"], "standoff.summary.v1");
+  EXPECT_EQ(s["seed"], 3);
+  EXPECT_EQ(s["target"]["source"], "libsumo");
+  EXPECT_GT(s["network"]["edges"].get<int>(), 100);
+  EXPECT_GT(s["target"]["route_length_m"].get<double>(), 100);
+  for (const char* law : {"nmpc", "lvfg"}) {
+    const auto& m = s["guidance"][law];
+    for (const char* key : {"mean_standoff_error_m", "rms_standoff_error_m", "mean_phase_error_deg",
+                            "uv_consumption", "uw_consumption", "min_separation_m", "target_rmse_m",
+                            "target_rmse_single_m", "limit_violation_frac", "solve_us_mean",
+                            "solve_us_p99", "steps"})
+      EXPECT_TRUE(m.contains(key)) << law << "." << key;
+    EXPECT_GT(m["steps"].get<int>(), 100);
+    EXPECT_GT(m["min_separation_m"].get<double>(), 30.0) << law;
+    EXPECT_EQ(m["target_rmse_single_m"].size(), 2u);
+  }
+  // Hard limits: the NMPC plan lies inside the box, so its commands never break the limits.
+  EXPECT_EQ(s["guidance"]["nmpc"]["limit_violation_frac"].get<double>(), 0.0);
+  for (const char* key : {"traffic", "estimation", "guidance", "render", "total"})
+    EXPECT_TRUE(s["timing_s"].contains(key)) << key;
+
+  const auto rows = render::readTimeseries(dir + "/timeseries.csv");
+  EXPECT_EQ(rows.size(), 2u * 2u * static_cast<size_t>(s["guidance"]["nmpc"]["steps"].get<int>() + 60));
+  EXPECT_EQ(readFile(dir + "/timeseries.csv").substr(0, render::timeseriesHeader().size()),
+            render::timeseriesHeader());
+  EXPECT_TRUE(fs::exists(dir + "/scenario.yaml"));
+  EXPECT_TRUE(fs::exists(dir + "/sumo/run.sumocfg"));
+  EXPECT_TRUE(fs::exists(dir + "/sumo/background.rou.xml"));
+}
+
+TEST(RunE2E, FlownCommandsStayInsideTheHardLimits) {
+  const auto rows = render::readTimeseries(bundledRun() + "/timeseries.csv");
+  for (const auto& r : rows) {
+    ASSERT_LE(std::fabs(r.u_v - 40.0), 10.0 + 1e-9) << r.guidance << " t=" << r.t;
+    ASSERT_LE(std::fabs(r.u_omega), 0.2 + 1e-9) << r.guidance << " t=" << r.t;
+  }
+}
+
+TEST(RunE2E, ReplayConfigRunsInPlainSumo) {
+  const std::string cfg = bundledRun() + "/sumo/run.sumocfg";
+  const int status = std::system(("sumo -c " + cfg + " >/dev/null 2>&1").c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+}
+
+TEST(RunE2E, SameSeedGivesIdenticalSummaryAndConfigRepeatsTheRun) {
+  const std::string a = bundledRun();
+  const std::string b = freshDir("again");
+  ASSERT_EQ(runStandoff(std::string("run --seed 3 --no-progress ") + kShortRun + " --out " + b).exit_code, 0);
+  EXPECT_EQ(withoutTiming(readJson(a + "/summary.json")), withoutTiming(readJson(b + "/summary.json")));
+  const std::string c = freshDir("config");
+  const CliResult r = runStandoff("run --seed 3 --no-progress --duration 90 --config " + a +
+                                  "/scenario.yaml --out " + c);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(withoutTiming(readJson(a + "/summary.json")), withoutTiming(readJson(c + "/summary.json")));
+}
+
+TEST(RunE2E, DifferentSeedGivesADifferentDrive) {
+  const std::string d = freshDir("seed4");
+  ASSERT_EQ(runStandoff(std::string("run --seed 4 --no-progress --guidance lvfg ") + kShortRun + " --out " + d).exit_code, 0);
+  EXPECT_NE(readJson(d + "/summary.json")["target"]["route_length_m"],
+            readJson(bundledRun() + "/summary.json")["target"]["route_length_m"]);
+}
+
+TEST(RunE2E, TrajectoryReplayTracksTheRecordedTarget) {
+  // Replay the target truth recorded by the SUMO run.
+  const auto rows = render::readTimeseries(bundledRun() + "/timeseries.csv");
+  std::string csv = "t,x,y\n";
+  for (const auto& r : rows)
+    if (r.guidance == "nmpc" && r.uav == 0)
+      csv += render::formatShortest(r.t) + "," + render::formatShortest(r.target_x) + "," +
+             render::formatShortest(r.target_y) + "\n";
+  const std::string d = freshDir("trajectory");
+  writeFile(d + "/drive.csv", csv);
+  const CliResult r = runStandoff("run --no-progress --duration 80 --set control.warmup_s=30 --trajectory " +
+                                  d + "/drive.csv --out " + d + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = readJson(d + "/out/summary.json");
+  EXPECT_EQ(s["target"]["source"], "trajectory");
+  EXPECT_GT(s["guidance"]["nmpc"]["steps"].get<int>(), 50);
+  EXPECT_LT(s["guidance"]["nmpc"]["target_rmse_m"].get<double>(), 50);
+}
+
+TEST(RunE2E, SumocfgWithTargetFollowsTheUsersVehicle) {
+  const std::string d = freshDir("sumocfg");
+  const std::string run = bundledRun();
+  writeFile(d + "/user.sumocfg",
+            "<configuration><input><net-file value=\"" + readJson(run + "/summary.json")["network"]["path"].get<std::string>() +
+                "\"/><route-files value=\"" + run + "/sumo/background.rou.xml\"/></input></configuration>\n");
+  const CliResult r = runStandoff("run --no-progress --guidance nmpc --duration 60 --set control.warmup_s=10 --sumocfg " +
+                                  d + "/user.sumocfg --target bg3 --out " + d + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = readJson(d + "/out/summary.json");
+  EXPECT_EQ(s["target"]["id"], "bg3");
+  EXPECT_FALSE(s["guidance"].contains("lvfg"));
+}
+
+TEST(RunE2E, AttachesToASumoServerThroughTraci) {
+  const std::string run = bundledRun();
+  const int port = freeLoopbackPort();
+  const pid_t server = ::fork();
+  if (server == 0) {
+    const std::string p = std::to_string(port);
+    const std::string cfg = run + "/sumo/run.sumocfg";
+    ::execlp("sumo", "sumo", "-c", cfg.c_str(), "--remote-port", p.c_str(), "--num-clients", "1",
+             "--step-length", "0.1", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const std::string d = freshDir("traci");
+  const CliResult r = runStandoff("run --no-progress --guidance lvfg --duration 40 --set control.warmup_s=10 "
+                                  "--set traffic.warmup_s=20 --traci 127.0.0.1:" + std::to_string(port) +
+                                  " --out " + d);
+  int status = 0;
+  ::kill(server, SIGTERM);
+  ::waitpid(server, &status, 0);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(readJson(d + "/summary.json")["target"]["source"], "traci");
+}
+
+}  // namespace
+}  // namespace standoff::test
