@@ -1,4 +1,5 @@
 find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_path(SUMO_INCLUDE_DIR libsumo/libsumo.h REQUIRED)
 find_library(SUMO_LIBSUMO sumocpp REQUIRED)
@@ -23,7 +24,7 @@ add_library(cosim STATIC
 target_include_directories(cosim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${SUMO_INCLUDE_DIR} ${TINYXML2_INCLUDE_DIR})
 target_link_libraries(cosim
   PUBLIC tracking guidance sumo_net render nlohmann_json::nlohmann_json Eigen3::Eigen
-  PRIVATE yaml-cpp ${SUMO_LIBSUMO} ${SUMO_LIBTRACI} ${TINYXML2_LIBRARY})
+  PRIVATE yaml-cpp Threads::Threads ${SUMO_LIBSUMO} ${SUMO_LIBTRACI} ${TINYXML2_LIBRARY})
 target_compile_definitions(cosim PRIVATE
   STANDOFF_DEFAULT_NET="${PROJECT_SOURCE_DIR}/sumo_net/default/urban.net.xml.gz"
   STANDOFF_VERSION="${PROJECT_VERSION}")

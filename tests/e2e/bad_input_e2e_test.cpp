@@ -1,5 +1,10 @@
 // Bad input: exit 2 (or 3 for a SUMO failure), one clear line on stderr naming the culprit,
 // no crash, no hang, and no summary.json left behind.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -68,6 +73,20 @@ TEST_F(BadInput, UnknownTargetInSumocfg) {
 
 TEST_F(BadInput, ClosedTraciPortGivesUpWithinSeconds) {
   expectRejected("run --traci 127.0.0.1:" + std::to_string(freeLoopbackPort()), {2, "--traci"}, out());
+}
+
+TEST_F(BadInput, SilentTraciServerGivesUpWithinSeconds) {
+  // A port that accepts connections (the kernel completes them from the backlog) but never speaks.
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  ASSERT_EQ(::listen(fd, 4), 0);
+  socklen_t len = sizeof addr;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
+  expectRejected("run --traci 127.0.0.1:" + std::to_string(ntohs(addr.sin_port)), {2, "no answer"}, out());
+  ::close(fd);
 }
 
 TEST_F(BadInput, MalformedTraciAddress) {
