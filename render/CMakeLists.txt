@@ -1,4 +1,18 @@
-# Placeholder until the module's sources land.
-add_library(render INTERFACE)
-target_include_directories(render INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(render INTERFACE Eigen3::Eigen)
+# render: recording format (timeseries.csv), OpenCV chase renderer, video sink, figures.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+
+add_library(render STATIC
+  camera.cpp
+  chase_renderer.cpp
+  chase_video.cpp
+  figures.cpp
+  render_options.cpp
+  road_background.cpp
+  timeseries.cpp
+  video_sink.cpp
+)
+target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(render PUBLIC sumo_net Eigen3::Eigen ${OpenCV_LIBS})
+# figures.py is run from the source tree (override: STANDOFF_FIGURES_SCRIPT).
+target_compile_definitions(render PRIVATE
+  STANDOFF_FIGURES_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/figures.py")

@@ -1,0 +1,58 @@
+#pragma once
+// Draws one panel of the chase (roads, target, UAVs, estimate, HUD) with OpenCV, headless.
+#include <array>
+#include <memory>
+
+#include <opencv2/core.hpp>
+
+#include "render/camera.h"
+#include "render/panel_scene.h"
+#include "render/render_options.h"
+#include "render/road_background.h"
+#include "sumo_net/road_network.h"
+
+namespace standoff::render {
+
+struct PanelLayout {
+  cv::Size panel;   // whole panel
+  int hud_height;   // HUD strip at the top; the map viewport is below it and never under it
+  double ui_scale;  // 1 at 720 px panel height
+  cv::Rect viewport() const { return {0, hud_height, panel.width, panel.height - hud_height}; }
+  static PanelLayout forPanel(cv::Size panel);
+};
+
+class ChaseRenderer {
+ public:
+  ChaseRenderer(const sumo_net::RoadNetwork& network, cv::Size panel, CameraMode camera,
+                double camera_smoothing_s, bool show_inset);
+
+  // Draws `scene` into `panel` (allocated to the panel size). dt_video_s advances the camera's
+  // smoothing (1 / fps).
+  void render(const PanelScene& scene, double dt_video_s, cv::Mat& panel);
+
+  // World -> panel pixel mapping used by the last render (viewport offset included).
+  cv::Point2d panelPixel(const Eigen::Vector2d& world) const;
+  const CameraView& lastView() const { return view_; }
+  const PanelLayout& layout() const { return layout_; }
+  const RoadBackground& background() const { return background_; }
+
+ private:
+  CameraView chooseView(const PanelScene& scene, double dt_video_s);
+  void drawScene(const PanelScene& scene, cv::Mat& viewport) const;
+  void drawHud(const PanelScene& scene, cv::Mat& panel) const;
+  void drawScaleBar(cv::Mat& viewport) const;
+  void drawNorthArrow(cv::Mat& viewport) const;
+
+  PanelLayout layout_;
+  CameraMode mode_;
+  bool show_inset_;
+  RoadBackground background_;
+  FollowCamera follow_;
+  CameraView whole_network_view_;
+  CameraView view_;
+  cv::Mat inset_;  // the whole network, drawn once
+  CameraView inset_view_;
+  std::array<double, 4> boundary_;
+};
+
+}  // namespace standoff::render

@@ -1,0 +1,34 @@
+#pragma once
+// What one panel shows at one video frame: the state of one guidance law's chase, already
+// interpolated to the frame's time. Plain data, so it can be built from live steps or a recording.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace standoff::render {
+
+struct UavScene {
+  int index = 0;
+  Eigen::Vector2d position{0, 0};
+  double heading = 0;  // rad from the x axis
+  bool lost = false;
+  bool measured = false;  // a radar detection arrived at the latest control step
+  double standoff_error_m = 0;
+  std::vector<Eigen::Vector2d> trail;  // oldest first, ending at `position`
+};
+
+struct PanelScene {
+  std::string law;  // "nmpc", "lvfg", ...
+  double t = 0;     // simulated time, s
+  Eigen::Vector2d target_position{0, 0};
+  Eigen::Vector2d target_velocity{0, 0};
+  double target_heading = 0;  // rad from the x axis
+  Eigen::Vector2d estimate{0, 0};
+  Eigen::Matrix2d estimate_covariance = Eigen::Matrix2d::Zero();
+  double standoff_radius_m = 500;  // r_d, drawn around the ESTIMATED target
+  double phase_deg = 0;
+  std::vector<UavScene> uavs;
+};
+
+}  // namespace standoff::render

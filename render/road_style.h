@@ -1,0 +1,36 @@
+#pragma once
+// Colours and line widths of the map, shared by the background, the inset and the overlays.
+#include <opencv2/core.hpp>
+
+#include "sumo_net/road_network.h"
+
+namespace standoff::render::style {
+
+inline const cv::Scalar kGround{34, 30, 27};      // BGR: dark blue-grey land
+inline const cv::Scalar kJunction{92, 88, 84};    // junction areas: like minor roads
+inline const cv::Scalar kMinorRoad{92, 88, 84};   // <= 50 km/h
+inline const cv::Scalar kArterial{96, 142, 164};  // 50-80 km/h: muted sand
+inline const cv::Scalar kHighway{70, 150, 214};   // > 80 km/h: amber
+inline const cv::Scalar kCasing{22, 20, 18};      // outline under the roads
+inline const cv::Scalar kHudBackground{18, 16, 14};
+inline const cv::Scalar kText{235, 235, 235};
+inline const cv::Scalar kTextDim{170, 170, 170};
+inline const cv::Scalar kTarget{60, 60, 235};     // red car
+inline const cv::Scalar kEstimate{80, 235, 255};  // yellow estimate and its ellipse
+inline const cv::Scalar kStandoffCircle{120, 220, 120};
+inline const cv::Scalar kLost{128, 128, 128};
+
+inline cv::Scalar roadColour(double speed_mps) {
+  if (speed_mps > 80 / 3.6 + 0.1) return kHighway;
+  if (speed_mps > 50 / 3.6 + 0.1) return kArterial;
+  return kMinorRoad;
+}
+
+// Distinct, colour-blind-friendly hues for UAV 0, 1, 2, ... (BGR).
+inline cv::Scalar uavColour(int index) {
+  static const cv::Scalar colours[] = {{255, 190, 40},  {230, 90, 240},  {60, 220, 255},
+                                       {120, 255, 120}, {255, 255, 255}, {40, 120, 255}};
+  return colours[static_cast<unsigned>(index) % 6];
+}
+
+}  // namespace standoff::render::style

@@ -1,0 +1,293 @@
+#include "render/timeseries.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <istream>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+#include <system_error>
+
+namespace standoff::render {
+namespace {
+
+enum class Kind { kText, kReal, kInteger, kFlag };
+
+// One column of the file: its name and where it lives in TimeseriesRow. A table rather than
+// hand-written code per column, so writer, reader and header can never disagree on the order.
+struct Column {
+  const char* name;
+  Kind kind;
+  double TimeseriesRow::*real = nullptr;
+  int TimeseriesRow::*integer = nullptr;
+  bool TimeseriesRow::*flag = nullptr;
+  bool required = true;       // contract columns must be present; extras are optional
+  bool empty_is_nan = false;  // range_m may be left empty when there was no measurement
+};
+
+Column real(const char* name, double TimeseriesRow::*member, bool required = true,
+            bool empty_is_nan = false) {
+  Column c{name, Kind::kReal};
+  c.real = member;
+  c.required = required;
+  c.empty_is_nan = empty_is_nan;
+  return c;
+}
+Column integer(const char* name, int TimeseriesRow::*member) {
+  Column c{name, Kind::kInteger};
+  c.integer = member;
+  return c;
+}
+Column flag(const char* name, bool TimeseriesRow::*member) {
+  Column c{name, Kind::kFlag};
+  c.flag = member;
+  c.required = false;
+  return c;
+}
+
+using R = TimeseriesRow;
+const std::array<Column, 29>& columns() {
+  static const std::array<Column, 29> table = {
+      Column{"guidance", Kind::kText},
+      real("t", &R::t),
+      integer("uav", &R::uav),
+      real("x", &R::x),
+      real("y", &R::y),
+      real("psi", &R::psi),
+      real("v", &R::v),
+      real("omega", &R::omega),
+      real("u_v", &R::u_v),
+      real("u_omega", &R::u_omega),
+      real("target_x", &R::target_x),
+      real("target_y", &R::target_y),
+      real("target_vx", &R::target_vx),
+      real("target_vy", &R::target_vy),
+      real("est_x", &R::est_x),
+      real("est_y", &R::est_y),
+      real("est_vx", &R::est_vx),
+      real("est_vy", &R::est_vy),
+      real("range_m", &R::range_m, true, true),
+      real("standoff_error_m", &R::standoff_error_m),
+      real("phase_deg", &R::phase_deg),
+      real("solve_us", &R::solve_us),
+      integer("iterations", &R::iterations),
+      real("est_pxx", &R::est_pxx, false),
+      real("est_pxy", &R::est_pxy, false),
+      real("est_pyy", &R::est_pyy, false),
+      real("target_heading", &R::target_heading, false),
+      flag("measured", &R::measured),
+      flag("lost", &R::lost),
+  };
+  return table;
+}
+
+void appendShortest(std::string& out, double value) {
+  if (std::isnan(value)) {
+    out += "nan";  // one spelling for every NaN payload/sign
+    return;
+  }
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  out.append(buffer, result.ptr);
+}
+
+void appendInteger(std::string& out, long long value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  out.append(buffer, result.ptr);
+}
+
+std::vector<std::string_view> splitFields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    if (comma == std::string_view::npos) {
+      fields.push_back(line.substr(start));
+      return fields;
+    }
+    fields.push_back(line.substr(start, comma - start));
+    start = comma + 1;
+  }
+}
+
+[[noreturn]] void fail(const std::string& source, std::size_t line, const std::string& what) {
+  throw std::runtime_error(source + ":" + std::to_string(line) + ": " + what);
+}
+
+bool parseReal(std::string_view text, double& value) {
+  if (text == "nan" || text == "NaN" || text == "-nan") {
+    value = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  const char* end = text.data() + text.size();
+  const auto result = std::from_chars(text.data(), end, value);
+  return result.ec == std::errc() && result.ptr == end;
+}
+
+bool parseInteger(std::string_view text, int& value) {
+  const char* end = text.data() + text.size();
+  const auto result = std::from_chars(text.data(), end, value);
+  return result.ec == std::errc() && result.ptr == end && !text.empty();
+}
+
+// Position of each known column in the file's header (-1 = absent).
+std::vector<int> mapHeader(std::string_view header, const std::string& source) {
+  const auto names = splitFields(header);
+  std::vector<int> position(columns().size(), -1);
+  for (std::size_t i = 0; i < columns().size(); ++i) {
+    for (std::size_t j = 0; j < names.size(); ++j) {
+      if (names[j] == columns()[i].name) {
+        if (position[i] >= 0)
+          fail(source, 1, std::string("duplicate column '") + columns()[i].name + "'");
+        position[i] = static_cast<int>(j);
+      }
+    }
+    if (position[i] < 0 && columns()[i].required) {
+      fail(source, 1, std::string("header lacks column '") + columns()[i].name + "'");
+    }
+  }
+  return position;
+}
+
+void stripCarriageReturn(std::string& line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+}
+
+}  // namespace
+
+const std::string& timeseriesHeader() {
+  static const std::string header = [] {
+    std::string h;
+    for (const Column& c : columns()) {
+      if (!h.empty()) h += ',';
+      h += c.name;
+    }
+    return h;
+  }();
+  return header;
+}
+
+void writeTimeseriesHeader(std::ostream& out) { out << timeseriesHeader() << '\n'; }
+
+std::string formatShortest(double value) {
+  std::string text;
+  appendShortest(text, value);
+  return text;
+}
+
+std::string formatTimeseriesRow(const TimeseriesRow& row) {
+  std::string line;
+  line.reserve(400);
+  bool first = true;
+  for (const Column& c : columns()) {
+    if (!first) line += ',';
+    first = false;
+    switch (c.kind) {
+      case Kind::kText:
+        line += row.guidance;
+        break;
+      case Kind::kReal:
+        appendShortest(line, row.*(c.real));
+        break;
+      case Kind::kInteger:
+        appendInteger(line, row.*(c.integer));
+        break;
+      case Kind::kFlag:
+        line += (row.*(c.flag)) ? '1' : '0';
+        break;
+    }
+  }
+  return line;
+}
+
+void writeTimeseriesRow(std::ostream& out, const TimeseriesRow& row) {
+  out << formatTimeseriesRow(row) << '\n';
+}
+
+std::vector<TimeseriesRow> readTimeseries(std::istream& in, const std::string& source_name) {
+  std::string line;
+  std::size_t line_number = 0;
+  std::vector<TimeseriesRow> rows;
+  if (!std::getline(in, line)) fail(source_name, 1, "empty file (no header line)");
+  ++line_number;
+  stripCarriageReturn(line);
+  const std::vector<int> position = mapHeader(line, source_name);
+  const std::size_t field_count = splitFields(line).size();
+
+  while (std::getline(in, line)) {
+    ++line_number;
+    stripCarriageReturn(line);
+    if (line.empty()) continue;
+    const auto fields = splitFields(line);
+    if (fields.size() != field_count) {
+      fail(source_name, line_number,
+           "expected " + std::to_string(field_count) + " fields, found " +
+               std::to_string(fields.size()));
+    }
+    TimeseriesRow row;
+    for (std::size_t i = 0; i < columns().size(); ++i) {
+      if (position[i] < 0) continue;
+      const Column& c = columns()[i];
+      const std::string_view text = fields[static_cast<std::size_t>(position[i])];
+      const auto bad = [&](const char* what) {
+        fail(source_name, line_number,
+             std::string("column '") + c.name + "': " + what + " '" + std::string(text) + "'");
+      };
+      switch (c.kind) {
+        case Kind::kText:
+          if (text.empty()) bad("empty guidance law");
+          row.guidance = std::string(text);
+          break;
+        case Kind::kReal:
+          if (text.empty() && c.empty_is_nan) {
+            row.*(c.real) = std::numeric_limits<double>::quiet_NaN();
+          } else if (!parseReal(text, row.*(c.real))) {
+            bad("not a number");
+          }
+          break;
+        case Kind::kInteger:
+          if (!parseInteger(text, row.*(c.integer))) bad("not an integer");
+          break;
+        case Kind::kFlag:
+          if (text == "1" || text == "true") {
+            row.*(c.flag) = true;
+          } else if (text == "0" || text == "false") {
+            row.*(c.flag) = false;
+          } else {
+            bad("not 0 or 1");
+          }
+          break;
+      }
+    }
+    rows.push_back(std::move(row));
+  }
+  if (in.bad()) fail(source_name, line_number, "read error");
+  return rows;
+}
+
+std::vector<TimeseriesRow> readTimeseries(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ":0: cannot open file");
+  return readTimeseries(in, path);
+}
+
+TimeseriesRow roundTripThroughText(const TimeseriesRow& row) {
+  std::istringstream in(timeseriesHeader() + "\n" + formatTimeseriesRow(row) + "\n");
+  return readTimeseries(in, "<round trip>").front();
+}
+
+std::vector<TimeseriesRow> roundTripThroughText(const std::vector<TimeseriesRow>& rows) {
+  std::string text = timeseriesHeader() + "\n";
+  for (const TimeseriesRow& row : rows) {
+    text += formatTimeseriesRow(row);
+    text += '\n';
+  }
+  std::istringstream in(text);
+  return readTimeseries(in, "<round trip>");
+}
+
+}  // namespace standoff::render

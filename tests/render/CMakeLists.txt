@@ -1,0 +1,6 @@
+standoff_test(render_timeseries_test SOURCES timeseries_test.cpp LIBS render)
+standoff_test(render_camera_test SOURCES camera_test.cpp LIBS render)
+standoff_test(render_chase_renderer_test SOURCES chase_renderer_test.cpp LIBS render)
+standoff_test(render_chase_video_test SOURCES chase_video_test.cpp LIBS render)
+standoff_test(render_video_sink_test SOURCES video_sink_test.cpp LIBS render)
+standoff_test(render_figures_test SOURCES figures_test.cpp LIBS render)

@@ -1,0 +1,114 @@
+#include "render/chase_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include "render/road_style.h"
+#include "render/synthetic_chase.h"
+
+namespace standoff::render {
+namespace {
+
+PanelScene sceneAt(const Eigen::Vector2d& target) {
+  PanelScene scene;
+  scene.law = "nmpc";
+  scene.t = 12.5;
+  scene.target_position = target;
+  scene.target_velocity = {10, 0};
+  scene.estimate = target + Eigen::Vector2d(5, -3);
+  scene.estimate_covariance << 100, 10, 10, 50;
+  scene.standoff_radius_m = 500;
+  scene.phase_deg = 178;
+  for (int i = 0; i < 2; ++i) {
+    UavScene uav;
+    uav.index = i;
+    uav.position = target + Eigen::Vector2d(i == 0 ? 500 : -500, i == 0 ? 0 : 50);
+    uav.heading = i == 0 ? M_PI / 2 : -M_PI / 2;
+    uav.measured = true;
+    uav.standoff_error_m = 3.5;
+    uav.trail = {uav.position - Eigen::Vector2d(0, 40), uav.position};
+    scene.uavs.push_back(uav);
+  }
+  return scene;
+}
+
+cv::Vec3b at(const cv::Mat& img, const cv::Point2d& p) {
+  return img.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)), static_cast<int>(std::lround(p.x)));
+}
+
+double colourDistance(const cv::Vec3b& pixel, const cv::Scalar& colour) {
+  return std::abs(pixel[0] - colour[0]) + std::abs(pixel[1] - colour[1]) +
+         std::abs(pixel[2] - colour[2]);
+}
+
+TEST(ChaseRenderer, TargetAndUavsAppearAtTheirProjectedPixelsInTheirColours) {
+  const auto net = test::gridNetwork();
+  ChaseRenderer renderer(net, {1280, 720}, CameraMode::kFollow, 0.6, true);
+  cv::Mat panel;
+  const PanelScene scene = sceneAt({1000, 1000});
+  renderer.render(scene, 1.0 / 30, panel);
+  const cv::Rect viewport = renderer.layout().viewport();
+
+  const cv::Point2d target_px = renderer.panelPixel(scene.target_position);
+  ASSERT_TRUE(viewport.contains(target_px));
+  EXPECT_LT(colourDistance(at(panel, target_px), style::kTarget), 30) << at(panel, target_px);
+  for (const auto& uav : scene.uavs) {
+    const cv::Point2d px = renderer.panelPixel(uav.position);
+    ASSERT_TRUE(viewport.contains(px));
+    EXPECT_LT(colourDistance(at(panel, px), style::uavColour(uav.index)), 30) << at(panel, px);
+  }
+}
+
+TEST(ChaseRenderer, PanelPixelIsTheCameraMappingBelowTheHud) {
+  const auto net = test::gridNetwork();
+  ChaseRenderer renderer(net, {1280, 720}, CameraMode::kFollow, 0.6, true);
+  cv::Mat panel;
+  renderer.render(sceneAt({1000, 1000}), 1.0 / 30, panel);
+  const Eigen::Vector2d world(1234, 987);
+  const cv::Point2d expected = renderer.lastView().toPixel(world);
+  EXPECT_DOUBLE_EQ(renderer.panelPixel(world).x, expected.x);
+  EXPECT_DOUBLE_EQ(renderer.panelPixel(world).y, expected.y + renderer.layout().hud_height);
+}
+
+TEST(ChaseRenderer, FirstFollowFrameIsCentredOnTheScene) {
+  const auto net = test::gridNetwork();
+  ChaseRenderer renderer(net, {1280, 720}, CameraMode::kFollow, 0.6, false);
+  cv::Mat panel;
+  PanelScene scene = sceneAt({1000, 1000});
+  scene.uavs[1].position = scene.uavs[1].position - Eigen::Vector2d(0, 50);  // symmetric
+  renderer.render(scene, 1.0 / 30, panel);
+  const cv::Point2d px = renderer.lastView().toPixel(scene.estimate);
+  EXPECT_NEAR(px.x, (renderer.layout().viewport().width - 1) / 2.0, 3);
+}
+
+TEST(ChaseRenderer, LostUavIsDrawnGrey) {
+  const auto net = test::gridNetwork();
+  ChaseRenderer renderer(net, {1280, 720}, CameraMode::kFollow, 0.6, true);
+  PanelScene scene = sceneAt({1000, 1000});
+  scene.uavs[1].lost = true;
+  cv::Mat panel;
+  renderer.render(scene, 1.0 / 30, panel);
+  const cv::Point2d px = renderer.panelPixel(scene.uavs[1].position);
+  EXPECT_LT(colourDistance(at(panel, px), style::kLost), 30) << at(panel, px);
+}
+
+TEST(ChaseRenderer, WholeNetworkViewContainsTheNetworkBoundary) {
+  const auto net = test::gridNetwork();
+  ChaseRenderer renderer(net, {1280, 720}, CameraMode::kWholeNetwork, 0.6, true);
+  cv::Mat panel;
+  renderer.render(sceneAt({1000, 1000}), 1.0 / 30, panel);
+  const cv::Rect viewport = renderer.layout().viewport();
+  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(0, 0), Eigen::Vector2d(2000, 2000)}) {
+    EXPECT_TRUE(viewport.contains(renderer.panelPixel(corner)));
+  }
+}
+
+TEST(ChaseRenderer, SteadyCameraReusesTheRoadRaster) {
+  const auto net = test::gridNetwork();
+  ChaseRenderer renderer(net, {1280, 720}, CameraMode::kWholeNetwork, 0.6, true);
+  cv::Mat panel;
+  for (int i = 0; i < 20; ++i) renderer.render(sceneAt({1000 + i, 1000}), 1.0 / 30, panel);
+  EXPECT_EQ(renderer.background().rebuildCount(), 1);
+}
+
+}  // namespace
+}  // namespace standoff::render
