@@ -1,4 +1,25 @@
-# Placeholder until the module's sources land.
-add_library(sumo_net INTERFACE)
-target_include_directories(sumo_net INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(sumo_net INTERFACE Eigen3::Eigen)
+# Road geometry from SUMO .net.xml(.gz) files, random background trips and OSM import. No libsumo.
+find_package(ZLIB REQUIRED)
+# Debian's libtinyxml2-dev ships a CMake package (tinyxml2::tinyxml2); fall back to a plain search.
+find_package(tinyxml2 CONFIG QUIET)
+if(NOT TARGET tinyxml2::tinyxml2)
+  find_path(TINYXML2_INCLUDE_DIR tinyxml2.h REQUIRED)
+  find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
+  add_library(tinyxml2::tinyxml2 UNKNOWN IMPORTED)
+  set_target_properties(tinyxml2::tinyxml2 PROPERTIES IMPORTED_LOCATION ${TINYXML2_LIBRARY}
+                                                      INTERFACE_INCLUDE_DIRECTORIES ${TINYXML2_INCLUDE_DIR})
+endif()
+
+add_library(sumo_net STATIC
+  file_bytes.cpp
+  lane_access.cpp
+  shape_text.cpp
+  road_network.cpp
+  random_trips.cpp
+  osm_import.cpp)
+target_include_directories(sumo_net PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sumo_net PUBLIC Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 ZLIB::ZLIB)
+
+# Development tool: background trips for plain `sumo` (used by scripts/build-default-network --verify).
+add_executable(sumo_net_random_trips tools/random_trips_main.cpp)
+target_link_libraries(sumo_net_random_trips PRIVATE sumo_net)

@@ -1,0 +1,53 @@
+#pragma once
+// Road geometry of a SUMO network, read straight from the .net.xml(.gz) file: lane shapes for
+// drawing and the passenger-usable edges for picking routes and background trips. No libsumo here,
+// so the renderer can draw a finished run without a simulation.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace standoff::sumo_net {
+
+struct Lane {
+  std::string id;
+  std::vector<Eigen::Vector2d> shape;  // SUMO network coordinates, metres
+  double width_m = 3.2;
+  double speed_mps = 13.9;
+  bool passenger_allowed = true;
+};
+
+struct Edge {
+  std::string id;
+  std::string type;      // SUMO edge type (may be empty)
+  int priority = -1;
+  double length_m = 0;   // of its first lane
+  double speed_mps = 0;  // maximum over its lanes
+  bool internal = false;  // function="internal" (ids starting with ':')
+  bool passenger_allowed = false;  // at least one lane allows vClass passenger
+  std::vector<Lane> lanes;
+};
+
+struct Junction {
+  std::string id;
+  std::string type;  // priority, traffic_light, ...
+  Eigen::Vector2d position{0, 0};
+  std::vector<Eigen::Vector2d> shape;  // polygon; may be empty
+};
+
+struct RoadNetwork {
+  std::string path;
+  std::array<double, 4> boundary_m{0, 0, 0, 0};  // convBoundary: xmin, ymin, xmax, ymax
+  std::vector<Edge> edges;  // internal edges included (flagged)
+  std::vector<Junction> junctions;
+
+  int nonInternalEdgeCount() const;
+  std::vector<const Edge*> passengerEdges() const;  // non-internal, passenger-allowed
+};
+
+// Reads a .net.xml or .net.xml.gz. Throws std::runtime_error whose message names the file and
+// what is wrong (missing, unreadable, not XML, not a SUMO network, no edges).
+RoadNetwork loadRoadNetwork(const std::string& path);
+
+}  // namespace standoff::sumo_net
