@@ -1,4 +1,10 @@
-# Placeholder until the module's sources land.
-add_library(tracking INTERFACE)
-target_include_directories(tracking INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(tracking INTERFACE Eigen3::Eigen)
+# tracking: Singer target model, MTIR radar, EKF, track-to-track fusion. Eigen only.
+add_library(tracking STATIC
+  singer_model.cpp
+  radar.cpp
+  ekf.cpp
+  track_fusion.cpp
+  target_prediction.cpp
+)
+target_include_directories(tracking PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tracking PUBLIC Eigen3::Eigen)

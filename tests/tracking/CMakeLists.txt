@@ -1,0 +1,15 @@
+standoff_test(tracking_tests
+  SOURCES
+    singer_model_test.cpp
+    angles_test.cpp
+    radar_test.cpp
+    ekf_test.cpp
+    ekf_consistency_test.cpp
+    track_fusion_test.cpp
+    target_prediction_test.cpp
+  LIBS tracking)
+
+# Replaces the global operator new, so it must be its own executable.
+standoff_test(tracking_allocation_tests
+  SOURCES ekf_allocation_test.cpp
+  LIBS tracking)
