@@ -1,0 +1,83 @@
+#pragma once
+// The decentralised NMPC of one UAV: minimises the objective of nmpc_objective.h over its own
+// control sequence, with the paper's gradient iterations (eq. 53) or Levenberg-Marquardt, inside
+// the actuator box when the limits are hard. solve() does not allocate.
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "guidance/nmpc_objective.h"
+#include "guidance/nmpc_options.h"
+#include "guidance/nmpc_problem.h"
+#include "guidance/prediction_model.h"
+
+namespace standoff::guidance {
+
+enum class SolveStatus {
+  Converged,       // gradient (projected on the box) or cost decrease below tolerance
+  MaxIterations,   // iteration cap reached; the result is the best point found
+  StepTooSmall,    // no decrease found any more (step or damping limit); best point returned
+  InvalidProblem,  // sizes do not match the horizon; controls left untouched
+};
+
+const char* toString(SolveStatus status);
+
+struct NmpcResult {
+  SolveStatus status = SolveStatus::InvalidProblem;
+  double cost = 0.0;          // J at the returned controls
+  double initial_cost = 0.0;  // J at the (projected) warm start
+  int iterations = 0;         // outer iterations
+  int cost_evaluations = 0;   // rollouts, including rejected trial steps
+};
+
+class NmpcController {
+ public:
+  // Throws std::invalid_argument with NmpcOptions::validate()'s message on bad options
+  // (construction is not a hot path).
+  explicit NmpcController(const NmpcOptions& options);
+
+  const NmpcOptions& options() const { return options_; }
+  int horizon() const { return options_.horizon; }
+  const PredictionModel& model() const { return objective_.model(); }
+
+  // Improves `controls` (2 x N, in: warm start, out: optimum). With hard limits the warm start
+  // is first projected onto the box, and every returned control lies inside it.
+  NmpcResult solve(const NmpcProblem& problem, ControlSequence& controls);
+
+  // Eq. 57: (v0, v0/rd) at every step, inside the box.
+  void initialGuess(ControlSequence& controls) const;
+  // Eq. 58 in place: {u1, ..., u_{N-1}, u_{N-1}}.
+  static void shiftWarmStart(ControlSequence& controls) { shiftControls(controls); }
+  // A partner's predicted positions k = 0..N from its message (state, plan already shifted),
+  // with this controller's prediction model.
+  void predictPartner(const UavState& partner_state, const ControlSequence& partner_shifted,
+                      PositionSequence& out) const {
+    predictPositions(partner_state, partner_shifted, options_.horizon, model(), out);
+  }
+
+  // Access for tests and diagnostics (cost, gradient, predicted trajectory).
+  NmpcObjective& objective() { return objective_; }
+
+ private:
+  bool validProblem(const NmpcProblem& problem, const ControlSequence& controls) const;
+  void project(ControlSequence& controls) const;
+  // |projected gradient|_inf in u/umax units; a bound is "active" when the gradient pushes out.
+  double projectedGradientNorm(const ControlSequence& controls, const double* gradient) const;
+  NmpcResult solveGradient(const NmpcProblem& problem, ControlSequence& controls, bool scaled);
+  NmpcResult solveLevenbergMarquardt(const NmpcProblem& problem, ControlSequence& controls);
+
+  NmpcOptions options_;
+  NmpcObjective objective_;
+  Eigen::Vector2d lower_, upper_, scale_;
+  // Workspace, sized once for the horizon.
+  ControlSequence gradient_;
+  ControlSequence candidate_;
+  Eigen::VectorXd gn_gradient_;
+  Eigen::MatrixXd gn_hessian_;
+  Eigen::MatrixXd system_;
+  Eigen::VectorXd rhs_;
+  Eigen::VectorXd step_;
+  Eigen::VectorXd hessian_step_;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+};
+
+}  // namespace standoff::guidance

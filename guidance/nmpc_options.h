@@ -1,0 +1,82 @@
+#pragma once
+// Configuration of the NMPC standoff tracker. Defaults are the DEFAULT scenario (Table 1 weights,
+// hard actuator limits handled inside the solver, a horizon chosen by measured closed loop);
+// paperScenario() reproduces Table 1 as printed.
+#include <string>
+
+#include "guidance/uav_model.h"
+
+namespace standoff::guidance {
+
+enum class NmpcSolver {
+  Paper,               // gradient iterations of eq. 53 on the raw gradient, step 0.3 shrunk by 0.8
+  ScaledGradient,      // the same iterations with the step taken in u/umax units
+  LevenbergMarquardt,  // Gauss-Newton/LM on the residual form, projected onto the box when hard
+};
+
+enum class Prediction {
+  Euler,     // eq. 4 as printed: x + Ts f(x, u); with Ts/tau = 1.5 the lag states overshoot
+  ExactLag,  // Euler kinematics, but v and omega use the exact lag: u + (v - u) e^{-Ts/tau}
+};
+
+enum class PhaseTerm {
+  // Eq. 29 generalised: (|r||rp| - r^T R(-phi) rp) / rd^2. It scales with |r||rp|, so while the
+  // phase is wrong it also rewards shrinking the own radius.
+  Paper,
+  // 1 - cos(theta_p - theta - phi): the same value on the circle, but purely angular.
+  Angular,
+};
+
+struct NmpcOptions {
+  // --- Timing and horizon.
+  double ts = 0.5;   // sampling period Ts [s] (Table 1)
+  int horizon = 16;  // N; Table 1 says 4; 16 (8 s) measured most robust under hard limits
+
+  // --- Geometry and nominal flight (Table 1).
+  double v0 = 40.0;          // nominal speed [m/s]
+  double rd = 500.0;         // desired standoff distance [m]
+  double rc = 30.0;          // inter-UAV safe distance [m]
+  double vmax = 10.0;        // largest |u_v - v0| [m/s]
+  double wmax = 0.2;         // largest |u_omega| [rad/s]
+  double tau_v = 1.0 / 3.0;  // speed lag [s]
+  double tau_w = 1.0 / 3.0;  // turn-rate lag [s]
+
+  // --- Weights (Table 1; qr = pr/4, qd = pd/4 with the paper's N = 4, kept as numbers).
+  double pr = 2e5;     // terminal standoff weight
+  double pd = 5e6;     // terminal phase weight
+  double qr = 5e4;     // stage standoff weight
+  double qd = 1.25e6;  // stage phase weight (per phase term)
+  double rv = 1e2;     // speed-command regularisation
+  double rw = 5e1;     // turn-rate-command regularisation
+  double mu_v = 1e3;   // speed-limit penalty
+  double mu_w = 1e3;   // turn-rate-limit penalty
+  double mu_c = 1e3;   // collision penalty
+
+  // --- Model and solver.
+  Prediction prediction = Prediction::ExactLag;
+  PhaseTerm phase_term = PhaseTerm::Angular;  // measured: Paper traps a stationary-target orbit
+  NmpcSolver solver = NmpcSolver::LevenbergMarquardt;
+  bool hard_limits = true;   // true: box constraints inside the solver, plan always feasible
+  int max_iterations = 100;  // outer iterations per solve (each with its own step search)
+  double tolerance = 1e-10;  // stop when an accepted step lowers J by less than tolerance * J
+  double gradient_tolerance = 1e-9;  // stop when |proj. gradient in u/umax units|_inf < this * J
+  double initial_step = 0.3;         // gradient solvers: first step size Delta (Table 1)
+  double step_shrink = 0.8;          // gradient solvers: Delta <- shrink * Delta on a rejected step
+  double min_step = 1e-14;           // gradient solvers: give up (StepTooSmall) below this Delta
+  double lm_initial_damping = 1e-3;  // LM: first lambda, relative to diag(J^T J)
+
+  // Table 1 as printed: N = 4, Euler prediction, the paper's phase term and gradient solver,
+  // soft limits only.
+  static NmpcOptions paperScenario();
+
+  AircraftLimits limits() const { return AircraftLimits{v0, vmax, wmax, hard_limits}; }
+  UavDynamics dynamics() const { return UavDynamics{tau_v, tau_w}; }
+  // Empty when valid, else "field: reason".
+  std::string validate() const;
+};
+
+const char* toString(NmpcSolver solver);
+const char* toString(Prediction prediction);
+const char* toString(PhaseTerm phase_term);
+
+}  // namespace standoff::guidance

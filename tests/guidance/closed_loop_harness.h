@@ -1,0 +1,72 @@
+#pragma once
+// A small closed-loop simulation without SUMO, for tests and for choosing the NMPC defaults:
+// a synthetic target (straight, turns, stop-and-go between 0 and 14 m/s) known perfectly and
+// predicted at constant velocity, n UAVs exchanging (state, previous plan) each step, the
+// commands held over Ts and flown by the RK4 truth, saturated when the limits are hard.
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "guidance/lvfg.h"
+#include "guidance/nmpc_options.h"
+
+namespace standoff::guidance::sim {
+
+enum class Law { Nmpc, Lvfg };
+enum class TargetDrive { Mixed, Stationary };
+
+struct TargetSample {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+};
+
+// Target truth sampled finely once; at(t) interpolates linearly.
+class SyntheticTarget {
+ public:
+  SyntheticTarget(TargetDrive drive, double duration_s);
+  TargetSample at(double t) const;
+
+ private:
+  double dt_ = 0.05;
+  std::vector<TargetSample> samples_;
+};
+
+struct ClosedLoopConfig {
+  Law law = Law::Nmpc;
+  NmpcOptions nmpc;  // default scenario
+  LvfgOptions lvfg;
+  bool hard_limits = true;  // the aircraft saturates; also sets nmpc.hard_limits
+  int n_uavs = 2;
+  double duration_s = 400.0;
+  double warmup_s = 120.0;
+  int substeps = 10;  // RK4 substeps per Ts for the truth
+  TargetDrive drive = TargetDrive::Mixed;
+  double initial_radius_m = 750.0;  // UAVs start off the circle and badly phased
+  // Target estimate = truth + first-order Gauss-Markov errors (a stand-in for the fused EKF
+  // track: the co-simulation measured ~10 m RMSE). Zero sigmas: perfect knowledge.
+  double estimate_position_sigma_m = 0.0;
+  double estimate_velocity_sigma_mps = 0.0;
+  double estimate_correlation_s = 5.0;
+  unsigned seed = 1;  // initial phases and estimate errors
+  // Optional: sees every step (time, true target, UAV states, applied commands).
+  std::function<void(double, const TargetSample&, const std::vector<UavState>&,
+                     const std::vector<Control>&)>
+      observer;
+};
+
+struct ClosedLoopResult {
+  double mean_standoff_error_m = 0.0;  // | |p - p_t| - rd |, after warm-up, pooled over UAVs
+  double max_standoff_error_m = 0.0;   // after warm-up
+  double mean_phase_error_deg = 0.0;   // mean |gap - 2 pi / n| over neighbour gaps
+  double min_separation_m = 1e30;      // whole run
+  double limit_violation_frac = 0.0;   // law's own command outside the box
+  double max_applied_excess = 0.0;     // how far an applied command left the box (0 when hard)
+  double mean_solve_us = 0.0;
+  int not_converged = 0;  // NMPC solves ending in MaxIterations or StepTooSmall
+  int steps = 0;
+};
+
+ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config);
+
+}  // namespace standoff::guidance::sim
