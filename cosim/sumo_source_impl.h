@@ -20,7 +20,9 @@ class SumoSource : public TrafficSource {
   SumoSource(TrafficRequest request, std::string source_name)
       : request_(std::move(request)), source_name_(std::move(source_name)), rng_(request_.seed) {}
 
+  // Called by each backend once its simulation is running (started or connected).
   void start() override {
+    connected_ = true;
     target_ = request_.target_id.empty() ? "standoff_target" : request_.target_id;
     if (request_.target_id.empty()) {
       stepUntil(request_.traffic_warmup_s);
@@ -60,6 +62,8 @@ class SumoSource : public TrafficSource {
   void close() override {
     if (closed_) return;
     closed_ = true;
+    // libtraci dereferences a null connection when closing one that never opened.
+    if (!connected_) return;
     try {
       Api::Simulation::close();
     } catch (const std::exception&) {
@@ -118,13 +122,7 @@ class SumoSource : public TrafficSource {
       throw TrafficInputError(networkName() + ": found no drivable passenger route of at least " +
                               std::to_string(static_cast<int>(request_.target_min_route_m)) +
                               " m (traffic.target_min_route_m) in 400 tries");
-    try {
-      Api::Route::add("standoff_target_route", route);
-      Api::Vehicle::add(target_, "standoff_target_route", "DEFAULT_VEHTYPE", "now", "best", "base",
-                        "max");
-    } catch (const std::exception& e) {
-      throw SimulationError(std::string("SUMO refused the target car: ") + e.what());
-    }
+    addTargetCar(route);
     // The car exists only once SUMO has found room for it on its first lane.
     const double give_up = Api::Simulation::getTime() + 600;
     while (!present()) {
@@ -134,11 +132,33 @@ class SumoSource : public TrafficSource {
     }
   }
 
+  // The car gets the first free id of standoff_target, standoff_target_2, ...: a server may
+  // already know our default id (it replays an earlier run's routes, or another client added it).
+  void addTargetCar(const std::vector<std::string>& route) {
+    std::string last_error;
+    for (int attempt = 1; attempt <= 20; ++attempt) {
+      const std::string suffix = attempt == 1 ? "" : "_" + std::to_string(attempt);
+      const std::string vehicle = "standoff_target" + suffix;
+      const std::string route_id = "standoff_target_route" + suffix;
+      try {
+        Api::Route::add(route_id, route);
+        Api::Vehicle::add(vehicle, route_id, "DEFAULT_VEHTYPE", "now", "best", "base", "max");
+        target_ = vehicle;
+        return;
+      } catch (const std::exception& e) {
+        last_error = e.what();
+        if (last_error.find("already exists") == std::string::npos) break;
+      }
+    }
+    throw SimulationError("SUMO refused the target car: " + last_error);
+  }
+
   void waitForUserTarget() {
     // A followed vehicle departs when its routes say; wait for it, but not past the end of traffic.
     while (!present()) {
       if (Api::Simulation::getMinExpectedNumber() <= 0 || Api::Simulation::getTime() > 86400)
-        throw TrafficInputError("--target " + target_ + ": no such vehicle ever departs in the routes");
+        throw TrafficInputError("--target " + target_ +
+                                ": no such vehicle ever departs in the routes");
       stepOnce();
     }
   }
@@ -167,7 +187,8 @@ class SumoSource : public TrafficSource {
     const auto front = Api::Vehicle::getPosition(target_);
     const double angle_deg = Api::Vehicle::getAngle(target_);
     const double length = Api::Vehicle::getLength(target_);
-    // SUMO: compass degrees (0 = north, clockwise) and the front bumper; we: radians from x, centre.
+    // SUMO: compass degrees (0 = north, clockwise) and the front bumper; we: radians from x,
+    // centre.
     const double heading = M_PI / 2 - angle_deg * M_PI / 180.0;
     const Eigen::Vector2d dir(std::cos(heading), std::sin(heading));
     truth_.t = Api::Simulation::getTime() - depart_time_;
@@ -211,6 +232,7 @@ class SumoSource : public TrafficSource {
   double odometer_m_ = 0;
   std::vector<std::string> driven_edges_;
   bool closed_ = false;
+  bool connected_ = false;
 };
 
 // The SUMO command line shared by both backends.
@@ -229,10 +251,11 @@ inline std::vector<std::string> sumoArguments(const TrafficRequest& r) {
   }
   char step[32];
   std::snprintf(step, sizeof step, "%.6g", r.step_s);
-  args.insert(args.end(), {"--step-length", step, "--seed", std::to_string(r.seed % 2147483647),
-                           "--time-to-teleport", std::to_string(static_cast<int>(r.time_to_teleport_s)),
-                           "--ignore-route-errors", "true", "--no-step-log", "true",
-                           "--duration-log.disable", "true", "--no-warnings", "true"});
+  args.insert(
+      args.end(),
+      {"--step-length", step, "--seed", std::to_string(r.seed % 2147483647), "--time-to-teleport",
+       std::to_string(static_cast<int>(r.time_to_teleport_s)), "--ignore-route-errors", "true",
+       "--no-step-log", "true", "--duration-log.disable", "true", "--no-warnings", "true"});
   if (!r.log_path.empty()) args.insert(args.end(), {"--log", r.log_path});
   return args;
 }
