@@ -15,6 +15,8 @@ inline constexpr int kExitSimulationFailed = 3;
 
 Action addRunCommand(CLI::App& app);
 Action addRenderCommand(CLI::App& app);
+Action addBatchCommand(CLI::App& app);
+Action addMergeCommand(CLI::App& app);
 
 // Prints "standoff: <message>" on stderr (one line).
 void printError(const std::string& message);

@@ -1,7 +1,7 @@
 // standoff: SUMO drives a car; simulated UAVs track it from a standoff distance.
 #include <csignal>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 
@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const Action run = addRunCommand(app);
   const Action render = addRenderCommand(app);
+  const Action batch = addBatchCommand(app);
+  const Action merge = addMergeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -40,6 +42,8 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("render")) return render();
+    if (app.got_subcommand("batch")) return batch();
+    if (app.got_subcommand("merge")) return merge();
   } catch (const std::exception& e) {
     printError(std::string("internal error: ") + e.what());
     return 1;

@@ -28,3 +28,4 @@ target_link_libraries(cosim
 target_compile_definitions(cosim PRIVATE
   STANDOFF_DEFAULT_NET="${PROJECT_SOURCE_DIR}/sumo_net/default/urban.net.xml.gz"
   STANDOFF_VERSION="${PROJECT_VERSION}")
+add_subdirectory(batch)

@@ -1,0 +1,261 @@
+#include "cosim/batch/batch_runner.h"
+
+#include <time.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <list>
+
+#include "cosim/atomic_file.h"
+#include "cosim/batch/child_process.h"
+#include "cosim/batch/report.h"
+#include "cosim/batch/report_figure.h"
+#include "cosim/batch/run_log.h"
+
+namespace standoff::batch {
+namespace fs = std::filesystem;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void sleepMilliseconds(int ms) {
+  timespec ts{ms / 1000, (ms % 1000) * 1000000L};
+  ::nanosleep(&ts, nullptr);  // a signal cuts it short, which is what we want
+}
+
+struct Worker {
+  int run = 0;
+  int64_t seed = 0;
+  std::string dir;
+  ChildProcess process;
+  Clock::time_point started;
+  bool timed_out = false;
+};
+
+std::vector<std::string> workerArgv(const BatchOptions& o, const std::string& exe, int run,
+                                    int64_t seed, const std::string& dir) {
+  char duration[32];
+  std::snprintf(duration, sizeof duration, "%.17g", o.duration_s);
+  std::vector<std::string> argv = {exe, "run",        "--seed", std::to_string(seed), "--out",
+                                   dir, "--duration", duration, "--no-progress"};
+  argv.insert(argv.end(), o.run_args.begin(), o.run_args.end());
+  // The hook's key does not exist, so the worker fails the real way: exit 2 with a message.
+  if (run == o.forced_failure_run) argv.insert(argv.end(), {"--set", "batch.forced_failure=1"});
+  return argv;
+}
+
+const char* signalName(int sig) {
+  switch (sig) {
+    case SIGKILL:
+      return "SIGKILL";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGSEGV:
+      return "SIGSEGV";
+    case SIGABRT:
+      return "SIGABRT";
+    case SIGBUS:
+      return "SIGBUS";
+    case SIGFPE:
+      return "SIGFPE";
+    case SIGINT:
+      return "SIGINT";
+    default:
+      return "a signal";
+  }
+}
+
+nlohmann::json failedRecord(const Worker& w, const std::string& error) {
+  return {{"run", w.run}, {"seed", w.seed}, {"status", "failed"}, {"error", error}};
+}
+
+// The record of a finished worker: its summary plus run/status, or the failure and why.
+nlohmann::json recordOf(const Worker& w, const ChildExit& exit, double timeout_s) {
+  const std::string stderr_last = lastNonEmptyLine(w.dir + "/stderr.log");
+  const std::string detail = stderr_last.empty() ? "" : ": " + stderr_last;
+  if (w.timed_out) {
+    char text[96];
+    std::snprintf(text, sizeof text, "timed out after %.0f s wall time (--run-timeout)", timeout_s);
+    return failedRecord(w, text + detail);
+  }
+  if (exit.signalled) {
+    return failedRecord(w, std::string("killed by ") + signalName(exit.signal) + " (" +
+                               std::to_string(exit.signal) + ")" + detail);
+  }
+  if (exit.exit_code != 0) {
+    return failedRecord(w, stderr_last.empty()
+                               ? "exited with status " + std::to_string(exit.exit_code)
+                               : stderr_last);
+  }
+  std::ifstream in(w.dir + "/summary.json");
+  nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  if (summary.is_discarded() || !summary.is_object())
+    return failedRecord(w, "exited 0 but left no readable summary.json");
+  summary["run"] = w.run;
+  summary["seed"] = w.seed;
+  summary["status"] = "ok";
+  return summary;
+}
+
+void checkOrWriteIdentity(const BatchOptions& o) {
+  const std::string path = o.out_dir + "/batch.json";
+  const nlohmann::json wanted = batchIdentity(o);
+  std::ifstream in(path);
+  if (in) {
+    const nlohmann::json existing = nlohmann::json::parse(in, nullptr, false);
+    if (existing.is_discarded() || !existing.is_object())
+      throw BatchError(path + ": not a batch description (delete it or use another --out)");
+    for (const char* key : {"seed", "run_args", "shard", "duration_s"}) {
+      if (existing.value(key, nlohmann::json()) != wanted[key]) {
+        throw BatchError(o.out_dir + ": holds a different batch (its " + key + " is " +
+                         existing.value(key, nlohmann::json()).dump() + ", this one's is " +
+                         wanted[key].dump() + "); use another --out to start a new batch");
+      }
+    }
+  }
+  cosim::writeFileAtomically(path, wanted.dump(2) + "\n");
+}
+
+}  // namespace
+
+nlohmann::json batchIdentity(const BatchOptions& o) {
+  return {{"schema", "standoff.batch.v1"},
+          {"seed", o.seed},
+          {"runs", o.runs},
+          {"duration_s", o.duration_s},
+          {"run_args", o.run_args},
+          {"shard", {{"index", o.shard.index}, {"count", o.shard.count}}}};
+}
+
+nlohmann::json writeReports(const std::string& dir, const std::vector<int>& expected_runs,
+                            std::string& figure_warning) {
+  const std::string log_path = dir + "/runs.jsonl";
+  const std::vector<nlohmann::json> records = deduplicateRuns(readRunLog(log_path).records);
+  const nlohmann::json report = buildReport(records, expected_runs);
+  figure_warning = writeBoxplot(log_path, dir + "/report_boxplot.png");
+  cosim::writeFileAtomically(dir + "/report.json", reportJsonText(report));
+  cosim::writeFileAtomically(
+      dir + "/report.md",
+      reportMarkdown(report, figure_warning.empty() ? "report_boxplot.png" : ""));
+  return report;
+}
+
+BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
+                     const volatile std::sig_atomic_t* stop, double grace_s) {
+  if (const std::string bad = o.validate(); !bad.empty()) throw BatchError(bad);
+  std::error_code ec;
+  fs::create_directories(o.out_dir + "/runs", ec);
+  if (ec) throw BatchError(o.out_dir + ": cannot create the output directory: " + ec.message());
+  checkOrWriteIdentity(o);
+  const std::string exe = o.executable.empty() ? currentExecutablePath() : o.executable;
+  const double timeout_s = o.effectiveRunTimeout();
+
+  RunLog log(o.out_dir + "/runs.jsonl");
+  const std::vector<int> indices = shardRunIndices(o.runs, o.shard);
+  std::vector<int> todo;
+  BatchResult result;
+  result.total = static_cast<int>(indices.size());
+  BatchProgress state;
+  state.total = result.total;
+  for (int i : indices) {
+    if (!log.contains(i)) {
+      todo.push_back(i);
+      continue;
+    }
+    ++result.skipped;
+  }
+  for (const auto& r : deduplicateRuns(log.records()))
+    if (r.value("status", "") != "ok") ++state.failed;
+  state.recorded = result.skipped;
+
+  const Clock::time_point session_start = Clock::now();
+  std::list<Worker> workers;
+  size_t next = 0;
+  auto report = [&](const nlohmann::json* finished) {
+    if (!progress) return;
+    state.running = static_cast<int>(workers.size());
+    state.elapsed_s = secondsSince(session_start);
+    state.just_finished = finished;
+    progress(state);
+  };
+  auto stopping = [&] { return stop && *stop; };
+
+  Clock::time_point last_tick = Clock::now();
+  report(nullptr);
+  while (!stopping() && (next < todo.size() || !workers.empty())) {
+    while (!stopping() && workers.size() < static_cast<size_t>(o.jobs) && next < todo.size()) {
+      const int run = todo[next++];
+      const int64_t seed = batchRunSeed(o.seed, run);
+      const std::string dir = o.out_dir + "/runs/run-" + std::to_string(run);
+      fs::remove_all(dir, ec);  // leftovers of a run killed in flight by an earlier session
+      fs::create_directories(dir, ec);
+      if (ec) throw BatchError(dir + ": cannot create: " + ec.message());
+      Worker w{run,
+               seed,
+               dir,
+               ChildProcess::spawn(workerArgv(o, exe, run, seed, dir), dir + "/stderr.log"),
+               Clock::now(),
+               false};
+      workers.push_back(std::move(w));
+    }
+    bool any_finished = false;
+    for (auto it = workers.begin(); it != workers.end();) {
+      ChildExit exit;
+      if (!it->process.poll(exit)) {
+        if (!it->timed_out && secondsSince(it->started) > timeout_s) {
+          it->timed_out = true;
+          it->process.kill();
+        }
+        ++it;
+        continue;
+      }
+      if (stopping()) {  // an interrupted run is not a result: leave it for the resume
+        it = workers.erase(it);
+        continue;
+      }
+      const nlohmann::json record = recordOf(*it, exit, timeout_s);
+      log.append(record);
+      ++state.recorded;
+      ++state.finished_session;
+      if (record["status"] != "ok") ++state.failed;
+      it = workers.erase(it);
+      any_finished = true;
+      report(&record);
+    }
+    if (any_finished) continue;  // start the next runs right away
+    sleepMilliseconds(50);
+    if (secondsSince(last_tick) >= 0.2) {
+      last_tick = Clock::now();
+      report(nullptr);
+    }
+  }
+
+  if (stopping()) {
+    for (const Worker& w : workers) w.process.terminate();
+    const Clock::time_point asked = Clock::now();
+    while (!workers.empty()) {
+      for (auto it = workers.begin(); it != workers.end();) {
+        ChildExit exit;
+        it = it->process.poll(exit) ? workers.erase(it) : std::next(it);
+      }
+      if (workers.empty()) break;
+      if (secondsSince(asked) > grace_s)
+        for (const Worker& w : workers) w.process.kill();
+      sleepMilliseconds(20);
+    }
+    result.status = BatchStatus::Interrupted;
+  }
+
+  for (const auto& r : deduplicateRuns(log.records()))
+    (r.value("status", "") == "ok" ? result.ok : result.failed)++;
+  if (result.status == BatchStatus::Completed)
+    writeReports(o.out_dir, indices, result.figure_warning);
+  return result;
+}
+
+}  // namespace standoff::batch

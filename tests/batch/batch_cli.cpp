@@ -1,0 +1,119 @@
+#include "batch/batch_cli.h"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "cosim/batch/report.h"
+#include "cosim/batch/run_log.h"
+
+namespace standoff::test {
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+}
+
+std::string freshTestDir(const std::string& name) {
+  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
+  const std::string dir = testing::TempDir() + "standoff_batch_" + std::to_string(::getpid()) +
+                          "_" + (info ? std::string(info->name()) + "_" : "") + name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+pid_t startStandoffCli(const std::vector<std::string>& args, const std::string& stderr_path) {
+  std::vector<std::string> argv = {STANDOFF_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> c_argv;
+  for (auto& a : argv) c_argv.push_back(a.data());
+  c_argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int null_fd = ::open("/dev/null", O_RDWR);
+    const int err_fd = ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(null_fd, 0);
+    ::dup2(null_fd, 1);
+    ::dup2(err_fd, 2);
+    ::execv(c_argv[0], c_argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int waitForExit(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+  }
+  return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
+}
+
+BatchCliResult runStandoffCli(const std::vector<std::string>& args) {
+  const std::string err_path = freshTestDir("stderr") + "/stderr.txt";
+  int status = 0;
+  const pid_t pid = startStandoffCli(args, err_path);
+  while (::waitpid(pid, &status, 0) < 0) {
+  }
+  BatchCliResult r;
+  r.signalled = WIFSIGNALED(status);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = readText(err_path);
+  return r;
+}
+
+int completeLines(const std::string& path) {
+  const std::string text = readText(path);
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+std::vector<nlohmann::json> deterministicRecords(const std::string& runs_jsonl) {
+  std::vector<nlohmann::json> records =
+      batch::deduplicateRuns(batch::readRunLog(runs_jsonl).records);
+  for (auto& r : records) {
+    r.erase("timing_s");
+    if (!r.contains("guidance")) continue;
+    for (auto& [law, m] : r["guidance"].items()) {
+      m.erase("solve_us_mean");
+      m.erase("solve_us_p99");
+    }
+  }
+  return records;
+}
+
+nlohmann::json deterministicReport(const std::string& report_json) {
+  return batch::withoutWallClockMetrics(nlohmann::json::parse(readText(report_json)));
+}
+
+std::vector<std::string> smallBatchArgs(const std::string& out, int runs) {
+  return {"batch",
+          "--runs",
+          std::to_string(runs),
+          "--seed",
+          "7",
+          "--duration",
+          "40",
+          "--guidance",
+          "both",
+          "--set",
+          "control.warmup_s=10",
+          "--set",
+          "traffic.warmup_s=30",
+          "--out",
+          out,
+          "--no-progress"};
+}
+
+}  // namespace standoff::test
