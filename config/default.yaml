@@ -30,7 +30,7 @@ standoff:
   rd: 500  # desired standoff distance, m
   rc: 30  # collision radius, m
 nmpc:
-  horizon: 12  # N
+  horizon: 16  # N
   solver: "lm"
   prediction: "exact_lag"
   pr: 2e+05

@@ -50,7 +50,7 @@ struct Scenario {
   double rc = 30;   // collision radius, m
 
   // NMPC (Table 1 weights; qr, qd < 0 mean the paper's pr/N, pd/N).
-  int nmpc_horizon = 12;
+  int nmpc_horizon = 16;
   std::string nmpc_solver = "lm";             // paper | lm
   std::string nmpc_prediction = "exact_lag";  // euler | exact_lag
   double nmpc_pr = 2e5, nmpc_pd = 5e6, nmpc_qr = -1, nmpc_qd = -1;
