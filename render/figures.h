@@ -11,10 +11,6 @@ const std::vector<std::string>& figureFileNames();
 // Path of figures.py: $STANDOFF_FIGURES_SCRIPT when set, else the copy in the source tree.
 std::string figuresScriptPath();
 
-// A python interpreter that has matplotlib: $STANDOFF_PYTHON when set, else the first of python3 on
-// PATH and /usr/bin/python3 that imports matplotlib; "" when none does.
-std::string findPythonWithMatplotlib();
-
 // Runs figures.py on RUN_DIR/timeseries.csv. Throws std::runtime_error with a clear message when
 // python3 or matplotlib is missing, or the script fails (its message included).
 void writeFigures(const std::string& run_dir, const std::string& out_dir);

@@ -1,4 +1,5 @@
 #include "render/figures.h"
+#include "render/python_script.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
