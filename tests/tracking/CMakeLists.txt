@@ -5,6 +5,7 @@ standoff_test(tracking_tests
     radar_test.cpp
     ekf_test.cpp
     ekf_consistency_test.cpp
+    team_fusion_consistency_test.cpp
     track_fusion_test.cpp
     target_prediction_test.cpp
   LIBS tracking)

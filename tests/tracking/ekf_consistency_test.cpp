@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Cholesky>
 
+#include "tracking/consistency_statistics.h"
 #include "tracking/ekf.h"
 #include "tracking/radar.h"
 #include "tracking/singer_truth.h"
@@ -28,28 +29,9 @@ constexpr unsigned kSeedBase = STANDOFF_CONSISTENCY_SEED_BASE;
 // the initialisation, not of the recursion whose consistency is under test.
 constexpr int kSkipSteps = 10;
 
-// Wilson-Hilferty approximation of the chi-square quantile with dof degrees of freedom.
-double chiSquareQuantile(double dof, double standard_normal_quantile) {
-  const double c = 2.0 / (9.0 * dof);
-  return dof * std::pow(1.0 - c + standard_normal_quantile * std::sqrt(c), 3);
-}
-
-struct Interval {
-  double lo, hi;
-  bool contains(double v) const { return v >= lo && v <= hi; }
-};
-
-// 95 % interval of the average of `runs` independent chi-square(dim) variables.
-Interval averageChiSquareInterval(int dim, int runs) {
-  const double dof = double(dim) * runs;
-  return {chiSquareQuantile(dof, -1.959963984540054) / runs,
-          chiSquareQuantile(dof, 1.959963984540054) / runs};
-}
-
-double nees(const Track& track, const TargetVector& truth) {
-  const TargetVector e = track.x - truth;
-  return e.dot(Eigen::LLT<TargetMatrix>(track.P).solve(e));
-}
+using test::averageChiSquareInterval;
+using test::Interval;
+using test::nees;
 
 struct MonteCarloResult {
   std::vector<double> mean_nees1, mean_nees2;   // per step, averaged over runs
