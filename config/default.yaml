@@ -53,6 +53,11 @@ lvfg:
 link:
   delay_steps: 0
   loss_probability: 0
+  burst_length: 0  # mean steps; 0 = off
+  timeout_steps: 6  # > delay_steps
+fault:
+  uav: -1  # slot lost; -1 = none
+  at_s: 0  # s since the target departed
 placement:
   min_range_factor: 1.4
   max_range_factor: 2.2

@@ -10,6 +10,7 @@ find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 add_library(cosim STATIC
   atomic_file.cpp
   chase.cpp
+  fault_metrics.cpp
   libsumo_source.cpp
   link.cpp
   metrics.cpp
@@ -17,6 +18,7 @@ add_library(cosim STATIC
   scenario.cpp
   sumocfg.cpp
   team.cpp
+  team_view.cpp
   traci_source.cpp
   trajectory_source.cpp
   uav_agent.cpp

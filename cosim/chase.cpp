@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cosim/atomic_file.h"
+#include "cosim/fault_metrics.h"
 #include "cosim/metrics.h"
 #include "cosim/placement.h"
 #include "cosim/seeds.h"
@@ -224,8 +225,41 @@ nlohmann::json lawJson(const LawMetrics& m) {
           {"steps", m.steps}};
 }
 
+nlohmann::json optionalJson(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json();
+}
+
+nlohmann::json windowJson(const ErrorWindow& w) {
+  return {{"mean_standoff_error_m", w.mean_standoff_error_m},
+          {"mean_phase_error_deg", optionalJson(w.mean_phase_error_deg)},
+          {"steps", w.steps}};
+}
+
+nlohmann::json faultJson(const FaultReport& f, const FaultOptions& o) {
+  return {{"uav", f.uav},
+          {"at_s", f.at_s},
+          {"survivors", f.survivors},
+          {"before", windowJson(f.before)},
+          {"after", windowJson(f.after)},
+          {"detected_s", optionalJson(f.detected_s)},
+          {"respace_tolerance_deg", o.respace_tolerance_deg},
+          {"respace_hold_s", o.respace_hold_s},
+          {"respace_time_s", optionalJson(f.respace_time_s)}};
+}
+
+// The ages of the newest message the agent holds from each slot, "-" for itself: "-;1;9".
+std::string partnerAges(const UavAgent& agent, int team_size) {
+  std::string out;
+  for (int j = 0; j < team_size; ++j) {
+    if (j) out += ';';
+    out += j == agent.id() ? "-" : std::to_string(agent.teamView().ageSteps(j));
+  }
+  return out;
+}
+
 render::TimeseriesRow makeRow(Law law, double t, const UavAgent& agent, const AgentDecision& d,
-                              const TargetTruth& truth, const Scenario& s, double gap_rad) {
+                              const TargetTruth& truth, const Scenario& s, double gap_rad,
+                              bool lost) {
   render::TimeseriesRow row;
   const auto& x = agent.state();
   row.guidance = lawName(law);
@@ -251,13 +285,20 @@ render::TimeseriesRow makeRow(Law law, double t, const UavAgent& agent, const Ag
     row.est_pxy = d.fused.P(0, 3);
     row.est_pyy = d.fused.P(3, 3);
   }
-  if (agent.lastRange()) row.range_m = *agent.lastRange();
+  if (!lost && agent.lastRange()) row.range_m = *agent.lastRange();
   row.standoff_error_m = std::fabs((x.head<2>() - truth.position).norm() - s.rd);
   row.phase_deg = gap_rad * 180.0 / M_PI;
-  row.solve_us = d.solve_us;
-  row.iterations = d.iterations;
+  row.solve_us = lost ? 0 : d.solve_us;
+  row.iterations = lost ? 0 : d.iterations;
   row.target_heading = truth.heading_rad;
-  row.measured = agent.measuredThisStep();
+  row.lost = lost;
+  // A lost UAV's row holds where it was lost; what it measured, solved or believed is no longer
+  // news, so those columns stay at their "none" values.
+  row.measured = !lost && agent.measuredThisStep();
+  if (!lost) {
+    row.team_n = agent.teamView().size();
+    row.partner_age_steps = partnerAges(agent, s.uavs);
+  }
   return row;
 }
 
@@ -335,10 +376,16 @@ nlohmann::json runChase(const ChaseRequest& r) {
   const auto placement = initialPlacement(first.position, s, deriveSeed(r.seed, SeedStream::Placement));
   std::vector<Team> teams;
   std::vector<MetricsAccumulator> metrics;
+  std::vector<FaultAccumulator> faults;
   const MetricsOptions mo{s.warmup_s, s.Ts, s.rd, s.v0, s.vmax, s.wmax};
+  FaultOptions fo;
+  fo.uav = s.fault_uav;
+  fo.warmup_s = s.warmup_s;
+  fo.rd = s.rd;
   for (Law law : r.laws) {
     teams.emplace_back(s, law, placement, r.seed);
     metrics.emplace_back(s.uavs, mo);
+    faults.emplace_back(fo);
   }
 
   std::unique_ptr<render::ChaseVideo> video;
@@ -399,13 +446,19 @@ nlohmann::json runChase(const ChaseRequest& r) {
           u.own_estimate = tracking::positionOf(a.ekf().state());
           u.has_estimate = d.has_estimate && a.ekf().initialised();
           u.solve_us = d.solve_us;
-          guidance_s += d.solve_us * 1e-6;
+          u.lost = team.lost(i);
+          u.team_size = u.lost ? 0 : a.teamView().size();
+          if (!u.lost) guidance_s += d.solve_us * 1e-6;
         }
         metrics[l].add(truth.t, truth.position, samples);
+        faults[l].add(truth.t, truth.position, samples);
         for (int i = 0; i < team.size(); ++i) {
-          const double gap = slotGap(truth.position, samples[i].position,
-                                     samples[(i + 1) % team.size()].position);
-          rows.push_back(makeRow(team.law(), truth.t, team.agent(i), decisions[i], truth, s, gap));
+          // phase_deg: the gap to the next slot still flying (0 for a lone survivor).
+          int next = (i + 1) % team.size();
+          while (next != i && samples[next].lost) next = (next + 1) % team.size();
+          const double gap = slotGap(truth.position, samples[i].position, samples[next].position);
+          rows.push_back(makeRow(team.law(), truth.t, team.agent(i), decisions[i], truth, s, gap,
+                                 samples[i].lost));
         }
       }
       for (const auto& row : rows) render::writeTimeseriesRow(ts, row);
@@ -482,7 +535,11 @@ nlohmann::json runChase(const ChaseRequest& r) {
                        {"end", end_reason}};
   summary["warmup_s"] = s.warmup_s;
   nlohmann::json laws = nlohmann::json::object();
-  for (size_t l = 0; l < teams.size(); ++l) laws[lawName(teams[l].law())] = lawJson(metrics[l].result());
+  for (size_t l = 0; l < teams.size(); ++l) {
+    nlohmann::json law = lawJson(metrics[l].result());
+    if (const auto fault = faults[l].result()) law["fault"] = faultJson(*fault, fo);
+    laws[lawName(teams[l].law())] = law;
+  }
   summary["guidance"] = laws;
 
   if (r.figures) {

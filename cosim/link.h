@@ -24,7 +24,11 @@ struct AgentMessage {
 
 struct LinkOptions {
   int delay_steps = 0;            // a message sent at step k arrives at step k + delay
-  double loss_probability = 0.0;  // each message to each receiver is lost independently
+  double loss_probability = 0.0;  // long-run fraction of messages lost, per sender and receiver
+  // 0: each message is lost independently. L >= 1: losses come in bursts of mean length L steps
+  // (a two-state Gilbert-Elliott channel per sender and receiver: everything is lost in the bad
+  // state, which ends with probability 1/L per step), with the same long-run loss fraction.
+  double burst_length = 0.0;
 };
 
 class Link {
@@ -39,6 +43,8 @@ class Link {
   void silence(int agent);
 
  private:
+  bool drawLoss(int sender, int receiver);
+
   struct InFlight {
     AgentMessage message;
     int receiver;
@@ -50,6 +56,7 @@ class Link {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::vector<InFlight> in_flight_;
   std::vector<bool> silenced_;
+  std::vector<char> bad_;  // burst state of each (sender, receiver) channel
 };
 
 }  // namespace standoff::cosim

@@ -15,6 +15,24 @@ double slotGap(const Eigen::Vector2d& centre, const Eigen::Vector2d& uav,
   return gap;
 }
 
+std::vector<double> neighbourGapErrorsDeg(const Eigen::Vector2d& centre,
+                                          const std::vector<UavSample>& uavs) {
+  std::vector<int> alive;
+  for (int i = 0; i < static_cast<int>(uavs.size()); ++i)
+    if (!uavs[i].lost) alive.push_back(i);
+  const int n = static_cast<int>(alive.size());
+  std::vector<double> errors;
+  if (n < 2) return errors;
+  const double desired = 2 * M_PI / n;
+  // For two UAVs the two gaps mirror each other; count the pair once (the paper's definition).
+  const int gaps = n == 2 ? 1 : n;
+  for (int k = 0; k < gaps; ++k) {
+    const double gap = slotGap(centre, uavs[alive[k]].position, uavs[alive[(k + 1) % n]].position);
+    errors.push_back(std::fabs(gap - desired) * 180.0 / M_PI);
+  }
+  return errors;
+}
+
 MetricsAccumulator::MetricsAccumulator(int uavs, const MetricsOptions& options)
     : uavs_(uavs),
       options_(options),
@@ -33,11 +51,9 @@ void MetricsAccumulator::add(double t, const Eigen::Vector2d& target_true,
         min_sep_ = std::min(min_sep_, (uavs[i].position - uavs[j].position).norm());
   if (t + 1e-9 < options_.warmup_s) return;
   ++steps_;
-  std::vector<int> alive;
-  for (int i = 0; i < uavs_; ++i)
-    if (!uavs[i].lost) alive.push_back(i);
-  for (int i : alive) {
+  for (int i = 0; i < uavs_; ++i) {
     const UavSample& u = uavs[i];
+    if (u.lost) continue;
     const double err = std::fabs((u.position - target_true).norm() - options_.rd);
     sum_err_ += err;
     sum_err2_ += err * err;
@@ -56,17 +72,9 @@ void MetricsAccumulator::add(double t, const Eigen::Vector2d& target_true,
     ++commands_;
     solve_us_.push_back(u.solve_us);
   }
-  const int n = static_cast<int>(alive.size());
-  if (n >= 2) {
-    const double desired = 2 * M_PI / n;
-    // For two UAVs the two gaps mirror each other; count the pair once (the paper's definition).
-    const int gaps = n == 2 ? 1 : n;
-    for (int k = 0; k < gaps; ++k) {
-      const double gap = slotGap(target_true, uavs[alive[k]].position,
-                                 uavs[alive[(k + 1) % n]].position);
-      sum_phase_ += std::fabs(gap - desired) * 180.0 / M_PI;
-      ++n_phase_;
-    }
+  for (double e : neighbourGapErrorsDeg(target_true, uavs)) {
+    sum_phase_ += e;
+    ++n_phase_;
   }
 }
 

@@ -17,6 +17,7 @@ struct UavSample {
   bool has_estimate = false;
   double solve_us = 0;
   bool lost = false;
+  int team_size = 0;  // the team size the UAV's guidance assumed (0 = unknown)
 };
 
 struct MetricsOptions {
@@ -65,5 +66,10 @@ class MetricsAccumulator {
 // the given centre. Slots are fixed at the start: UAVs are numbered counter-clockwise.
 double slotGap(const Eigen::Vector2d& centre, const Eigen::Vector2d& uav,
                const Eigen::Vector2d& ccw_neighbour);
+
+// The phase errors |gap - 2pi/n| of one step, in degrees, over the neighbour gaps of the n UAVs
+// not lost (in slot order; a pair counts once); empty when fewer than two are left.
+std::vector<double> neighbourGapErrorsDeg(const Eigen::Vector2d& centre,
+                                          const std::vector<UavSample>& uavs);
 
 }  // namespace standoff::cosim

@@ -80,6 +80,10 @@ const std::vector<Key>& keyTable() {
       {"lvfg.exact_heading_rate", &Scenario::lvfg_exact_heading_rate},
       {"link.delay_steps", &Scenario::link_delay_steps, 0, 1000},
       {"link.loss_probability", &Scenario::link_loss_probability, 0, 1},
+      {"link.burst_length", &Scenario::link_burst_length, 0, 1e4, false, {}, "mean steps; 0 = off"},
+      {"link.timeout_steps", &Scenario::link_timeout_steps, 1, 1e6, false, {}, "> delay_steps"},
+      {"fault.uav", &Scenario::fault_uav, -1, 15, false, {}, "slot lost; -1 = none"},
+      {"fault.at_s", &Scenario::fault_at_s, 0, kInf, false, {}, "s since the target departed"},
       {"placement.min_range_factor", &Scenario::placement_min_range_factor, 0, 100, true},
       {"placement.max_range_factor", &Scenario::placement_max_range_factor, 0, 100, true},
       {"placement.min_phase_gap_deg", &Scenario::placement_min_phase_gap_deg, 0, 180},
@@ -296,6 +300,22 @@ void validateScenario(const Scenario& s) {
     throw ScenarioError("scenario key 'placement.max_range_factor' is below placement.min_range_factor");
   if (s.placement_min_phase_gap_deg * s.uavs > 360.0 * 0.9)
     throw ScenarioError("scenario key 'placement.min_phase_gap_deg' is too large for uav.count");
+  if (s.fault_uav >= s.uavs)
+    throw ScenarioError("scenario key 'fault.uav' = " + std::to_string(s.fault_uav) +
+                        " is not a slot of the team (uav.count = " + std::to_string(s.uavs) + ")");
+  if (s.link_timeout_steps <= s.link_delay_steps)
+    throw ScenarioError(
+        "scenario key 'link.timeout_steps' must exceed link.delay_steps (else every partner would "
+        "always look lost)");
+  // Gilbert-Elliott: a burst ends with probability 1/L per step, so it lasts at least one step,
+  // and the loss fraction p needs P(good -> bad) = p / ((1 - p) L) <= 1.
+  const double L = s.link_burst_length;
+  if (L > 0 && L < 1)
+    throw ScenarioError("scenario key 'link.burst_length' must be 0 or at least 1 step");
+  if (L > 0 && s.link_loss_probability > L / (L + 1))
+    throw ScenarioError(
+        "scenario key 'link.burst_length' is too short for link.loss_probability (needs "
+        "loss_probability <= L / (L + 1))");
   const double steps = s.Ts / s.sumo_step_s;
   if (std::fabs(steps - std::round(steps)) > 1e-9)
     throw ScenarioError("scenario key 'control.Ts' must be a whole multiple of control.sumo_step_s");

@@ -69,6 +69,12 @@ struct Scenario {
   // Link between agents (the paper's assumption: ideal).
   int link_delay_steps = 0;
   double link_loss_probability = 0;
+  double link_burst_length = 0;  // mean loss burst, control steps; 0 = independent losses
+  int link_timeout_steps = 6;    // a partner silent for longer is taken as lost
+
+  // Fault: one UAV is lost (stops flying and transmitting) at a chase time.
+  int fault_uav = -1;     // slot index; -1 = no fault
+  double fault_at_s = 0;  // seconds since the target departed (the time base of the metrics)
 
   // Initial placement: each UAV at a random phase, outside the standoff circle.
   double placement_min_range_factor = 1.4;  // x rd

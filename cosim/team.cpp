@@ -1,6 +1,7 @@
 #include "cosim/team.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "cosim/seeds.h"
 
@@ -11,6 +12,7 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id) {
   c.law = law;
   c.id = id;
   c.team_size = s.uavs;
+  c.timeout_steps = s.link_timeout_steps;
   c.Ts = s.Ts;
   c.fusion = s.fusion;
   c.truth_substeps = s.truth_substeps;
@@ -69,10 +71,15 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id) {
   return c;
 }
 
-Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& initial, uint64_t seed)
+Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& initial,
+           uint64_t seed)
     : law_(law),
-      link_(s.uavs, LinkOptions{s.link_delay_steps, s.link_loss_probability},
-            deriveSeed(seed, SeedStream::Link)) {
+      link_(s.uavs, LinkOptions{s.link_delay_steps, s.link_loss_probability, s.link_burst_length},
+            deriveSeed(seed, SeedStream::Link)),
+      lost_(s.uavs, false),
+      fault_uav_(s.fault_uav),
+      // The first control step at or after fault.at_s (step k is at t = k Ts).
+      fault_step_(static_cast<int>(std::ceil(s.fault_at_s / s.Ts - 1e-9))) {
   for (int i = 0; i < s.uavs; ++i)
     // Radar streams depend on the seed and the slot only, so both laws see the same noise.
     agents_.emplace_back(agentConfig(s, law, i), initial[i], deriveSeed(seed, SeedStream::Radar, i));
@@ -81,10 +88,17 @@ Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& in
 
 const std::vector<AgentDecision>& Team::decide(int step, const Eigen::Vector2d& target_true) {
   const auto start = std::chrono::steady_clock::now();
-  for (UavAgent& a : agents_) a.sense(target_true);
-  for (const UavAgent& a : agents_) link_.send(a.message(step), step);
+  if (fault_uav_ >= 0 && step >= fault_step_ && !lost_[fault_uav_]) {
+    lost_[fault_uav_] = true;
+    link_.silence(fault_uav_);
+  }
+  for (UavAgent& a : agents_)
+    if (!lost_[a.id()]) a.sense(target_true);
+  for (const UavAgent& a : agents_)
+    if (!lost_[a.id()]) link_.send(a.message(step), step);
   double guidance_s = 0;
   for (UavAgent& a : agents_) {
+    if (lost_[a.id()]) continue;  // its last decision stays, for the record
     a.receive(link_.deliver(a.id(), step));
     decisions_[a.id()] = a.decide(step);
     guidance_s += decisions_[a.id()].solve_us * 1e-6;
@@ -95,7 +109,8 @@ const std::vector<AgentDecision>& Team::decide(int step, const Eigen::Vector2d& 
 }
 
 void Team::fly() {
-  for (UavAgent& a : agents_) a.fly(decisions_[a.id()].flown);
+  for (UavAgent& a : agents_)
+    if (!lost_[a.id()]) a.fly(decisions_[a.id()].flown);
 }
 
 }  // namespace standoff::cosim

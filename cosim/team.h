@@ -1,6 +1,8 @@
 #pragma once
 // A team of UAV agents flying one guidance law, and the link between them. One control step:
 // every agent senses, all send, each receives what the link delivers, decides, then all fly.
+// The scenario's fault removes one UAV at a control step: from then on it neither senses,
+// transmits, decides nor flies (it stays where it was lost); the others only notice its silence.
 #include <vector>
 
 #include "cosim/link.h"
@@ -16,11 +18,14 @@ class Team {
  public:
   Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& initial, uint64_t seed);
 
-  // One control step at the true target position; returns each agent's decision. The agents'
-  // states before flying are available through agent(i).state() until fly() is called.
+  // One control step at the true target position; returns each agent's decision (a lost
+  // agent's entry keeps its last one). The agents' states before flying are available through
+  // agent(i).state() until fly() is called.
   const std::vector<AgentDecision>& decide(int step, const Eigen::Vector2d& target_true);
-  // Every agent flies its decision over Ts.
+  // Every agent still flying flies its decision over Ts.
   void fly();
+  // True from the fault's control step on, for the UAV the scenario loses.
+  bool lost(int i) const { return lost_[i]; }
 
   Law law() const { return law_; }
   int size() const { return static_cast<int>(agents_.size()); }
@@ -32,6 +37,9 @@ class Team {
   std::vector<UavAgent> agents_;
   Link link_;
   std::vector<AgentDecision> decisions_;
+  std::vector<bool> lost_;
+  int fault_uav_ = -1;
+  int fault_step_ = 0;
   double estimation_s_ = 0;
 };
 

@@ -17,25 +17,18 @@ double microsecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Phase offset this slot wants to a partner slot, or nothing if the pair keeps no phase term:
-// two UAVs are antipodal (the paper); larger teams space their slot neighbours 2pi/n apart.
-std::optional<double> desiredOffset(int self, int partner, int n) {
-  if (n == 2) return M_PI;
-  if (partner == (self + 1) % n) return 2 * M_PI / n;
-  if (partner == (self + n - 1) % n) return -2 * M_PI / n;
-  return std::nullopt;
-}
-
 }  // namespace
 
 const char* lawName(Law law) { return law == Law::Nmpc ? "nmpc" : "lvfg"; }
 
-UavAgent::UavAgent(const AgentConfig& config, const guidance::UavState& initial, uint64_t radar_seed)
+UavAgent::UavAgent(const AgentConfig& config, const guidance::UavState& initial,
+                   uint64_t radar_seed)
     : config_(config),
       state_(initial),
       radar_(config.radar, radar_seed),
       ekf_(config.ekf),
-      latest_(config.team_size) {
+      latest_(config.team_size),
+      view_(config.id, config.team_size, config.timeout_steps) {
   if (config_.law == Law::Nmpc) {
     nmpc_ = std::make_unique<guidance::NmpcController>(config_.nmpc);
     plan_.resize(2, config_.nmpc.horizon);
@@ -76,6 +69,7 @@ void UavAgent::receive(const std::vector<AgentMessage>& messages) {
   for (const AgentMessage& m : messages) {
     auto& slot = latest_[m.sender];
     if (!slot || slot->sent_step < m.sent_step) slot = m;
+    view_.heard(m.sender, m.sent_step);
   }
 }
 
@@ -109,13 +103,19 @@ void UavAgent::predictPartnerPositions(const AgentMessage& m, int step, Position
   out = all.rightCols(N + 1);
 }
 
+bool UavAgent::heard(int slot) const {
+  return slot != config_.id && latest_[slot] && view_.alive(slot);
+}
+
 AgentDecision UavAgent::decide(int step) {
   step_ = step;
-  // Fusion: own track with what the partners last said about theirs.
+  view_.update(step);
+  // Fusion: own track with what the partners still heard last said about theirs.
   std::vector<tracking::Track> partner_tracks;
   if (config_.fusion)
-    for (const auto& m : latest_)
-      if (m && m->has_track) partner_tracks.push_back(partnerTrackNow(*m, step));
+    for (int j = 0; j < config_.team_size; ++j)
+      if (heard(j) && latest_[j]->has_track)
+        partner_tracks.push_back(partnerTrackNow(*latest_[j], step));
 
   AgentDecision d;
   if (ekf_.initialised()) {
@@ -152,11 +152,12 @@ AgentDecision UavAgent::decideNmpc(const tracking::Track& fused) {
   problem.x0 = state_;
   problem.target_positions.resize(2, N + 1);
   tracking::predictTargetPositions(fused.x, ekf_.transition(), problem.target_positions);
+  // A partner taken as lost leaves the problem: no phase term, no collision term.
   for (int j = 0; j < config_.team_size; ++j) {
-    if (j == config_.id || !latest_[j]) continue;
+    if (!heard(j)) continue;
     guidance::PartnerPrediction p;
     predictPartnerPositions(*latest_[j], step_, p.positions);
-    const std::optional<double> offset = desiredOffset(config_.id, j, config_.team_size);
+    const std::optional<double> offset = view_.desiredOffset(j);
     p.keep_phase = offset.has_value();
     p.desired_phase_offset = offset.value_or(0.0);
     problem.partners.push_back(std::move(p));
@@ -174,10 +175,10 @@ AgentDecision UavAgent::decideLvfg(const tracking::Track& fused, int step) {
   const auto start = std::chrono::steady_clock::now();
   const Eigen::Vector2d target = tracking::positionOf(fused.x);
   const Eigen::Vector2d target_vel = tracking::velocityOf(fused.x);
-  const int n = config_.team_size;
-  const int ccw = (config_.id + 1) % n;
-  double gap = 2 * M_PI / n;  // no news of the neighbour: no speed correction
-  if (latest_[ccw]) {
+  const int ccw = view_.ccwNeighbour();
+  const double desired = view_.desiredGap();
+  double gap = desired;  // alone, or no news of the neighbour: no speed correction
+  if (ccw >= 0 && latest_[ccw]) {
     PositionSequence predicted;
     predictPartnerPositions(*latest_[ccw], step, predicted);
     const Eigen::Vector2d a = state_.head<2>() - target;
@@ -186,8 +187,7 @@ AgentDecision UavAgent::decideLvfg(const tracking::Track& fused, int step) {
     if (gap < 0) gap += 2 * M_PI;
   }
   const guidance::LvfgCommand cmd =
-      guidance::lvfgCommand(state_, target, target_vel, gap, 2 * M_PI / n, config_.lvfg,
-                            config_.limits);
+      guidance::lvfgCommand(state_, target, target_vel, gap, desired, config_.lvfg, config_.limits);
   AgentDecision d;
   d.command = cmd.commanded;  // before saturation: limit_violation_frac reports how often LVFG asks for more
   // The LVFG "plan" sent to partners is its current command held over the horizon.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cosim/link.h"
+#include "cosim/team_view.h"
 #include "guidance/lvfg.h"
 #include "guidance/nmpc_controller.h"
 #include "guidance/uav_model.h"
@@ -21,6 +22,7 @@ struct AgentConfig {
   Law law = Law::Nmpc;
   int id = 0;          // slot number; slots are numbered counter-clockwise round the circle
   int team_size = 2;
+  int timeout_steps = 6;  // a partner silent for more control steps is taken as lost
   double Ts = 0.5;
   tracking::EkfOptions ekf;
   tracking::RadarOptions radar;
@@ -50,7 +52,7 @@ class UavAgent {
   void sense(const Eigen::Vector2d& target_true);
   // What this agent sends at `step`: its state, its last plan, its local track.
   AgentMessage message(int step) const;
-  // Keeps the newest message of each partner.
+  // Keeps the newest message of each partner (and so learns who is still alive).
   void receive(const std::vector<AgentMessage>& messages);
   // Fusion, prediction over the horizon and the guidance law.
   AgentDecision decide(int step);
@@ -62,8 +64,12 @@ class UavAgent {
   bool measuredThisStep() const { return measured_; }
   std::optional<double> lastRange() const { return last_range_; }
   int id() const { return config_.id; }
+  // The team as this agent saw it at its last decide().
+  const TeamView& teamView() const { return view_; }
 
  private:
+  // A partner this agent has a message of and still takes as alive.
+  bool heard(int slot) const;
   tracking::Track partnerTrackNow(const AgentMessage& m, int step) const;
   void predictPartnerPositions(const AgentMessage& m, int step, guidance::PositionSequence& out) const;
   AgentDecision decideNmpc(const tracking::Track& fused);
@@ -76,6 +82,7 @@ class UavAgent {
   std::unique_ptr<guidance::NmpcController> nmpc_;
   guidance::ControlSequence plan_;
   std::vector<std::optional<AgentMessage>> latest_;  // by sender
+  TeamView view_;
   bool measured_ = false;
   std::optional<double> last_range_;
   int step_ = 0;

@@ -17,6 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 COLOURS = ["tab:blue", "tab:purple", "tab:orange", "tab:green", "tab:brown", "tab:pink"]
 LAW_STYLE = {"nmpc": "-", "lvfg": "--"}
+UAV_KEYS = ("x", "y", "psi", "v", "omega", "u_v", "u_omega", "standoff_error_m", "phase_deg")
 
 
 def read_rows(path):
@@ -31,6 +32,10 @@ def read_rows(path):
                 try:
                     row[k] = float(v) if v != "" else math.nan
                 except ValueError:
+                    row[k] = math.nan
+            if r.get("lost") == "1":
+                # A lost UAV stays where it was lost; its curves end there instead of drifting.
+                for k in UAV_KEYS:
                     row[k] = math.nan
             rows.append(row)
     return rows
@@ -106,9 +111,9 @@ def main(argv):
             dx = [a - b for a, b in zip(series(rows, law, u, "x"), series(rows, law, u, "target_x"))]
             dy = [a - b for a, b in zip(series(rows, law, u, "y"), series(rows, law, u, "target_y"))]
             ax.plot(dx, dy, color=COLOURS[u % 6], lw=0.8, label=f"UAV{u + 1}")
-            if rd is None and dx:
-                # r_d from the last sample: distance minus signed error is ambiguous, so use the median.
-                dist = sorted(math.hypot(a, b) for a, b in zip(dx, dy))
+            # r_d from the last sample: distance minus signed error is ambiguous, so use the median.
+            dist = sorted(d for d in (math.hypot(a, b) for a, b in zip(dx, dy)) if not math.isnan(d))
+            if rd is None and dist:
                 rd = dist[len(dist) // 2]
         if rd:
             th = [2 * math.pi * i / 360 for i in range(361)]

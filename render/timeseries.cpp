@@ -24,6 +24,7 @@ struct Column {
   double TimeseriesRow::*real = nullptr;
   int TimeseriesRow::*integer = nullptr;
   bool TimeseriesRow::*flag = nullptr;
+  std::string TimeseriesRow::*text = nullptr;
   bool required = true;       // contract columns must be present; extras are optional
   bool empty_is_nan = false;  // range_m may be left empty when there was no measurement
 };
@@ -36,9 +37,16 @@ Column real(const char* name, double TimeseriesRow::*member, bool required = tru
   c.empty_is_nan = empty_is_nan;
   return c;
 }
-Column integer(const char* name, int TimeseriesRow::*member) {
+Column integer(const char* name, int TimeseriesRow::*member, bool required = true) {
   Column c{name, Kind::kInteger};
   c.integer = member;
+  c.required = required;
+  return c;
+}
+Column text(const char* name, std::string TimeseriesRow::*member, bool required = true) {
+  Column c{name, Kind::kText};
+  c.text = member;
+  c.required = required;
   return c;
 }
 Column flag(const char* name, bool TimeseriesRow::*member) {
@@ -49,9 +57,9 @@ Column flag(const char* name, bool TimeseriesRow::*member) {
 }
 
 using R = TimeseriesRow;
-const std::array<Column, 29>& columns() {
-  static const std::array<Column, 29> table = {
-      Column{"guidance", Kind::kText},
+const std::array<Column, 31>& columns() {
+  static const std::array<Column, 31> table = {
+      text("guidance", &R::guidance),
       real("t", &R::t),
       integer("uav", &R::uav),
       real("x", &R::x),
@@ -80,6 +88,8 @@ const std::array<Column, 29>& columns() {
       real("target_heading", &R::target_heading, false),
       flag("measured", &R::measured),
       flag("lost", &R::lost),
+      integer("team_n", &R::team_n, false),
+      text("partner_age_steps", &R::partner_age_steps, false),
   };
   return table;
 }
@@ -188,7 +198,7 @@ std::string formatTimeseriesRow(const TimeseriesRow& row) {
     first = false;
     switch (c.kind) {
       case Kind::kText:
-        line += row.guidance;
+        line += row.*(c.text);
         break;
       case Kind::kReal:
         appendShortest(line, row.*(c.real));
@@ -239,8 +249,8 @@ std::vector<TimeseriesRow> readTimeseries(std::istream& in, const std::string& s
       };
       switch (c.kind) {
         case Kind::kText:
-          if (text.empty()) bad("empty guidance law");
-          row.guidance = std::string(text);
+          if (text.empty() && c.required) bad("empty guidance law");
+          row.*(c.text) = std::string(text);
           break;
         case Kind::kReal:
           if (text.empty() && c.empty_is_nan) {

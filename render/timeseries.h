@@ -36,6 +36,10 @@ struct TimeseriesRow {
   double target_heading = 0;                     // rad from the x axis
   bool measured = false;                         // a radar detection arrived this step
   bool lost = false;                             // this UAV is lost (crashed / out of contact)
+  int team_n = 0;  // UAVs this UAV believes alive, itself included (0: lost or not recorded)
+  // Age in control steps of the newest message this UAV holds from each slot, in slot order,
+  // ';'-separated, '-' for itself (e.g. "-;1;9"); empty when lost or not recorded.
+  std::string partner_age_steps;
 };
 
 // The header line, without a trailing newline.

@@ -1,5 +1,7 @@
 #include "cosim/link.h"
 
+#include <vector>
+
 #include <gtest/gtest.h>
 
 namespace standoff::cosim {
@@ -55,6 +57,47 @@ TEST(Link, LossRateMatchesTheProbabilityAndIsSeeded) {
   EXPECT_NEAR(a / 10000.0, 0.3, 0.02);
   EXPECT_EQ(a, losses(7));
   EXPECT_NE(a, losses(8));
+}
+
+// Losses of one channel over many steps: the fraction lost and the mean length of a loss run.
+struct LossRuns {
+  double fraction = 0, mean_run = 0;
+  std::vector<bool> pattern;
+};
+
+LossRuns lossRuns(const LinkOptions& options, uint64_t seed, int steps = 20000) {
+  Link link(2, options, seed);
+  LossRuns r;
+  int lost = 0, runs = 0;
+  for (int k = 0; k < steps; ++k) {
+    link.send(from(0, k), k);
+    const bool gone = link.deliver(1, k).empty();
+    lost += gone;
+    runs += gone && (r.pattern.empty() || !r.pattern.back());
+    r.pattern.push_back(gone);
+  }
+  r.fraction = static_cast<double>(lost) / steps;
+  r.mean_run = runs ? static_cast<double>(lost) / runs : 0;
+  return r;
+}
+
+TEST(Link, BurstsKeepTheLossFractionAndHaveTheMeanLength) {
+  const LossRuns r = lossRuns(LinkOptions{0, 0.2, 4.0}, 5);
+  EXPECT_NEAR(r.fraction, 0.2, 0.03);
+  EXPECT_NEAR(r.mean_run, 4.0, 0.4);
+  // Independent losses at the same rate come in runs of 1 / (1 - p) = 1.25.
+  EXPECT_NEAR(lossRuns(LinkOptions{0, 0.2, 0.0}, 5).mean_run, 1.25, 0.1);
+}
+
+TEST(Link, BurstsAreSeeded) {
+  EXPECT_EQ(lossRuns(LinkOptions{0, 0.3, 3.0}, 9, 2000).pattern,
+            lossRuns(LinkOptions{0, 0.3, 3.0}, 9, 2000).pattern);
+  EXPECT_NE(lossRuns(LinkOptions{0, 0.3, 3.0}, 9, 2000).pattern,
+            lossRuns(LinkOptions{0, 0.3, 3.0}, 10, 2000).pattern);
+}
+
+TEST(Link, NoLossProbabilityNoBursts) {
+  EXPECT_EQ(lossRuns(LinkOptions{0, 0.0, 5.0}, 3, 2000).fraction, 0.0);
 }
 
 TEST(Link, SilencedAgentNeitherSendsNorReceives) {

@@ -98,6 +98,47 @@ TEST(Scenario, OutOfRangeValuesNameTheKey) {
   }
 }
 
+TEST(Scenario, FaultAndLinkKeysAreSetAndChecked) {
+  Scenario s;
+  EXPECT_EQ(s.fault_uav, -1);
+  applyOverride(s, "fault.uav=1");
+  applyOverride(s, "fault.at_s=150");
+  applyOverride(s, "link.burst_length=3");
+  applyOverride(s, "link.timeout_steps=8");
+  EXPECT_EQ(s.fault_uav, 1);
+  EXPECT_DOUBLE_EQ(s.fault_at_s, 150);
+  EXPECT_NO_THROW(validateScenario(s));
+  s.fault_uav = 2;  // a team of two has slots 0 and 1
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("fault.uav"), std::string::npos);
+  s.uavs = 3;
+  EXPECT_NO_THROW(validateScenario(s));
+  s.fault_uav = -2;
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("fault.uav"), std::string::npos);
+  s.fault_uav = 0;
+  s.fault_at_s = -1;
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("fault.at_s"), std::string::npos);
+}
+
+TEST(Scenario, TimeoutMustExceedTheDelay) {
+  Scenario s;
+  s.link_delay_steps = 6;
+  s.link_timeout_steps = 6;
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("link.timeout_steps"), std::string::npos);
+  s.link_timeout_steps = 7;
+  EXPECT_NO_THROW(validateScenario(s));
+}
+
+TEST(Scenario, BurstLengthMustBeReachable) {
+  Scenario s;
+  s.link_loss_probability = 0.5;
+  s.link_burst_length = 0.5;  // a burst lasts at least one step
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("link.burst_length"), std::string::npos);
+  s.link_burst_length = 0.9 / 0.1;  // L / (L + 1) = 0.9: fine
+  EXPECT_NO_THROW(validateScenario(s));
+  s.link_loss_probability = 0.95;
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("link.burst_length"), std::string::npos);
+}
+
 TEST(Scenario, ControlPeriodMustBeWholeSumoSteps) {
   Scenario s;
   s.Ts = 0.55;

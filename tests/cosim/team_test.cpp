@@ -6,50 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "cosim/metrics.h"
-#include "cosim/placement.h"
+#include "cosim/closed_loop.h"
 
 namespace standoff::cosim {
 namespace {
 
-// A car that drives east at 10 m/s, stops for 20 s, turns north and drives on.
-Eigen::Vector2d carAt(double t) {
-  if (t < 100) return {10 * t, 0};
-  if (t < 120) return {1000, 0};
-  return {1000, 10 * (t - 120)};
-}
-
-struct Outcome {
-  LawMetrics metrics;
-  bool commands_within_limits = true;
-};
-
-Outcome fly(Law law, Scenario s, double duration, uint64_t seed = 3) {
-  s.warmup_s = 120;
-  const auto placement = initialPlacement(carAt(0), s, seed);
-  Team team(s, law, placement, seed);
-  MetricsAccumulator metrics(s.uavs, MetricsOptions{s.warmup_s, s.Ts, s.rd, s.v0, s.vmax, s.wmax});
-  Outcome out;
-  const guidance::AircraftLimits limits{s.v0, s.vmax, s.wmax, true};
-  for (int k = 0; k * s.Ts <= duration; ++k) {
-    const double t = k * s.Ts;
-    const auto& d = team.decide(k, carAt(t));
-    std::vector<UavSample> samples(team.size());
-    for (int i = 0; i < team.size(); ++i) {
-      samples[i].position = team.agent(i).state().head<2>();
-      samples[i].command = d[i].command;
-      samples[i].flown = d[i].flown;
-      samples[i].fused_estimate = tracking::positionOf(d[i].fused.x);
-      samples[i].own_estimate = tracking::positionOf(team.agent(i).ekf().state());
-      samples[i].has_estimate = d[i].has_estimate;
-      out.commands_within_limits = out.commands_within_limits && limits.within(d[i].flown);
-    }
-    metrics.add(t, carAt(t), samples);
-    team.fly();
-  }
-  out.metrics = metrics.result();
-  return out;
-}
+using test::fly;
+using test::Outcome;
 
 TEST(Team, BothLawsHoldTheCircleAndAntipodalPhaseWithHardLimits) {
   Scenario s;

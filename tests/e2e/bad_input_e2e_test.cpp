@@ -117,6 +117,10 @@ TEST_F(BadInput, OutOfRangeValues) {
   }
 }
 
+TEST_F(BadInput, FaultOfASlotOutsideTheTeam) {
+  expectRejected("run --uavs 3 --set fault.uav=3 --set fault.at_s=10", {2, "fault.uav"}, out());
+}
+
 TEST_F(BadInput, UnknownSetKey) { expectRejected("run --set nmpc.horizn=3", {2, "nmpc.horizn"}, out()); }
 
 TEST_F(BadInput, NetWithSumocfgConflict) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -126,6 +127,45 @@ TEST(RunE2E, SumocfgWithTargetFollowsTheUsersVehicle) {
   const nlohmann::json s = readJson(d + "/out/summary.json");
   EXPECT_EQ(s["target"]["id"], "bg3");
   EXPECT_FALSE(s["guidance"].contains("lvfg"));
+}
+
+TEST(RunE2E, LossOfAUavIsReportedAndRecorded) {
+  const std::string d = freshDir("fault");
+  const CliResult r =
+      runStandoff(std::string("run --seed 3 --no-progress --uavs 3 --set fault.uav=1 "
+                              "--set fault.at_s=45 ") +
+                  kShortRun + " --out " + d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = readJson(d + "/summary.json");
+  for (const char* law : {"nmpc", "lvfg"}) {
+    const auto& m = s["guidance"][law];
+    EXPECT_TRUE(m.contains("mean_standoff_error_m")) << law;  // the contract's keys stay
+    ASSERT_TRUE(m.contains("fault")) << law;
+    const auto& f = m["fault"];
+    EXPECT_EQ(f["uav"], 1);
+    EXPECT_NEAR(f["at_s"].get<double>(), 45, 1e-6);
+    EXPECT_EQ(f["survivors"], 2);
+    for (const char* window : {"before", "after"})
+      for (const char* key : {"mean_standoff_error_m", "mean_phase_error_deg", "steps"})
+        EXPECT_TRUE(f[window].contains(key)) << law << "." << window << "." << key;
+    EXPECT_NEAR(f["detected_s"].get<double>(), 6 * 0.5, 1e-9);  // the default timeout
+    EXPECT_TRUE(f.contains("respace_time_s"));
+  }
+  // The lost UAV's rows stay in the recording, flagged and frozen where it was lost.
+  const auto rows = render::readTimeseries(d + "/timeseries.csv");
+  std::optional<render::TimeseriesRow> at_loss;
+  for (const auto& row : rows) {
+    if (row.guidance != "nmpc" || row.uav != 1) continue;
+    EXPECT_EQ(row.lost, row.t >= 45 - 1e-6) << row.t;
+    if (!row.lost) {
+      EXPECT_EQ(row.team_n, 3) << row.t;
+      continue;
+    }
+    if (!at_loss) at_loss = row;
+    EXPECT_EQ(row.x, at_loss->x);
+    EXPECT_EQ(row.y, at_loss->y);
+  }
+  EXPECT_TRUE(at_loss);
 }
 
 TEST(RunE2E, AttachesToASumoServerThroughTraci) {

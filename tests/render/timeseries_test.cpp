@@ -44,6 +44,8 @@ TimeseriesRow awkwardRow() {
   row.target_heading = -M_PI / 2;
   row.measured = false;
   row.lost = true;
+  row.team_n = 3;
+  row.partner_age_steps = "-;1;9";
   return row;
 }
 
@@ -58,6 +60,8 @@ void expectIdentical(const TimeseriesRow& a, const TimeseriesRow& b) {
   EXPECT_EQ(a.iterations, b.iterations);
   EXPECT_EQ(a.measured, b.measured);
   EXPECT_EQ(a.lost, b.lost);
+  EXPECT_EQ(a.team_n, b.team_n);
+  EXPECT_EQ(a.partner_age_steps, b.partner_age_steps);
   const double TimeseriesRow::*reals[] = {
       &TimeseriesRow::t,         &TimeseriesRow::x,         &TimeseriesRow::y,
       &TimeseriesRow::psi,       &TimeseriesRow::v,         &TimeseriesRow::omega,
@@ -82,7 +86,7 @@ TEST(Timeseries, HeaderStartsWithTheContractColumnsInOrder) {
       "est_y,est_vx,est_vy,range_m,standoff_error_m,phase_deg,solve_us,iterations";
   EXPECT_EQ(timeseriesHeader().substr(0, contract.size()), contract);
   EXPECT_EQ(timeseriesHeader().substr(contract.size()),
-            ",est_pxx,est_pxy,est_pyy,target_heading,measured,lost");
+            ",est_pxx,est_pxy,est_pyy,target_heading,measured,lost,team_n,partner_age_steps");
 }
 
 TEST(Timeseries, WriteThenReadGivesIdenticalBits) {
@@ -138,6 +142,8 @@ TEST(Timeseries, ContractOnlyFileReadsWithDefaultExtras) {
   EXPECT_EQ(rows[0].guidance, "lvfg");
   EXPECT_EQ(rows[0].range_m, 500);
   EXPECT_FALSE(rows[0].lost);
+  EXPECT_EQ(rows[0].team_n, 0);
+  EXPECT_EQ(rows[0].partner_age_steps, "");
 }
 
 TEST(Timeseries, RoundTripHelperMatchesFileRoundTrip) {
