@@ -33,6 +33,8 @@ nmpc:
   horizon: 16  # N
   solver: "lm"
   prediction: "exact_lag"
+  phase_term: "angular"  # paper: eq. 29's inner product (scaled by the ranges); angular: 1 - cos of the gap error
+  orbit_restart: true  # also solve from the nominal orbit, keep the better
   pr: 2e+05
   pd: 5e+06
   qr: -1  # -1 = pr/N

@@ -9,6 +9,8 @@ nmpc:
   horizon: 4
   solver: paper
   prediction: euler
+  phase_term: paper  # eq. 29 as printed (the inner product of the two range vectors)
+  orbit_restart: false  # the paper warm-starts only
   qr: -1            # pr/N
   qd: -1            # pd/N
   max_iterations: 100

@@ -53,6 +53,8 @@ struct Scenario {
   int nmpc_horizon = 16;
   std::string nmpc_solver = "lm";             // paper | lm
   std::string nmpc_prediction = "exact_lag";  // euler | exact_lag
+  std::string nmpc_phase_term = "angular";    // paper | angular
+  bool nmpc_orbit_restart = true;
   double nmpc_pr = 2e5, nmpc_pd = 5e6, nmpc_qr = -1, nmpc_qd = -1;
   double nmpc_rv = 1e2, nmpc_rw = 5e1;
   double nmpc_mu_v = 1e3, nmpc_mu_w = 1e3, nmpc_mu_c = 1e3;

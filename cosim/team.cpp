@@ -52,8 +52,11 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id) {
   n.mu_v = s.nmpc_mu_v;
   n.mu_w = s.nmpc_mu_w;
   n.mu_c = s.nmpc_mu_c;
-  n.prediction = s.nmpc_prediction == "euler" ? guidance::Prediction::Euler
-                                              : guidance::Prediction::ExactLag;
+  n.prediction =
+      s.nmpc_prediction == "euler" ? guidance::Prediction::Euler : guidance::Prediction::ExactLag;
+  n.phase_term =
+      s.nmpc_phase_term == "paper" ? guidance::PhaseTerm::Paper : guidance::PhaseTerm::Angular;
+  n.orbit_restart = s.nmpc_orbit_restart;
   n.solver = s.nmpc_solver == "paper" ? guidance::NmpcSolver::Paper
                                       : guidance::NmpcSolver::LevenbergMarquardt;
   // The solver keeps the plan inside the box exactly when the aircraft cannot fly outside it.
@@ -82,7 +85,8 @@ Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& in
       fault_step_(static_cast<int>(std::ceil(s.fault_at_s / s.Ts - 1e-9))) {
   for (int i = 0; i < s.uavs; ++i)
     // Radar streams depend on the seed and the slot only, so both laws see the same noise.
-    agents_.emplace_back(agentConfig(s, law, i), initial[i], deriveSeed(seed, SeedStream::Radar, i));
+    agents_.emplace_back(agentConfig(s, law, i), initial[i],
+                         deriveSeed(seed, SeedStream::Radar, i));
   decisions_.resize(s.uavs);
 }
 
@@ -103,7 +107,8 @@ const std::vector<AgentDecision>& Team::decide(int step, const Eigen::Vector2d& 
     decisions_[a.id()] = a.decide(step);
     guidance_s += decisions_[a.id()].solve_us * 1e-6;
   }
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   estimation_s_ += total - guidance_s;
   return decisions_;
 }

@@ -40,6 +40,7 @@ NmpcController::NmpcController(const NmpcOptions& options)
       scale_(options.vmax, options.wmax),
       gradient_(2, options.horizon),
       candidate_(2, options.horizon),
+      restart_(2, options.horizon),
       gn_gradient_(2 * options.horizon),
       gn_hessian_(2 * options.horizon, 2 * options.horizon),
       system_(2 * options.horizon, 2 * options.horizon),
@@ -89,6 +90,24 @@ double NmpcController::projectedGradientNorm(const ControlSequence& controls,
 NmpcResult NmpcController::solve(const NmpcProblem& problem, ControlSequence& controls) {
   if (!validProblem(problem, controls)) return NmpcResult{};
   project(controls);
+  NmpcResult result = solveFrom(problem, controls);
+  if (!options_.orbit_restart) return result;
+  initialGuess(restart_);
+  const NmpcResult restarted = solveFrom(problem, restart_);
+  const int iterations = result.iterations + restarted.iterations;
+  const int evaluations = result.cost_evaluations + restarted.cost_evaluations;
+  if (restarted.cost < result.cost) {
+    controls = restart_;
+    const double warm_initial = result.initial_cost;
+    result = restarted;
+    result.initial_cost = warm_initial;  // still the cost of the caller's warm start
+  }
+  result.iterations = iterations;
+  result.cost_evaluations = evaluations;
+  return result;
+}
+
+NmpcResult NmpcController::solveFrom(const NmpcProblem& problem, ControlSequence& controls) {
   if (options_.solver == NmpcSolver::LevenbergMarquardt) {
     return solveLevenbergMarquardt(problem, controls);
   }

@@ -64,6 +64,7 @@ class NmpcController {
   double projectedGradientNorm(const ControlSequence& controls, const double* gradient) const;
   NmpcResult solveGradient(const NmpcProblem& problem, ControlSequence& controls, bool scaled);
   NmpcResult solveLevenbergMarquardt(const NmpcProblem& problem, ControlSequence& controls);
+  NmpcResult solveFrom(const NmpcProblem& problem, ControlSequence& controls);
 
   NmpcOptions options_;
   NmpcObjective objective_;
@@ -71,6 +72,7 @@ class NmpcController {
   // Workspace, sized once for the horizon.
   ControlSequence gradient_;
   ControlSequence candidate_;
+  ControlSequence restart_;  // the orbit start's controls (orbit_restart)
   Eigen::VectorXd gn_gradient_;
   Eigen::MatrixXd gn_hessian_;
   Eigen::MatrixXd system_;

@@ -11,6 +11,7 @@ NmpcOptions NmpcOptions::paperScenario() {
   o.phase_term = PhaseTerm::Paper;
   o.solver = NmpcSolver::Paper;
   o.hard_limits = false;
+  o.orbit_restart = false;  // the paper warm-starts only
   return o;
 }
 

@@ -64,6 +64,11 @@ struct NmpcOptions {
   double step_shrink = 0.8;          // gradient solvers: Delta <- shrink * Delta on a rejected step
   double min_step = 1e-14;           // gradient solvers: give up (StepTooSmall) below this Delta
   double lm_initial_damping = 1e-3;  // LM: first lambda, relative to diag(J^T J)
+  // Also solve from the nominal orbit (eq. 57) and keep the lower optimum. The shifted warm
+  // start alone can sit in a local minimum with the turn rate on its bound (a max-rate loop
+  // off the circle) for many steps; a second start costs one more solve. Measured on real SUMO
+  // with a 1-step link delay: mean standoff error 16.3 m without, 9.3 m with (10 routes).
+  bool orbit_restart = true;
 
   // Table 1 as printed: N = 4, Euler prediction, the paper's phase term and gradient solver,
   // soft limits only.

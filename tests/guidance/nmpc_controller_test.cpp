@@ -3,7 +3,6 @@
 #include "guidance/nmpc_controller.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <limits>
 #include <random>
 #include <tuple>
@@ -136,6 +135,23 @@ TEST(NmpcControllerTest, SolveNeverIncreasesTheCost) {
     EXPECT_LE(result.cost, result.initial_cost);
     EXPECT_NEAR(result.cost, controller.objective().cost(rp.problem, rp.controls),
                 1e-9 * result.cost);
+  }
+}
+
+TEST(NmpcControllerTest, OrbitRestartIsNeverWorseThanTheWarmStartAlone) {
+  NmpcOptions with_restart;  // the default scenario: hard limits, LM, orbit restart on
+  NmpcOptions without_restart = with_restart;
+  without_restart.orbit_restart = false;
+  NmpcController restarting(with_restart), warm_only(without_restart);
+  std::mt19937 rng(16);
+  for (int i = 0; i < 50; ++i) {
+    RandomProblem rp = makeRandomProblem(with_restart, RandomProblemKind::NearOrbit, 2, rng);
+    ControlSequence a = rp.controls, b = rp.controls;
+    const NmpcResult r = restarting.solve(rp.problem, a);
+    const NmpcResult w = warm_only.solve(rp.problem, b);
+    EXPECT_LE(r.cost, w.cost * (1 + 1e-12));
+    EXPECT_NEAR(r.cost, restarting.objective().cost(rp.problem, a), 1e-9 * r.cost);
+    EXPECT_EQ(r.initial_cost, w.initial_cost);  // reported against the caller's warm start
   }
 }
 
