@@ -6,6 +6,7 @@ add_library(render STATIC
   chase_renderer.cpp
   chase_video.cpp
   figures.cpp
+  overlay_draw.cpp
   python_script.cpp
   render_options.cpp
   road_background.cpp

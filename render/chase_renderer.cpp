@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <opencv2/imgproc.hpp>
 
+#include "render/overlay_draw.h"
 #include "render/road_style.h"
 
 namespace standoff::render {
@@ -53,10 +54,9 @@ CameraView fitExtent(const std::array<double, 4>& b, cv::Size size, double paddi
 }
 
 // Text with a dark halo, readable over roads.
-void label(cv::Mat& img, const std::string& text, cv::Point at, double scale, cv::Scalar colour,
-           int thickness = 1) {
-  cv::putText(img, text, at, kFont, scale, style::kGround, thickness + 2, cv::LINE_AA);
-  cv::putText(img, text, at, kFont, scale, colour, thickness, cv::LINE_AA);
+void label(TextStamp& stamp, cv::Mat& img, const std::string& text, cv::Point at, double scale,
+           cv::Scalar colour, int thickness = 1) {
+  stamp.drawWithHalo(img, text, at, scale, colour, style::kGround, thickness);
 }
 
 std::string format(const char* pattern, double value) {
@@ -154,7 +154,7 @@ cv::Point2d ChaseRenderer::panelPixel(const Eigen::Vector2d& world) const {
 }
 
 void ChaseRenderer::render(const PanelScene& scene, double dt_video_s, cv::Mat& panel) {
-  panel.create(layout_.panel, CV_8UC3);
+  panel.create(layout_.panel, CV_8UC3);  // a view of the right size is drawn in place
   const CameraView wanted = chooseView(scene, dt_video_s);
   cv::Mat viewport = panel(layout_.viewport());
   view_ = background_.render(wanted, viewport,
@@ -165,26 +165,42 @@ void ChaseRenderer::render(const PanelScene& scene, double dt_video_s, cv::Mat& 
   drawHud(scene, panel);
 }
 
-void ChaseRenderer::drawScene(const PanelScene& scene, cv::Mat& img) const {
+void ChaseRenderer::drawScene(const PanelScene& scene, cv::Mat& img) {
   const double k = layout_.ui_scale;
   const double px_per_m = 1.0 / view_.m_per_px;
 
   // Desired standoff circle around the estimated target, and the estimate's 2-sigma ellipse.
   const cv::Point2d estimate = view_.toPixel(scene.estimate);
-  cv::circle(img, fixed(estimate),
-             static_cast<int>(std::lround(scene.standoff_radius_m * px_per_m * kOne)),
-             style::kStandoffCircle, std::max(1, static_cast<int>(std::lround(1.5 * k))),
-             cv::LINE_AA, kShift);
+  const int circle_thickness = std::max(1, static_cast<int>(std::lround(1.5 * k)));
+  if (circle_thickness >= 2) {
+    strokeCircle(img, estimate, scene.standoff_radius_m * px_per_m, style::kStandoffCircle,
+                 circle_thickness);
+  } else {
+    cv::circle(img, fixed(estimate),
+               static_cast<int>(std::lround(scene.standoff_radius_m * px_per_m * kOne)),
+               style::kStandoffCircle, 1, cv::LINE_AA, kShift);
+  }
 
-  // Trails first (under everything that moves).
+  // Trails first (under everything that moves), fading from the UAV's colour to the ground.
+  const int trail_thickness = std::max(1, static_cast<int>(std::lround(2 * k)));
   for (const auto& uav : scene.uavs) {
     const cv::Scalar colour = uav.lost ? style::kLost : style::uavColour(uav.index);
     const std::size_t n = uav.trail.size();
-    for (std::size_t i = 1; i < n; ++i) {
+    trail_px_.clear();
+    trail_colours_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      trail_px_.push_back(view_.toPixel(uav.trail[i]));
+      if (i == 0) continue;
       const double age = static_cast<double>(n - i) / static_cast<double>(n);  // 1 old .. 0 new
-      const cv::Scalar c = mix(colour, style::kGround, 0.85 * age);
-      cv::line(img, fixed(view_.toPixel(uav.trail[i - 1])), fixed(view_.toPixel(uav.trail[i])), c,
-               std::max(1, static_cast<int>(std::lround(2 * k))), cv::LINE_AA, kShift);
+      trail_colours_.push_back(mix(colour, style::kGround, 0.85 * age));
+    }
+    if (trail_thickness >= 2) {
+      strokePolyline(img, trail_px_, trail_colours_, trail_thickness);
+    } else {
+      for (std::size_t i = 1; i < n; ++i) {
+        cv::line(img, fixed(trail_px_[i - 1]), fixed(trail_px_[i]), trail_colours_[i - 1], 1,
+                 cv::LINE_AA, kShift);
+      }
     }
   }
 
@@ -229,14 +245,16 @@ void ChaseRenderer::drawScene(const PanelScene& scene, cv::Mat& img) const {
   cv::line(img, ws[0], ws[1], cv::Scalar(240, 240, 240), 1, cv::LINE_AA, kShift);
 
   // UAVs: aircraft glyphs pointing along their heading.
-  for (const auto& uav : scene.uavs) {
+  if (uav_labels_.size() < scene.uavs.size()) uav_labels_.resize(scene.uavs.size());
+  for (std::size_t i = 0; i < scene.uavs.size(); ++i) {
+    const UavScene& uav = scene.uavs[i];
     const cv::Scalar colour = uav.lost ? style::kLost : style::uavColour(uav.index);
     const auto glyph =
         placeShape(aircraftOutline(), view_.toPixel(uav.position), uav.heading, 16 * k);
     cv::fillPoly(img, std::vector<std::vector<cv::Point>>{glyph}, colour, cv::LINE_AA, kShift);
     cv::polylines(img, glyph, true, style::kCasing, 1, cv::LINE_AA, kShift);
     const cv::Point2d p = view_.toPixel(uav.position);
-    label(img,
+    label(uav_labels_[i], img,
           uav.lost ? "UAV" + std::to_string(uav.index + 1) + " lost"
                    : "UAV" + std::to_string(uav.index + 1),
           cv::Point(static_cast<int>(p.x + 15 * k), static_cast<int>(p.y - 10 * k)), 0.42 * k,
@@ -244,7 +262,7 @@ void ChaseRenderer::drawScene(const PanelScene& scene, cv::Mat& img) const {
   }
 }
 
-void ChaseRenderer::drawScaleBar(cv::Mat& img) const {
+void ChaseRenderer::drawScaleBar(cv::Mat& img) {
   const double k = layout_.ui_scale;
   const double wanted_m = 140 * k * view_.m_per_px;
   static const double steps[] = {1,   2,    5,    10,   20,    50,    100,   200,
@@ -256,16 +274,18 @@ void ChaseRenderer::drawScaleBar(cv::Mat& img) const {
   const int length_px = static_cast<int>(std::lround(length_m / view_.m_per_px));
   const int x0 = static_cast<int>(16 * k), y0 = img.rows - static_cast<int>(18 * k);
   const int tick = static_cast<int>(5 * k);
-  const std::vector<cv::Point> bar = {
-      {x0, y0 - tick}, {x0, y0}, {x0 + length_px, y0}, {x0 + length_px, y0 - tick}};
-  cv::polylines(img, bar, false, style::kGround, 4, cv::LINE_AA);
-  cv::polylines(img, bar, false, style::kText, 2, cv::LINE_AA);
+  const std::vector<cv::Point2d> bar = {cv::Point2d(x0, y0 - tick), cv::Point2d(x0, y0),
+                                        cv::Point2d(x0 + length_px, y0),
+                                        cv::Point2d(x0 + length_px, y0 - tick)};
+  strokePolyline(img, bar, style::kGround, 4);
+  strokePolyline(img, bar, style::kText, 2);
   const std::string text =
       length_m >= 1000 ? format("%.0f km", length_m / 1000) : format("%.0f m", length_m);
-  label(img, text, {x0 + 4, y0 - tick - static_cast<int>(4 * k)}, 0.45 * k, style::kText);
+  label(scale_label_, img, text, {x0 + 4, y0 - tick - static_cast<int>(4 * k)}, 0.45 * k,
+        style::kText);
 }
 
-void ChaseRenderer::drawNorthArrow(cv::Mat& img) const {
+void ChaseRenderer::drawNorthArrow(cv::Mat& img) {
   const double k = layout_.ui_scale;
   const cv::Point2d base(img.cols - 26 * k, img.rows - 18 * k);
   const double len = 30 * k;
@@ -274,12 +294,12 @@ void ChaseRenderer::drawNorthArrow(cv::Mat& img) const {
       fixed(base + cv::Point2d(0, -7 * k)), fixed(base + cv::Point2d(-7 * k, 0))};
   cv::fillConvexPoly(img, arrow, style::kText, cv::LINE_AA, kShift);
   cv::polylines(img, arrow, true, style::kCasing, 1, cv::LINE_AA, kShift);
-  label(img, "N",
+  label(north_label_, img, "N",
         cv::Point(static_cast<int>(base.x - 6 * k), static_cast<int>(base.y - len - 6 * k)),
         0.5 * k, style::kText, 1);
 }
 
-void ChaseRenderer::drawHud(const PanelScene& scene, cv::Mat& panel) const {
+void ChaseRenderer::drawHud(const PanelScene& scene, cv::Mat& panel) {
   const double k = layout_.ui_scale;
   cv::Mat hud = panel(cv::Rect(0, 0, layout_.panel.width, layout_.hud_height));
   hud.setTo(style::kHudBackground);
@@ -305,22 +325,25 @@ void ChaseRenderer::drawHud(const PanelScene& scene, cv::Mat& panel) const {
   const int x = static_cast<int>(12 * k);
   const int line_h = static_cast<int>(21 * k);
   int y = static_cast<int>(27 * k);
-  cv::putText(hud, upper(scene.law), {x, y}, kFont, 0.75 * k, style::kText, 2, cv::LINE_AA);
-  int title_w = cv::getTextSize(upper(scene.law), kFont, 0.75 * k, 2, nullptr).width;
-  cv::putText(hud, format("t = %.1f s", scene.t), {x + title_w + static_cast<int>(16 * k), y},
-              kFont, 0.55 * k, style::kText, 1, cv::LINE_AA);
+  const std::string title = upper(scene.law);
+  hud_title_.draw(hud, title, {x, y}, 0.75 * k, style::kText, 2);
+  int title_w = cv::getTextSize(title, kFont, 0.75 * k, 2, nullptr).width;
+  hud_time_.draw(hud, format("t = %.1f s", scene.t), {x + title_w + static_cast<int>(16 * k), y},
+                 0.55 * k, style::kText);
   y += line_h + static_cast<int>(2 * k);
   const double speed = scene.target_velocity.norm();
-  cv::putText(hud, format("target %.1f m/s", speed) + format("  (%.0f km/h)", speed * 3.6), {x, y},
-              kFont, 0.48 * k, style::kTextDim, 1, cv::LINE_AA);
+  hud_speed_.draw(hud, format("target %.1f m/s", speed) + format("  (%.0f km/h)", speed * 3.6),
+                  {x, y}, 0.48 * k, style::kTextDim);
   y += line_h;
-  cv::putText(hud, format("phase gap %.1f deg", scene.phase_deg), {x, y}, kFont, 0.48 * k,
-              style::kTextDim, 1, cv::LINE_AA);
+  hud_phase_.draw(hud, format("phase gap %.1f deg", scene.phase_deg), {x, y}, 0.48 * k,
+                  style::kTextDim);
   y += line_h;
   // Each UAV's standoff error, in its own colour, as many per line as fit left of the inset.
   int cx = x;
   const int column_w = static_cast<int>(150 * k);
-  for (const auto& uav : scene.uavs) {
+  if (hud_errors_.size() < scene.uavs.size()) hud_errors_.resize(scene.uavs.size());
+  for (std::size_t i = 0; i < scene.uavs.size(); ++i) {
+    const UavScene& uav = scene.uavs[i];
     if (cx + column_w > inset_left - 4 && cx > x) {
       cx = x;
       y += line_h;
@@ -329,8 +352,8 @@ void ChaseRenderer::drawHud(const PanelScene& scene, cv::Mat& panel) const {
     const std::string name = "UAV" + std::to_string(uav.index + 1);
     const std::string text =
         uav.lost ? name + " LOST" : name + format(" err %.1f m", uav.standoff_error_m);
-    cv::putText(hud, text, {cx, y}, kFont, 0.48 * k,
-                uav.lost ? style::kLost : style::uavColour(uav.index), 1, cv::LINE_AA);
+    hud_errors_[i].draw(hud, text, {cx, y}, 0.48 * k,
+                        uav.lost ? style::kLost : style::uavColour(uav.index));
     cx += column_w;
   }
 }

@@ -2,10 +2,12 @@
 // Draws one panel of the chase (roads, target, UAVs, estimate, HUD) with OpenCV, headless.
 #include <array>
 #include <memory>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "render/camera.h"
+#include "render/overlay_draw.h"
 #include "render/panel_scene.h"
 #include "render/render_options.h"
 #include "render/road_background.h"
@@ -26,7 +28,8 @@ class ChaseRenderer {
   ChaseRenderer(const sumo_net::RoadNetwork& network, cv::Size panel, CameraMode camera,
                 double camera_smoothing_s, bool show_inset);
 
-  // Draws `scene` into `panel` (allocated to the panel size). dt_video_s advances the camera's
+  // Draws `scene` into `panel` (allocated to the panel size unless it already has it and is
+  // CV_8UC3: a view into a larger frame is drawn in place). dt_video_s advances the camera's
   // smoothing (1 / fps).
   void render(const PanelScene& scene, double dt_video_s, cv::Mat& panel);
 
@@ -38,10 +41,10 @@ class ChaseRenderer {
 
  private:
   CameraView chooseView(const PanelScene& scene, double dt_video_s);
-  void drawScene(const PanelScene& scene, cv::Mat& viewport) const;
-  void drawHud(const PanelScene& scene, cv::Mat& panel) const;
-  void drawScaleBar(cv::Mat& viewport) const;
-  void drawNorthArrow(cv::Mat& viewport) const;
+  void drawScene(const PanelScene& scene, cv::Mat& viewport);
+  void drawHud(const PanelScene& scene, cv::Mat& panel);
+  void drawScaleBar(cv::Mat& viewport);
+  void drawNorthArrow(cv::Mat& viewport);
 
   PanelLayout layout_;
   CameraMode mode_;
@@ -53,6 +56,11 @@ class ChaseRenderer {
   cv::Mat inset_;  // the whole network, drawn once
   CameraView inset_view_;
   std::array<double, 4> boundary_;
+  // One stamp per place a string is drawn: each string is rasterised only when it changes.
+  std::vector<TextStamp> uav_labels_, hud_errors_;  // by position in PanelScene::uavs
+  TextStamp scale_label_, north_label_, hud_title_, hud_time_, hud_speed_, hud_phase_;
+  std::vector<cv::Point2d> trail_px_;  // per-frame scratch, kept to avoid reallocation
+  std::vector<cv::Scalar> trail_colours_;
 };
 
 }  // namespace standoff::render

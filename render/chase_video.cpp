@@ -204,9 +204,9 @@ void ChaseVideo::renderFrame(const Step& a, const Step& b, double t) {
   const int n = static_cast<int>(panels_.size());
   for (int i = 0; i < n; ++i) {
     const int x0 = options_.width * i / n, x1 = options_.width * (i + 1) / n;
+    // Drawn in place: a separate panel image would cost a full-frame copy per frame.
     cv::Mat target = frame_(cv::Rect(x0, 0, x1 - x0, options_.height));
-    panels_[i]->render(buildScene(laws_[i], a, b, t), dt_video, panel_);
-    panel_.copyTo(target);
+    panels_[i]->render(buildScene(laws_[i], a, b, t), dt_video, target);
     if (i > 0) cv::line(frame_, {x0, 0}, {x0, options_.height - 1}, cv::Scalar(110, 110, 110), 2);
   }
   sink_->write(frame_);

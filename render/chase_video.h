@@ -62,7 +62,7 @@ class ChaseVideo {
   int frames_ = 0;
   // Trail points (t, position) per law and UAV.
   std::map<std::string, std::map<int, std::deque<std::pair<double, Eigen::Vector2d>>>> trails_;
-  cv::Mat frame_, panel_;
+  cv::Mat frame_;
 };
 
 // Rows grouped by control step (time), in time order.

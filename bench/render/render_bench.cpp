@@ -1,6 +1,8 @@
-// Drawing one 1280x720 frame without encoding (target <= 2 ms), and the encoder's share:
-// (render + encode wall) / (encode-only wall) of the same frames.
+// Drawing one 1280x720 frame without encoding (target <= 2 ms, one panel or NMPC | LVFG side by
+// side), and the encoder's share: (render + encode wall) / (encode-only wall) of the same frames.
 #include <benchmark/benchmark.h>
+
+#include <time.h>
 
 #include <cstdlib>
 #include <memory>
@@ -36,6 +38,12 @@ std::vector<TimeseriesRow> recording(double duration_s) {
   return rows;
 }
 
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 class NullSink : public FrameSink {
  public:
   void write(const cv::Mat&) override {}
@@ -53,15 +61,18 @@ void drawOneFrame(benchmark::State& state, int laws) {
   ChaseVideo video(network(), options, names, 500, std::make_unique<NullSink>());
   std::size_t next = 0;
   const int frames_per_step = static_cast<int>(0.5 / options.frameInterval_s());
+  const double cpu0 = threadCpuSeconds();
   for (auto _ : state) {
     // One control step gives frames_per_step frames; time per frame is what is reported.
     if (next >= steps.size()) next = 0, state.SkipWithError("recording exhausted");
     video.addStep(steps[next++]);
   }
-  // Seconds per drawn frame (shown with an SI prefix: "1.2m" = 1.2 ms).
+  // Seconds per drawn frame (shown with an SI prefix: "1.2m" = 1.2 ms): wall, and this thread's
+  // CPU time, which is what to compare on a shared, busy machine.
+  const double frames = static_cast<double>(state.iterations()) * frames_per_step;
   state.counters["s_per_frame"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * frames_per_step,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+      benchmark::Counter(frames, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["cpu_s_per_frame"] = (threadCpuSeconds() - cpu0) / frames;
 }
 void BM_DrawFrame1280x720_OneLaw(benchmark::State& s) { drawOneFrame(s, 1); }
 void BM_DrawFrame1280x720_BothLaws(benchmark::State& s) { drawOneFrame(s, 2); }

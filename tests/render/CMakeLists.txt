@@ -4,3 +4,4 @@ standoff_test(render_chase_renderer_test SOURCES chase_renderer_test.cpp LIBS re
 standoff_test(render_chase_video_test SOURCES chase_video_test.cpp LIBS render)
 standoff_test(render_video_sink_test SOURCES video_sink_test.cpp LIBS render)
 standoff_test(render_figures_test SOURCES figures_test.cpp LIBS render)
+standoff_test(render_overlay_draw_test SOURCES overlay_draw_test.cpp LIBS render)

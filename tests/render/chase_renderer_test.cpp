@@ -102,6 +102,24 @@ TEST(ChaseRenderer, WholeNetworkViewContainsTheNetworkBoundary) {
   }
 }
 
+TEST(ChaseRenderer, DrawsInPlaceIntoAViewOfALargerFrame) {
+  // ChaseVideo renders each panel straight into its part of the frame (no per-frame copy).
+  const auto net = test::gridNetwork();
+  ChaseRenderer alone(net, {640, 720}, CameraMode::kFollow, 0.6, true);
+  ChaseRenderer in_frame(net, {640, 720}, CameraMode::kFollow, 0.6, true);
+  cv::Mat panel;
+  cv::Mat frame(720, 1280, CV_8UC3, cv::Scalar(1, 2, 3));
+  cv::Mat view = frame(cv::Rect(640, 0, 640, 720));
+  for (int i = 0; i < 3; ++i) {
+    alone.render(sceneAt({1000 + 10 * i, 1000}), 1.0 / 30, panel);
+    in_frame.render(sceneAt({1000 + 10 * i, 1000}), 1.0 / 30, view);
+  }
+  EXPECT_EQ(view.data, frame.data + 640 * 3);  // still the frame's memory
+  EXPECT_EQ(cv::norm(view, panel, cv::NORM_INF), 0);
+  const cv::Mat untouched(720, 640, CV_8UC3, cv::Scalar(1, 2, 3));
+  EXPECT_EQ(cv::norm(frame(cv::Rect(0, 0, 640, 720)), untouched, cv::NORM_INF), 0);
+}
+
 TEST(ChaseRenderer, SteadyCameraReusesTheRoadRaster) {
   const auto net = test::gridNetwork();
   ChaseRenderer renderer(net, {1280, 720}, CameraMode::kWholeNetwork, 0.6, true);
