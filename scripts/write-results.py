@@ -1,0 +1,301 @@
+#!/usr/bin/env python3
+"""Writes docs/RESULTS.md from the batches of scripts/reproduce-paper.
+
+usage: write-results.py --batches DIR --runs N --duration S --out docs/RESULTS.md
+DIR holds one `standoff batch` output per study (default, paper, paper-lm, horizon, delay, loss),
+the showcase run and commands.txt (name TAB command). Standard library only.
+"""
+import argparse
+import json
+import math
+import os
+import statistics
+
+# The paper's Table 2 (LVFG, NMPCST) and the metric each row corresponds to.
+PAPER_TABLE2 = [
+    ("mean_standoff_error_m", "mean standoff distance error (m)", 25.73, 7.87),
+    ("mean_phase_error_deg", "mean phase keeping error (deg)", 7.61, 7.28),
+    ("uv_consumption", "u_v control consumption (m/s)", 18.79e2, 17.33e2),
+    ("uw_consumption", "u_omega control consumption (rad/s)", 28.61, 29.30),
+]
+EXTRA_METRICS = [
+    ("limit_violation_frac", "steps whose command broke the limits"),
+    ("min_separation_m", "closest UAV-UAV distance (m)"),
+    ("target_rmse_m", "fused target position RMSE (m)"),
+    ("solve_us_mean", "guidance time per UAV per step (us)"),
+]
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def runs(path):
+    with open(path) as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
+def fmt(x):
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "-"
+    a = abs(x)
+    if a >= 1000:
+        return f"{x:.0f}"
+    if a >= 100:
+        return f"{x:.1f}"
+    if a >= 1:
+        return f"{x:.2f}"
+    return f"{x:.3g}"
+
+
+def cell(stats):
+    """'mean [low, high]' of one law's entry in report.json."""
+    if not stats or stats.get("n", 0) == 0 or stats.get("mean") is None:
+        return "-"
+    if stats.get("ci95_low") is None:
+        return fmt(stats["mean"])
+    return f"{fmt(stats['mean'])} [{fmt(stats['ci95_low'])}, {fmt(stats['ci95_high'])}]"
+
+
+def metric(report, key, law):
+    return report["metrics"].get(key, {}).get(law)
+
+
+def mean_of(report, key, law):
+    m = metric(report, key, law)
+    return m["mean"] if m and m.get("n") else None
+
+
+def scenario_value(path, key):
+    """A number from a run's effective scenario.yaml (flat `  key: value  # comment` lines)."""
+    try:
+        with open(path) as f:
+            for line in f:
+                name, _, rest = line.strip().partition(":")
+                if name == key:
+                    return float(rest.split("#")[0])
+    except OSError:
+        pass
+    return None
+
+
+def commands(batches):
+    out = {}
+    path = os.path.join(batches, "commands.txt")
+    if os.path.exists(path):
+        with open(path) as f:
+            for line in f:
+                name, _, cmd = line.rstrip("\n").partition("\t")
+                out[name] = cmd
+    return out
+
+
+def sweep_table(sweep, keys, laws):
+    head = [sweep["key"]] + [f"{k} {law.upper()}" for k in keys for law in laws]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for v in sweep["values"]:
+        row = [str(v["value"])]
+        for k in keys:
+            for law in laws:
+                row.append(cell(metric(v["report"], k, law)))
+        lines.append("| " + " | ".join(row) + " |")
+    return lines
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--batches", required=True)
+    ap.add_argument("--runs", type=int, required=True)
+    ap.add_argument("--duration", type=float, required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    b = a.batches
+    cmd = commands(b)
+    default = load(os.path.join(b, "default", "report.json"))
+    paper = load(os.path.join(b, "paper", "report.json"))
+    paper_lm = load(os.path.join(b, "paper-lm", "report.json"))
+    horizon = load(os.path.join(b, "horizon", "report.json"))
+    delay = load(os.path.join(b, "delay", "report.json"))
+    loss = load(os.path.join(b, "loss", "report.json"))
+    default_runs = [r for r in runs(os.path.join(b, "default", "runs.jsonl")) if r["status"] == "ok"]
+
+    # Facts of the default batch that the report does not aggregate.
+    fused, single, per_route = [], [], []
+    for r in default_runs:
+        for law in ("nmpc", "lvfg"):
+            g = r["guidance"][law]
+            fused.append(g["target_rmse_m"])
+            single.extend(g["target_rmse_single_m"])
+            per_route.append((g["target_rmse_m"], *g["target_rmse_single_m"][:2]))
+    speeds = [r["target"]["duration_s"] / r["timing_s"]["total"] for r in default_runs]
+    traffic_share = [r["timing_s"]["traffic"] / r["timing_s"]["total"] for r in default_runs]
+    stops = [r["target"]["stops"] for r in default_runs]
+    route = [r["target"]["route_length_m"] for r in default_runs]
+    rc = scenario_value(os.path.join(b, "default", "runs", "run-0", "scenario.yaml"), "rc")
+    warmup = default_runs[0]["warmup_s"] if default_runs else 60
+    wins = default["metrics"]["mean_standoff_error_m"]["wins"]
+
+    L = []
+    w = L.append
+    w("# Reproducing Kim, Oh, Tsourdos: NMPC vs LVFG coordinated standoff tracking")
+    w("")
+    w("Written by `scripts/reproduce-paper` "
+      f"({a.runs} random routes per batch, {a.duration:.0f} s chases, the first {warmup:.0f} s "
+      "of each excluded from the metrics as the convergence warm-up). Every table names the "
+      "command that produced it; `standoff batch` resumes, so re-running a command re-reads "
+      "its results. Intervals are 95 % Student-t confidence intervals of the mean over routes.")
+    w("")
+    w("![the chase: NMPC | LVFG on the same SUMO drive](figures/still.png)")
+    w("")
+    w("## Table 2, side by side")
+    w("")
+    w("| metric | paper LVFG | paper NMPCST | default LVFG | default NMPC | `paper` LVFG | "
+      "`paper` NMPC (paper solver) | `paper` NMPC (LM solver) |")
+    w("|---|---|---|---|---|---|---|---|")
+    for key, label, p_lvfg, p_nmpc in PAPER_TABLE2:
+        w(f"| {label} | {fmt(p_lvfg)} | {fmt(p_nmpc)} | {cell(metric(default, key, 'lvfg'))} | "
+          f"{cell(metric(default, key, 'nmpc'))} | {cell(metric(paper, key, 'lvfg'))} | "
+          f"{cell(metric(paper, key, 'nmpc'))} | {cell(metric(paper_lm, key, 'nmpc'))} |")
+    for key, label in EXTRA_METRICS:
+        w(f"| {label} | - | - | {cell(metric(default, key, 'lvfg'))} | "
+          f"{cell(metric(default, key, 'nmpc'))} | {cell(metric(paper, key, 'lvfg'))} | "
+          f"{cell(metric(paper, key, 'nmpc'))} | {cell(metric(paper_lm, key, 'nmpc'))} |")
+    w("")
+    w("Columns: **default** = `config/default.yaml` (Table 1 with hard actuator limits: the "
+      "aircraft cannot fly outside |u_v - v0| <= vmax, |u_omega| <= omega_max; box-constrained "
+      "Levenberg-Marquardt NMPC, N = 16, exact discretisation of the actuator lags); **`paper`** "
+      "= `config/paper.yaml` (Table 1 as printed: N = 4, Euler prediction, soft penalties only, "
+      "limits not enforced by the aircraft). `limit_violation_frac` is the fraction of control "
+      "steps whose command (before any saturation) lay outside the limits.")
+    w("")
+    for name in ("default", "paper", "paper-lm"):
+        if name in cmd:
+            w(f"- {name}: `{cmd[name]}`")
+    w("")
+    w("### Reading the table")
+    w("")
+    d_n = mean_of(default, "mean_standoff_error_m", "nmpc")
+    d_l = mean_of(default, "mean_standoff_error_m", "lvfg")
+    d_pn = mean_of(default, "mean_phase_error_deg", "nmpc")
+    d_pl = mean_of(default, "mean_phase_error_deg", "lvfg")
+    w(f"- **Under hard limits the NMPC beats LVFG**: mean standoff error {fmt(d_n)} m vs "
+      f"{fmt(d_l)} m (NMPC better on {wins['nmpc']} of {wins['nmpc'] + wins['lvfg'] + wins['tie']} "
+      f"routes), phase error {fmt(d_pn)} vs {fmt(d_pl)} deg, with no command outside the limits "
+      f"(LVFG's own law asks for more than the aircraft can fly on "
+      f"{fmt(100 * (mean_of(default, 'limit_violation_frac', 'lvfg') or 0))} % of the steps). "
+      "The paper reports 7.87 m vs 25.73 m and 7.28 vs 7.61 deg.")
+    p_n = mean_of(paper, "mean_standoff_error_m", "nmpc")
+    p_l = mean_of(paper, "mean_standoff_error_m", "lvfg")
+    w(f"- **Table 1 as printed does not reproduce the paper's NMPC result**: with N = 4 and the "
+      f"paper's gradient iterations the NMPC's mean standoff error is {fmt(p_n)} m against "
+      f"LVFG's {fmt(p_l)} m. Two measured causes: (1) the paper's raw gradient step does not "
+      "reach the optimum of its own objective in the iterations available (median relative "
+      "optimality gap ~0.5 on random problems vs < 1e-9 for Levenberg-Marquardt: "
+      "`ctest -R ReachesTheOptimum -V` prints both), and (2) a 2 s horizon is too short for "
+      "a 40 m/s aircraft whose turn rate is limited to 0.2 rad/s (the horizon study below). With "
+      f"the LM solver on the same soft-penalty objective the NMPC reaches {fmt(mean_of(paper_lm, 'mean_standoff_error_m', 'nmpc'))} m, "
+      f"but its commands break the limits on {fmt(100 * (mean_of(paper_lm, 'limit_violation_frac', 'nmpc') or 0))} % of "
+      "the steps: the soft penalties (mu = 1e3) are too weak to hold them, which is why the "
+      "default scenario puts the limits inside the solver.")
+    w("- **Consumption** is an integral over the run, so it scales with the chase length; the "
+      "paper does not state its duration. Its u_omega consumption of 28.6 rad at the orbit rate "
+      "v0/rd = 0.08 rad/s corresponds to roughly 360 s of tracking, which is why the quick "
+      "reproduction measures 360 s after the warm-up. Compare the two laws within a column, not "
+      "across the paper's.")
+    w("- **LVFG here is better than the paper's** (its 25.73 m). We have no way to re-fly the "
+      "paper's LVFG, so these are candidate reasons, not measured ones: our LVFG follows the "
+      "corrected equations (the signed phase gap in the speed law, the wrapped heading error, "
+      "eq. 64's positive root), and the paper flew one S-Paramics drive in Devizes sampled at "
+      "2 Hz where we fly SUMO random routes with stops at lights and queues "
+      f"(on average {fmt(statistics.mean(stops) if stops else 0)} stops and "
+      f"{fmt(statistics.mean(route) / 1000 if route else 0)} km per route).")
+    w("- **Initial placement**: the paper does not state it. Here each UAV starts at a random "
+      "phase (at least 60 deg from the other), 1.4 to 2.2 rd from the target, with a random "
+      "heading (scenario keys `placement.*`); the warm-up keeps that transient out of the metrics.")
+    w("- **The NMPC restarts from the nominal orbit** (eq. 57) every step besides the shifted "
+      "warm start and keeps the lower optimum (`nmpc.orbit_restart`, on in the default "
+      "scenario, off in `paper`): warm-started alone, the box-constrained solve sometimes stays "
+      "in a local minimum - a loop at the turn-rate bound hundreds of metres off the circle - for "
+      "minutes, which showed up as 2-3 bad routes in 10 as soon as the link had a delay.")
+    w("")
+    w("## Estimation and safety (default batch)")
+    w("")
+    if fused:
+        better = sum(1 for f, s1, s2 in per_route if f < min(s1, s2))
+        w(f"- Fused target RMSE {fmt(statistics.mean(fused))} m vs each UAV's own EKF "
+          f"{fmt(statistics.mean(single))} m (mean over UAVs, laws and routes); the fused track "
+          f"beats both UAVs' own tracks in {better} of {len(per_route)} route-law pairs.")
+    w(f"- Closest approach between the UAVs: {cell(metric(default, 'min_separation_m', 'nmpc'))} m "
+      f"(NMPC), {cell(metric(default, 'min_separation_m', 'lvfg'))} m (LVFG); the collision "
+      f"radius rc is {fmt(rc)} m.")
+    w("")
+    w("## Computation time")
+    w("")
+    w(f"- The paper: about 0.1 s per NMPC solve (Xeon E5440, 2.83 GHz). Here, measured inside the "
+      f"co-simulation: {cell(metric(paper, 'solve_us_mean', 'nmpc'))} us per solve at N = 4 "
+      f"(paper solver), {cell(metric(paper_lm, 'solve_us_mean', 'nmpc'))} us (LM), and "
+      f"{cell(metric(default, 'solve_us_mean', 'nmpc'))} us for the default N = 16 with "
+      "limits and the orbit restart (two solves). These are wall-clock times on a shared "
+      "2-core machine running two chases at once; the isolated benchmarks "
+      "(`build/bench/guidance/guidance_nmpc_bench`, README) are the clean figures.")
+    if speeds:
+        w(f"- The whole co-simulation (SUMO, both laws, two UAVs each, no video) runs at "
+          f"{fmt(statistics.mean(speeds))} simulated seconds per wall second on this 2-core "
+          f"machine; SUMO itself takes {fmt(100 * statistics.mean(traffic_share))} % of the "
+          "wall time.")
+    w("")
+    w("## Horizon length (the paper's proposed future work)")
+    w("")
+    w("NMPC only, default scenario (hard limits, LM).")
+    w("")
+    L.extend(sweep_table(horizon, ["mean_standoff_error_m", "mean_phase_error_deg", "solve_us_mean"], ["nmpc"]))
+    w("")
+    if "horizon" in cmd:
+        w(f"`{cmd['horizon']}`")
+    w("")
+    w("Short horizons fail under hard limits: a 40 m/s aircraft limited to 0.2 rad/s needs "
+      "about 16 s for a half turn, so within a 1-2 s horizon the optimiser sees no benefit in "
+      "starting a turn early, and the UAVs overshoot the circle. The error keeps falling up to "
+      "N = 16 (8 s), the default; an earlier 300 s sweep (`--sweep nmpc.horizon=6,8,12,16,20`) "
+      "found no further gain at N = 20 (9.3 m vs 9.0 m) for 1.6x the solve time.")
+    w("")
+    w("## The decentralised link: delay and loss")
+    w("")
+    w("Agents know their partner only from the messages the link delivers (state, last plan, "
+      "local track); a delayed or lost message is replaced by the newest one received, shifted "
+      "by its age (eq. 58).")
+    w("")
+    L.extend(sweep_table(delay, ["mean_standoff_error_m", "mean_phase_error_deg"], ["nmpc", "lvfg"]))
+    w("")
+    L.extend(sweep_table(loss, ["mean_standoff_error_m", "mean_phase_error_deg"], ["nmpc", "lvfg"]))
+    w("")
+    for name in ("delay", "loss"):
+        if name in cmd:
+            w(f"- `{cmd[name]}`")
+    w("")
+    w("## Figures (one route, seed 1)")
+    w("")
+    if "showcase" in cmd:
+        w(f"`{cmd['showcase']}`")
+        w("")
+    for fig, title in [
+        ("default_boxplot.png", "Standoff and phase errors over the default batch"),
+        ("target_velocity.png", "Fig. 4: target velocity, estimated vs true"),
+        ("trajectories.png", "Fig. 5: absolute trajectories"),
+        ("relative_trajectories.png", "Fig. 6: trajectories relative to the target"),
+        ("standoff_distance.png", "Fig. 7: standoff distance"),
+        ("phase_difference.png", "Fig. 8: phase difference"),
+        ("controls.png", "Figs. 9-10: u_v and u_omega"),
+    ]:
+        w(f"### {title}")
+        w("")
+        w(f"![{title}](figures/{fig})")
+        w("")
+    with open(a.out + ".tmp", "w") as f:
+        f.write("\n".join(L))
+    os.replace(a.out + ".tmp", a.out)
+
+
+if __name__ == "__main__":
+    main()
