@@ -9,11 +9,13 @@ namespace standoff::cosim {
 
 // One UAV at one control step, as the metrics see it.
 struct UavSample {
-  Eigen::Vector2d position;
-  Eigen::Vector2d command;        // the law's own command (u_v, u_omega), before saturation
-  Eigen::Vector2d flown;          // what the aircraft flew
-  Eigen::Vector2d fused_estimate;  // target position the UAV's guidance used
-  Eigen::Vector2d own_estimate;    // the UAV's own EKF, before fusion
+  // Zero-initialised: Eigen leaves fixed-size vectors uninitialised otherwise.
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  // The law's own (u_v, u_omega), before saturation.
+  Eigen::Vector2d command = Eigen::Vector2d::Zero();
+  Eigen::Vector2d flown = Eigen::Vector2d::Zero();           // what the aircraft flew
+  Eigen::Vector2d fused_estimate = Eigen::Vector2d::Zero();  // target position the guidance used
+  Eigen::Vector2d own_estimate = Eigen::Vector2d::Zero();    // the UAV's own EKF, before fusion
   bool has_estimate = false;
   double solve_us = 0;
   bool lost = false;

@@ -4,7 +4,10 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
 #include <thread>
 
@@ -17,13 +20,15 @@ namespace standoff::test {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr const char* kShortRun = "--duration 90 --set control.warmup_s=30 --set traffic.warmup_s=60";
+constexpr const char* kShortRun =
+    "--duration 90 --set control.warmup_s=30 --set traffic.warmup_s=60";
 
 // One chase shared by several tests (SUMO runs are the slow part of this suite).
 const std::string& bundledRun() {
   static const std::string dir = [] {
     const std::string d = freshDir("bundled");
-    const CliResult r = runStandoff(std::string("run --seed 3 --no-progress ") + kShortRun + " --out " + d);
+    const CliResult r =
+        runStandoff(std::string("run --seed 3 --no-progress ") + kShortRun + " --out " + d);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return d;
   }();
@@ -40,10 +45,10 @@ TEST(RunE2E, BothLawsOnTheBundledNetworkWriteTheContractOutputs) {
   EXPECT_GT(s["target"]["route_length_m"].get<double>(), 100);
   for (const char* law : {"nmpc", "lvfg"}) {
     const auto& m = s["guidance"][law];
-    for (const char* key : {"mean_standoff_error_m", "rms_standoff_error_m", "mean_phase_error_deg",
-                            "uv_consumption", "uw_consumption", "min_separation_m", "target_rmse_m",
-                            "target_rmse_single_m", "limit_violation_frac", "solve_us_mean",
-                            "solve_us_p99", "steps"})
+    for (const char* key :
+         {"mean_standoff_error_m", "rms_standoff_error_m", "mean_phase_error_deg", "uv_consumption",
+          "uw_consumption", "min_separation_m", "target_rmse_m", "target_rmse_single_m",
+          "limit_violation_frac", "solve_us_mean", "solve_us_p99", "steps"})
       EXPECT_TRUE(m.contains(key)) << law << "." << key;
     EXPECT_GT(m["steps"].get<int>(), 100);
     EXPECT_GT(m["min_separation_m"].get<double>(), 30.0) << law;
@@ -55,7 +60,8 @@ TEST(RunE2E, BothLawsOnTheBundledNetworkWriteTheContractOutputs) {
     EXPECT_TRUE(s["timing_s"].contains(key)) << key;
 
   const auto rows = render::readTimeseries(dir + "/timeseries.csv");
-  EXPECT_EQ(rows.size(), 2u * 2u * static_cast<size_t>(s["guidance"]["nmpc"]["steps"].get<int>() + 60));
+  EXPECT_EQ(rows.size(),
+            2u * 2u * static_cast<size_t>(s["guidance"]["nmpc"]["steps"].get<int>() + 60));
   EXPECT_EQ(readFile(dir + "/timeseries.csv").substr(0, render::timeseriesHeader().size()),
             render::timeseriesHeader());
   EXPECT_TRUE(fs::exists(dir + "/scenario.yaml"));
@@ -72,26 +78,53 @@ TEST(RunE2E, FlownCommandsStayInsideTheHardLimits) {
 }
 
 TEST(RunE2E, ReplayConfigRunsInPlainSumo) {
+  // As a user runs it (no SUMO_HOME: Debian's sumo does not set one), and it must really
+  // simulate up to the configuration's end time, not merely exit with status 0.
   const std::string cfg = bundledRun() + "/sumo/run.sumocfg";
-  const int status = std::system(("sumo -c " + cfg + " >/dev/null 2>&1").c_str());
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const std::string steps = freshDir("replay") + "/summary.xml";
+  const int status = std::system(
+      ("env -u SUMO_HOME sumo -c " + cfg + " --summary-output " + steps + " >/dev/null 2>&1")
+          .c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  std::ifstream in(steps);
+  std::string line, last_time;
+  while (std::getline(in, line)) {
+    const size_t at = line.find("<step time=\"");
+    if (at != std::string::npos)
+      last_time = line.substr(at + 12, line.find('"', at + 12) - at - 12);
+  }
+  ASSERT_FALSE(last_time.empty()) << "plain sumo simulated nothing";
+  std::ifstream config(cfg);
+  const std::string text((std::istreambuf_iterator<char>(config)),
+                         std::istreambuf_iterator<char>());
+  const size_t end_at = text.find("<end value=\"");
+  ASSERT_NE(end_at, std::string::npos);
+  const double end_time = std::stod(text.substr(end_at + 12));
+  EXPECT_GE(std::stod(last_time), end_time - 1.0);
 }
 
 TEST(RunE2E, SameSeedGivesIdenticalSummaryAndConfigRepeatsTheRun) {
   const std::string a = bundledRun();
   const std::string b = freshDir("again");
-  ASSERT_EQ(runStandoff(std::string("run --seed 3 --no-progress ") + kShortRun + " --out " + b).exit_code, 0);
-  EXPECT_EQ(withoutTiming(readJson(a + "/summary.json")), withoutTiming(readJson(b + "/summary.json")));
+  ASSERT_EQ(
+      runStandoff(std::string("run --seed 3 --no-progress ") + kShortRun + " --out " + b).exit_code,
+      0);
+  EXPECT_EQ(withoutTiming(readJson(a + "/summary.json")),
+            withoutTiming(readJson(b + "/summary.json")));
   const std::string c = freshDir("config");
   const CliResult r = runStandoff("run --seed 3 --no-progress --duration 90 --config " + a +
                                   "/scenario.yaml --out " + c);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(withoutTiming(readJson(a + "/summary.json")), withoutTiming(readJson(c + "/summary.json")));
+  EXPECT_EQ(withoutTiming(readJson(a + "/summary.json")),
+            withoutTiming(readJson(c + "/summary.json")));
 }
 
 TEST(RunE2E, DifferentSeedGivesADifferentDrive) {
   const std::string d = freshDir("seed4");
-  ASSERT_EQ(runStandoff(std::string("run --seed 4 --no-progress --guidance lvfg ") + kShortRun + " --out " + d).exit_code, 0);
+  ASSERT_EQ(runStandoff(std::string("run --seed 4 --no-progress --guidance lvfg ") + kShortRun +
+                        " --out " + d)
+                .exit_code,
+            0);
   EXPECT_NE(readJson(d + "/summary.json")["target"]["route_length_m"],
             readJson(bundledRun() + "/summary.json")["target"]["route_length_m"]);
 }
@@ -106,8 +139,9 @@ TEST(RunE2E, TrajectoryReplayTracksTheRecordedTarget) {
              render::formatShortest(r.target_y) + "\n";
   const std::string d = freshDir("trajectory");
   writeFile(d + "/drive.csv", csv);
-  const CliResult r = runStandoff("run --no-progress --duration 80 --set control.warmup_s=30 --trajectory " +
-                                  d + "/drive.csv --out " + d + "/out");
+  const CliResult r =
+      runStandoff("run --no-progress --duration 80 --set control.warmup_s=30 --trajectory " + d +
+                  "/drive.csv --out " + d + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json s = readJson(d + "/out/summary.json");
   EXPECT_EQ(s["target"]["source"], "trajectory");
@@ -119,10 +153,13 @@ TEST(RunE2E, SumocfgWithTargetFollowsTheUsersVehicle) {
   const std::string d = freshDir("sumocfg");
   const std::string run = bundledRun();
   writeFile(d + "/user.sumocfg",
-            "<configuration><input><net-file value=\"" + readJson(run + "/summary.json")["network"]["path"].get<std::string>() +
-                "\"/><route-files value=\"" + run + "/sumo/background.rou.xml\"/></input></configuration>\n");
-  const CliResult r = runStandoff("run --no-progress --guidance nmpc --duration 60 --set control.warmup_s=10 --sumocfg " +
-                                  d + "/user.sumocfg --target bg3 --out " + d + "/out");
+            "<configuration><input><net-file value=\"" +
+                readJson(run + "/summary.json")["network"]["path"].get<std::string>() +
+                "\"/><route-files value=\"" + run +
+                "/sumo/background.rou.xml\"/></input></configuration>\n");
+  const CliResult r = runStandoff(
+      "run --no-progress --guidance nmpc --duration 60 --set control.warmup_s=10 --sumocfg " + d +
+      "/user.sumocfg --target bg3 --out " + d + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json s = readJson(d + "/out/summary.json");
   EXPECT_EQ(s["target"]["id"], "bg3");
@@ -181,9 +218,10 @@ TEST(RunE2E, AttachesToASumoServerThroughTraci) {
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const std::string d = freshDir("traci");
-  const CliResult r = runStandoff("run --no-progress --guidance lvfg --duration 40 --set control.warmup_s=10 "
-                                  "--set traffic.warmup_s=20 --traci 127.0.0.1:" + std::to_string(port) +
-                                  " --out " + d);
+  const CliResult r = runStandoff(
+      "run --no-progress --guidance lvfg --duration 40 --set control.warmup_s=10 "
+      "--set traffic.warmup_s=20 --traci 127.0.0.1:" +
+      std::to_string(port) + " --out " + d);
   int status = 0;
   ::kill(server, SIGTERM);
   ::waitpid(server, &status, 0);
