@@ -118,7 +118,11 @@ def main():
     horizon = load(os.path.join(b, "horizon", "report.json"))
     delay = load(os.path.join(b, "delay", "report.json"))
     loss = load(os.path.join(b, "loss", "report.json"))
+    team = load(os.path.join(b, "team", "report.json"))
+    fault_runs = [r for r in runs(os.path.join(b, "fault", "runs.jsonl")) if r["status"] == "ok"]
     default_runs = [r for r in runs(os.path.join(b, "default", "runs.jsonl")) if r["status"] == "ok"]
+    lm_errors = [r["guidance"]["nmpc"]["mean_standoff_error_m"]
+                 for r in runs(os.path.join(b, "paper-lm", "runs.jsonl")) if r["status"] == "ok"]
 
     # Facts of the default batch that the report does not aggregate.
     fused, single, per_route = [], [], []
@@ -194,10 +198,14 @@ def main():
       "optimality gap ~0.5 on random problems vs < 1e-9 for Levenberg-Marquardt: "
       "`ctest -R ReachesTheOptimum -V` prints both), and (2) a 2 s horizon is too short for "
       "a 40 m/s aircraft whose turn rate is limited to 0.2 rad/s (the horizon study below). With "
-      f"the LM solver on the same soft-penalty objective the NMPC reaches {fmt(mean_of(paper_lm, 'mean_standoff_error_m', 'nmpc'))} m, "
-      f"but its commands break the limits on {fmt(100 * (mean_of(paper_lm, 'limit_violation_frac', 'nmpc') or 0))} % of "
-      "the steps: the soft penalties (mu = 1e3) are too weak to hold them, which is why the "
-      "default scenario puts the limits inside the solver.")
+      "the LM solver on the same soft-penalty objective the NMPC tracks closely on most routes "
+      f"(median {fmt(statistics.median(lm_errors)) if lm_errors else '-'} m, worst "
+      f"{fmt(max(lm_errors)) if lm_errors else '-'} m; mean {fmt(mean_of(paper_lm, 'mean_standoff_error_m', 'nmpc'))} m), "
+      f"but only by commanding what no aircraft of Table 1 can fly on "
+      f"{fmt(100 * (mean_of(paper_lm, 'limit_violation_frac', 'nmpc') or 0))} % of the steps - the soft "
+      "penalties (mu = 1e3) are too weak to hold the limits, and a route where the commands run "
+      "away has nothing to stop them. That is why the default scenario puts the limits inside "
+      "the solver and the aircraft.")
     w("- **Consumption** is an integral over the run, so it scales with the chase length; the "
       "paper does not state its duration. Its u_omega consumption of 28.6 rad at the orbit rate "
       "v0/rd = 0.08 rad/s corresponds to roughly 360 s of tracking, which is why the quick "
@@ -273,6 +281,46 @@ def main():
     for name in ("delay", "loss"):
         if name in cmd:
             w(f"- `{cmd[name]}`")
+    w("")
+    w("## Teams of 2, 3 and 4 UAVs")
+    w("")
+    w("Equal spacing 2*pi/n in slot order; each UAV fuses its track with all partners' by "
+      "covariance intersection (n > 2) and keeps its gap to its counter-clockwise neighbour. The "
+      "phase error is the mean |gap - 2*pi/n| over neighbour gaps.")
+    w("")
+    L.extend(sweep_table(team, ["mean_standoff_error_m", "mean_phase_error_deg", "min_separation_m", "target_rmse_m"], ["nmpc", "lvfg"]))
+    w("")
+    if "team" in cmd:
+        w(f"`{cmd['team']}`")
+    w("")
+    w("## Losing a UAV mid-chase")
+    w("")
+    w("Three UAVs; slot 1 stops transmitting and leaves at half time. The survivors learn it only "
+      "from the silence of the link (`link.timeout_steps` = 6 control periods), then re-space to "
+      "antipodal. `respace_time_s` runs from the loss until the survivors' phase error stays "
+      "within 10 deg for 10 s (docs/contract.md).")
+    w("")
+    w("| law | standoff error before / after (m) | phase error before / after (deg) | detected after (s) | re-spaced after (s), median [min, max] | routes re-spaced |")
+    w("|---|---|---|---|---|---|")
+    for law in ("nmpc", "lvfg"):
+        faults = [r["guidance"][law].get("fault") for r in fault_runs]
+        faults = [f for f in faults if f]
+        if not faults:
+            continue
+        def avg(path):
+            vals = [f[path[0]][path[1]] for f in faults if f[path[0]].get(path[1]) is not None]
+            return statistics.mean(vals) if vals else None
+        det = [f["detected_s"] for f in faults if f.get("detected_s") is not None]
+        resp = [f["respace_time_s"] for f in faults if f.get("respace_time_s") is not None]
+        resp_cell = (f"{fmt(statistics.median(resp))} [{fmt(min(resp))}, {fmt(max(resp))}]"
+                     if resp else "-")
+        w(f"| {law.upper()} | {fmt(avg(('before', 'mean_standoff_error_m')))} / "
+          f"{fmt(avg(('after', 'mean_standoff_error_m')))} | "
+          f"{fmt(avg(('before', 'mean_phase_error_deg')))} / {fmt(avg(('after', 'mean_phase_error_deg')))} | "
+          f"{fmt(statistics.mean(det)) if det else '-'} | {resp_cell} | {len(resp)} of {len(faults)} |")
+    w("")
+    if "fault" in cmd:
+        w(f"`{cmd['fault']}`")
     w("")
     w("## Figures (one route, seed 1)")
     w("")
