@@ -181,6 +181,27 @@ void ChaseRenderer::drawScene(const PanelScene& scene, cv::Mat& img) {
                style::kStandoffCircle, 1, cv::LINE_AA, kShift);
   }
 
+  // Slot spacing: where each UAV still flying should be on the circle, 2 pi / n apart in slot
+  // order (slots are numbered counter-clockwise), anchored at the first one's current phase.
+  // A tick in each UAV's colour; the gap between a glyph and its tick is its spacing error.
+  std::vector<const UavScene*> alive;
+  for (const auto& uav : scene.uavs)
+    if (!uav.lost) alive.push_back(&uav);
+  if (alive.size() >= 2) {
+    const Eigen::Vector2d centre = scene.estimate;
+    const Eigen::Vector2d first = alive.front()->position - centre;
+    const double anchor = std::atan2(first.y(), first.x());
+    for (std::size_t r = 0; r < alive.size(); ++r) {
+      const double phase = anchor + 2 * kPi * static_cast<double>(r) / alive.size();
+      const Eigen::Vector2d dir(std::cos(phase), std::sin(phase));
+      const double inner = scene.standoff_radius_m - 7 * k * view_.m_per_px;
+      const double outer = scene.standoff_radius_m + 7 * k * view_.m_per_px;
+      cv::line(img, fixed(view_.toPixel(centre + inner * dir)),
+               fixed(view_.toPixel(centre + outer * dir)), style::uavColour(alive[r]->index),
+               std::max(1, static_cast<int>(std::lround(2 * k))), cv::LINE_AA, kShift);
+    }
+  }
+
   // Trails first (under everything that moves), fading from the UAV's colour to the ground.
   const int trail_thickness = std::max(1, static_cast<int>(std::lround(2 * k)));
   for (const auto& uav : scene.uavs) {
