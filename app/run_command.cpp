@@ -41,16 +41,29 @@ int execute(RunArgs& a) {
     for (const std::string& s : a.sets) cosim::applyOverride(r.scenario, s);
     if (a.uavs_option->count()) r.scenario.uavs = a.uavs;
     if (r.out_dir.empty()) r.out_dir = "out/run-" + std::to_string(r.seed);
+    // Checked whether or not a video is asked for: a typo must not pass silently.
+    if (!parseSize(a.size, r.video.width, r.video.height))
+      throw cosim::InputError("--size '" + a.size + "': expected WIDTHxHEIGHT, e.g. 1280x720");
     if (a.video_option->count()) {
-      if (r.video.path.empty()) r.video.path = (std::filesystem::path(r.out_dir) / "chase.mp4").string();
-      if (!parseSize(a.size, r.video.width, r.video.height))
-        throw cosim::InputError("--size '" + a.size + "': expected WIDTHxHEIGHT, e.g. 1280x720");
+      if (r.video.path.empty())
+        r.video.path = (std::filesystem::path(r.out_dir) / "chase.mp4").string();
+      // The video is written while simulating; find out now, not at the first frame, that its
+      // directory cannot exist.
+      const std::filesystem::path parent = std::filesystem::absolute(r.video.path).parent_path();
+      std::error_code ec;
+      std::filesystem::create_directories(parent, ec);
+      if (!std::filesystem::is_directory(parent))
+        throw cosim::InputError("--video " + r.video.path + ": cannot create the directory " +
+                                parent.string() + (ec ? " (" + ec.message() + ")" : ""));
     }
     const nlohmann::json summary = cosim::runChase(r);
-    std::fprintf(stderr, "standoff: outputs in %s (summary.json, timeseries.csv, scenario.yaml%s)\n",
+    std::fprintf(stderr,
+                 "standoff: outputs in %s (summary.json, timeseries.csv, scenario.yaml%s)\n",
                  r.out_dir.c_str(), r.video.path.empty() ? "" : ", chase.mp4");
     for (const auto& [law, m] : summary["guidance"].items())
-      std::fprintf(stderr, "standoff: %-4s mean standoff error %.2f m, phase error %.2f deg, min separation %.0f m\n",
+      std::fprintf(stderr,
+                   "standoff: %-4s mean standoff error %.2f m, phase error %.2f deg, min "
+                   "separation %.0f m\n",
                    law.c_str(), m["mean_standoff_error_m"].get<double>(),
                    m["mean_phase_error_deg"].get<double>(), m["min_separation_m"].get<double>());
     return kExitOk;
@@ -72,25 +85,37 @@ Action addRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   cosim::ChaseRequest& r = args->request;
   CLI::App* run = app.add_subcommand("run", "one chase: SUMO drives the target car, UAVs track it");
-  run->add_option("--net", r.net, "SUMO network (.net.xml or .net.xml.gz); default: the bundled urban network");
-  run->add_option("--sumocfg", r.sumocfg, "SUMO configuration (network + routes); its routes are the background traffic");
-  run->add_option("--osm", r.osm, "OpenStreetMap file, converted with netconvert (cached in the output dir)");
-  run->add_option("--trajectory", r.trajectory, "replay a target trajectory CSV (t,x,y[,speed,heading]) instead of SUMO");
-  run->add_option("--traci", r.traci, "attach to a running SUMO server HOST:PORT instead of embedded libsumo");
-  run->add_option("--target", r.target, "follow this existing vehicle (default: a new car on a random route)");
-  run->add_option("--seed", r.seed, "seeds everything: SUMO, the route, sensor noise, placement")->capture_default_str();
+  run->add_option("--net", r.net,
+                  "SUMO network (.net.xml or .net.xml.gz); default: the bundled urban network");
+  run->add_option("--sumocfg", r.sumocfg,
+                  "SUMO configuration (network + routes); its routes are the background traffic");
+  run->add_option("--osm", r.osm,
+                  "OpenStreetMap file, converted with netconvert (cached in the output dir)");
+  run->add_option("--trajectory", r.trajectory,
+                  "replay a target trajectory CSV (t,x,y[,speed,heading]) instead of SUMO");
+  run->add_option("--traci", r.traci,
+                  "attach to a running SUMO server HOST:PORT instead of embedded libsumo");
+  run->add_option("--target", r.target,
+                  "follow this existing vehicle (default: a new car on a random route)");
+  run->add_option("--seed", r.seed, "seeds everything: SUMO, the route, sensor noise, placement")
+      ->capture_default_str();
   run->add_option("--duration", r.duration_s, "simulated seconds")->capture_default_str();
   run->add_option("--guidance", args->guidance, "nmpc, lvfg or both")->capture_default_str();
-  args->uavs_option = run->add_option("--uavs", args->uavs, "team size (>= 2), default from the scenario (2)");
-  run->add_option("--config", args->config, "scenario YAML (see config/); default: Table 1 with hard actuator limits");
+  args->uavs_option =
+      run->add_option("--uavs", args->uavs, "team size (>= 2), default from the scenario (2)");
+  run->add_option("--config", args->config,
+                  "scenario YAML (see config/); default: Table 1 with hard actuator limits");
   run->add_option("--set", args->sets, "override one scenario key, KEY=VALUE (repeatable)");
   run->add_option("--out", r.out_dir, "output directory (default out/run-<seed>)");
-  args->video_option = run->add_option("--video", r.video.path, "write an H.264 mp4 (default DIR/chase.mp4)")
-                           ->expected(0, 1);
+  args->video_option =
+      run->add_option("--video", r.video.path, "write an H.264 mp4 (default DIR/chase.mp4)")
+          ->expected(0, 1);
   run->add_option("--size", args->size, "video frame size WxH")->capture_default_str();
   run->add_option("--fps", r.video.fps, "video frames per second")->capture_default_str();
-  run->add_option("--speed", r.video.speed, "simulated seconds per video second")->capture_default_str();
-  run->add_option("--frames", r.video.frames_dir, "also write every video frame as PNG into this directory");
+  run->add_option("--speed", r.video.speed, "simulated seconds per video second")
+      ->capture_default_str();
+  run->add_option("--frames", r.video.frames_dir,
+                  "also write every video frame as PNG into this directory");
   run->add_flag("--figures", r.figures, "write the paper's figures (PNG) into DIR/figures");
   run->add_flag("!--no-progress", r.progress, "no progress on stderr");
   return [args] { return execute(*args); };

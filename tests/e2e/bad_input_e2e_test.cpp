@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -45,7 +46,8 @@ TEST_F(BadInput, MissingNetworkFile) {
 }
 
 TEST_F(BadInput, NetworkThatIsNotXml) {
-  expectRejected("run --net " + file("garbage.net.xml", "this is not xml <<<"), {2, "garbage.net.xml"}, out());
+  expectRejected("run --net " + file("garbage.net.xml", "this is not xml <<<"),
+                 {2, "garbage.net.xml"}, out());
 }
 
 TEST_F(BadInput, XmlThatIsNotASumoNetwork) {
@@ -56,7 +58,8 @@ TEST_F(BadInput, XmlThatIsNotASumoNetwork) {
 TEST_F(BadInput, NetworkWithoutPassengerRoads) {
   const std::string net =
       "<net><location convBoundary=\"0,0,100,0\"/>"
-      "<edge id=\"e\" from=\"a\" to=\"b\"><lane id=\"e_0\" index=\"0\" allow=\"pedestrian\" speed=\"2\" "
+      "<edge id=\"e\" from=\"a\" to=\"b\"><lane id=\"e_0\" index=\"0\" allow=\"pedestrian\" "
+      "speed=\"2\" "
       "length=\"100\" shape=\"0,0 100,0\"/></edge></net>";
   expectRejected("run --net " + file("walk.net.xml", net), {2, "passenger"}, out());
 }
@@ -64,15 +67,16 @@ TEST_F(BadInput, NetworkWithoutPassengerRoads) {
 TEST_F(BadInput, UnknownTargetInSumocfg) {
   // A config whose routes never produce the requested vehicle.
   const std::string routes = file("r.rou.xml", "<routes/>");
-  const std::string cfg = file("u.sumocfg", "<configuration><input><net-file value=\"" +
-                                                std::string(STANDOFF_SOURCE_DIR) +
-                                                "/sumo_net/default/urban.net.xml.gz\"/><route-files value=\"" +
-                                                routes + "\"/></input></configuration>");
+  const std::string cfg = file(
+      "u.sumocfg", "<configuration><input><net-file value=\"" + std::string(STANDOFF_SOURCE_DIR) +
+                       "/sumo_net/default/urban.net.xml.gz\"/><route-files value=\"" + routes +
+                       "\"/></input></configuration>");
   expectRejected("run --sumocfg " + cfg + " --target ghost", {2, "ghost"}, out());
 }
 
 TEST_F(BadInput, ClosedTraciPortGivesUpWithinSeconds) {
-  expectRejected("run --traci 127.0.0.1:" + std::to_string(freeLoopbackPort()), {2, "--traci"}, out());
+  expectRejected("run --traci 127.0.0.1:" + std::to_string(freeLoopbackPort()), {2, "--traci"},
+                 out());
 }
 
 TEST_F(BadInput, SilentTraciServerGivesUpWithinSeconds) {
@@ -85,7 +89,8 @@ TEST_F(BadInput, SilentTraciServerGivesUpWithinSeconds) {
   ASSERT_EQ(::listen(fd, 4), 0);
   socklen_t len = sizeof addr;
   ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
-  expectRejected("run --traci 127.0.0.1:" + std::to_string(ntohs(addr.sin_port)), {2, "no answer"}, out());
+  expectRejected("run --traci 127.0.0.1:" + std::to_string(ntohs(addr.sin_port)), {2, "no answer"},
+                 out());
   ::close(fd);
 }
 
@@ -94,11 +99,13 @@ TEST_F(BadInput, MalformedTraciAddress) {
 }
 
 TEST_F(BadInput, TrajectoryWithNaN) {
-  expectRejected("run --trajectory " + file("nan.csv", "t,x,y\n0,0,0\n0.5,nan,1\n1,2,2\n"), {2, "nan.csv:3"}, out());
+  expectRejected("run --trajectory " + file("nan.csv", "t,x,y\n0,0,0\n0.5,nan,1\n1,2,2\n"),
+                 {2, "nan.csv:3"}, out());
 }
 
 TEST_F(BadInput, TrajectoryWithNonMonotonicTime) {
-  expectRejected("run --trajectory " + file("back.csv", "t,x,y\n0,0,0\n1,1,1\n0.5,2,2\n"), {2, "back.csv:4"}, out());
+  expectRejected("run --trajectory " + file("back.csv", "t,x,y\n0,0,0\n1,1,1\n0.5,2,2\n"),
+                 {2, "back.csv:4"}, out());
 }
 
 TEST_F(BadInput, InvalidYaml) {
@@ -106,7 +113,8 @@ TEST_F(BadInput, InvalidYaml) {
 }
 
 TEST_F(BadInput, UnknownScenarioKeyInFile) {
-  expectRejected("run --config " + file("k.yaml", "standoff:\n  radius: 3\n"), {2, "standoff.radius"}, out());
+  expectRejected("run --config " + file("k.yaml", "standoff:\n  radius: 3\n"),
+                 {2, "standoff.radius"}, out());
 }
 
 TEST_F(BadInput, OutOfRangeValues) {
@@ -121,13 +129,27 @@ TEST_F(BadInput, FaultOfASlotOutsideTheTeam) {
   expectRejected("run --uavs 3 --set fault.uav=3 --set fault.at_s=10", {2, "fault.uav"}, out());
 }
 
-TEST_F(BadInput, UnknownSetKey) { expectRejected("run --set nmpc.horizn=3", {2, "nmpc.horizn"}, out()); }
+TEST_F(BadInput, UnknownSetKey) {
+  expectRejected("run --set nmpc.horizn=3", {2, "nmpc.horizn"}, out());
+}
 
 TEST_F(BadInput, NetWithSumocfgConflict) {
   expectRejected("run --net a.net.xml --sumocfg b.sumocfg", {2, "--net"}, out());
 }
 
-TEST_F(BadInput, UnknownGuidance) { expectRejected("run --guidance pid", {2, "--guidance"}, out()); }
+TEST_F(BadInput, UnknownGuidance) {
+  expectRejected("run --guidance pid", {2, "--guidance"}, out());
+}
+
+TEST_F(BadInput, MalformedSizeEvenWithoutVideo) {
+  expectRejected("run --size 1280x", {2, "--size"}, out());
+}
+
+TEST_F(BadInput, VideoPathUnderAFileIsRejectedBeforeSimulating) {
+  const std::string file = out() + "-not-a-directory";
+  { std::ofstream(file) << "x"; }
+  expectRejected("run --video " + file + "/chase.mp4", {2, "--video"}, out());
+}
 
 TEST_F(BadInput, NegativeDuration) {
   const CliResult r = runStandoff("run --no-progress --duration -5 --out " + out());
