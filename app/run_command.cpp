@@ -17,6 +17,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::string size = "1280x720";
   int uavs = 0;
+  bool check_only = false;
   CLI::Option* video_option = nullptr;
   CLI::Option* uavs_option = nullptr;
 };
@@ -55,6 +56,10 @@ int execute(RunArgs& a) {
       if (!std::filesystem::is_directory(parent))
         throw cosim::InputError("--video " + r.video.path + ": cannot create the directory " +
                                 parent.string() + (ec ? " (" + ec.message() + ")" : ""));
+    }
+    if (a.check_only) {
+      cosim::checkChaseRequest(r);
+      return kExitOk;
     }
     const nlohmann::json summary = cosim::runChase(r);
     std::fprintf(stderr,
@@ -118,6 +123,8 @@ Action addRunCommand(CLI::App& app) {
                   "also write every video frame as PNG into this directory");
   run->add_flag("--figures", r.figures, "write the paper's figures (PNG) into DIR/figures");
   run->add_flag("!--no-progress", r.progress, "no progress on stderr");
+  run->add_flag("--check", args->check_only,
+                "only check the options, the scenario and the input files, then exit (0 = valid)");
   return [args] { return execute(*args); };
 }
 

@@ -67,13 +67,14 @@ void parseTraci(const std::string& spec, ResolvedInputs& in) {
 ResolvedInputs resolveInputs(const ChaseRequest& r) {
   int traffic_inputs = !r.sumocfg.empty() + !r.osm.empty() + !r.trajectory.empty();
   if (!r.net.empty() && (!r.sumocfg.empty() || !r.osm.empty()))
-    throw InputError("--net cannot be combined with --sumocfg or --osm (the network would be ambiguous)");
-  if (traffic_inputs > 1)
-    throw InputError("choose one of --sumocfg, --osm and --trajectory");
+    throw InputError(
+        "--net cannot be combined with --sumocfg or --osm (the network would be ambiguous)");
+  if (traffic_inputs > 1) throw InputError("choose one of --sumocfg, --osm and --trajectory");
   if (!r.traci.empty() && !r.trajectory.empty())
     throw InputError("--traci cannot be combined with --trajectory");
   if (!r.target.empty() && !r.trajectory.empty())
-    throw InputError("--target cannot be combined with --trajectory (the trajectory is the target)");
+    throw InputError(
+        "--target cannot be combined with --trajectory (the trajectory is the target)");
   if (!(r.duration_s > 0) || !std::isfinite(r.duration_s))
     throw InputError("--duration must be a positive number of seconds");
   if (r.laws.empty()) throw InputError("--guidance: no guidance law selected");
@@ -119,11 +120,20 @@ std::string xmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -146,8 +156,10 @@ void writeReplayConfig(const fs::path& sumo_dir, const std::string& net,
     << "\"/>\n    <step-length value=\"" << s.sumo_step_s << "\"/>\n  </time>\n"
     << "  <processing>\n    <time-to-teleport value=\"" << static_cast<int>(s.time_to_teleport_s)
     << "\"/>\n    <ignore-route-errors value=\"true\"/>\n  </processing>\n"
-    << "  <random_number>\n    <seed value=\"" << (seed % 2147483647) << "\"/>\n  </random_number>\n"
-    << "  <report>\n    <no-step-log value=\"true\"/>\n    <no-warnings value=\"true\"/>\n  </report>\n"
+    << "  <random_number>\n    <seed value=\"" << (seed % 2147483647)
+    << "\"/>\n  </random_number>\n"
+    << "  <report>\n    <no-step-log value=\"true\"/>\n    <no-warnings value=\"true\"/>\n  "
+       "</report>\n"
     << "</configuration>\n";
   writeFileAtomically((sumo_dir / "run.sumocfg").string(), x.str());
 }
@@ -159,7 +171,8 @@ void writeTargetRoute(const fs::path& path, const TrafficSource& source) {
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n"
     << "  <!-- the edges the target drove, in order -->\n"
     << "  <vehicle id=\"" << xmlEscape(source.targetId()) << "\" depart=\""
-    << source.targetDepartTime() << "\" departLane=\"best\" departPos=\"base\" departSpeed=\"max\">\n"
+    << source.targetDepartTime()
+    << "\" departLane=\"best\" departPos=\"base\" departSpeed=\"max\">\n"
     << "    <route edges=\"" << edges << "\"/>\n  </vehicle>\n</routes>\n";
   writeFileAtomically(path.string(), x.str());
 }
@@ -340,6 +353,15 @@ std::string defaultNetworkPath() {
   return STANDOFF_DEFAULT_NET;
 }
 
+void checkChaseRequest(const ChaseRequest& r) {
+  try {
+    validateScenario(r.scenario);
+  } catch (const ScenarioError& e) {
+    throw InputError(e.what());
+  }
+  resolveInputs(r);
+}
+
 nlohmann::json runChase(const ChaseRequest& r) {
   const auto t_start = Clock::now();
   const Scenario& s = r.scenario;
@@ -354,7 +376,8 @@ nlohmann::json runChase(const ChaseRequest& r) {
   const fs::path sumo_dir = out / "sumo";
   std::error_code ec;
   fs::create_directories(sumo_dir, ec);
-  if (ec) throw InputError("--out " + r.out_dir + ": cannot create the directory (" + ec.message() + ")");
+  if (ec)
+    throw InputError("--out " + r.out_dir + ": cannot create the directory (" + ec.message() + ")");
   // A summary from an earlier run in this directory must not outlive a failure of this one.
   fs::remove(out / "summary.json", ec);
   writeFileAtomically((out / "scenario.yaml").string(), scenarioToYaml(s));
@@ -373,7 +396,8 @@ nlohmann::json runChase(const ChaseRequest& r) {
 
   // Both laws start from the same placement around the target's first position.
   const TargetTruth first = source->current();
-  const auto placement = initialPlacement(first.position, s, deriveSeed(r.seed, SeedStream::Placement));
+  const auto placement =
+      initialPlacement(first.position, s, deriveSeed(r.seed, SeedStream::Placement));
   std::vector<Team> teams;
   std::vector<MetricsAccumulator> metrics;
   std::vector<FaultAccumulator> faults;
@@ -391,7 +415,8 @@ nlohmann::json runChase(const ChaseRequest& r) {
   std::unique_ptr<render::ChaseVideo> video;
   double render_s = 0;
   if (!r.video.path.empty()) {
-    if (!in.network) throw InputError("--video needs a road network (give --net with --trajectory)");
+    if (!in.network)
+      throw InputError("--video needs a road network (give --net with --trajectory)");
     render::RenderOptions ro;
     ro.output_path = r.video.path;
     ro.width = r.video.width;

@@ -19,10 +19,10 @@ struct InputError : std::runtime_error {
 };
 
 struct VideoRequest {
-  std::string path;     // empty: no video
+  std::string path;  // empty: no video
   int width = 1280, height = 720;
   double fps = 30;
-  double speed = 4;     // simulated seconds per video second
+  double speed = 4;  // simulated seconds per video second
   std::string frames_dir;
   bool whole_network = false;
 };
@@ -46,5 +46,10 @@ std::string defaultNetworkPath();
 // Runs the chase and writes its outputs; returns the summary. Throws InputError (exit 2) or
 // SimulationError (exit 3); on either, no summary.json is left behind.
 nlohmann::json runChase(const ChaseRequest& request);
+
+// What runChase checks before it simulates (scenario ranges, the input files, the network), and
+// nothing else: no SUMO, no outputs. Throws InputError like runChase. A batch calls it once
+// (`standoff run --check`) so that a mistake fails the batch at once, not each of its runs.
+void checkChaseRequest(const ChaseRequest& request);
 
 }  // namespace standoff::cosim

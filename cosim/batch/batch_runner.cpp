@@ -45,8 +45,38 @@ std::vector<std::string> workerArgv(const BatchOptions& o, const std::string& ex
                                    dir, "--duration", duration, "--no-progress"};
   argv.insert(argv.end(), o.run_args.begin(), o.run_args.end());
   // The hook's key does not exist, so the worker fails the real way: exit 2 with a message.
-  if (run == o.forced_failure_run) argv.insert(argv.end(), {"--set", "batch.forced_failure=1"});
+  if (run >= 0 && run == o.forced_failure_run)
+    argv.insert(argv.end(), {"--set", "batch.forced_failure=1"});
   return argv;
+}
+
+// `standoff run --check` with the batch's run arguments: a bad option, scenario key or input file
+// would fail every run the same way, so it fails the batch at once (exit 2) instead.
+void preflight(const BatchOptions& o, const std::string& exe) {
+  const std::string dir = o.out_dir + "/preflight";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  std::vector<std::string> argv = workerArgv(o, exe, -1, batchRunSeed(o.seed, 0), dir);
+  argv.push_back("--check");
+  ChildProcess child = ChildProcess::spawn(argv, dir + "/stderr.log");
+  ChildExit exit;
+  const Clock::time_point start = Clock::now();
+  while (!child.poll(exit)) {
+    if (secondsSince(start) > 600) {  // an --osm conversion may take a while, never forever
+      child.kill();
+      while (!child.poll(exit)) sleepMilliseconds(50);
+      break;
+    }
+    sleepMilliseconds(20);
+  }
+  std::string message = lastNonEmptyLine(dir + "/stderr.log");
+  fs::remove_all(dir, ec);
+  if (exit.signalled || exit.exit_code != 0) {
+    const std::string prefix = "standoff: ";
+    if (message.compare(0, prefix.size(), prefix) == 0) message = message.substr(prefix.size());
+    throw BatchError(message.empty() ? "the run arguments were refused (standoff run --check)"
+                                     : message);
+  }
 }
 
 const char* signalName(int sig) {
@@ -151,8 +181,10 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
   std::error_code ec;
   fs::create_directories(o.out_dir + "/runs", ec);
   if (ec) throw BatchError(o.out_dir + ": cannot create the output directory: " + ec.message());
-  checkOrWriteIdentity(o);
   const std::string exe = o.executable.empty() ? currentExecutablePath() : o.executable;
+  // Before the identity is written, so that the corrected command can run in the same DIR.
+  preflight(o, exe);
+  checkOrWriteIdentity(o);
   const double timeout_s = o.effectiveRunTimeout();
 
   RunLog log(o.out_dir + "/runs.jsonl");

@@ -179,6 +179,20 @@ TEST_F(BatchE2e, AFailingRunIsRecordedAndTheBatchCompletes) {
   EXPECT_NE(readText(dir + "/report.md").find("batch.forced_failure"), std::string::npos);
 }
 
+TEST_F(BatchE2e, ABadScenarioKeyFailsTheBatchAtOnceAndTheFixedCommandRuns) {
+  // A mistake every run would share is caught by one `standoff run --check` before any run, and
+  // leaves nothing behind that would make the corrected command a "different batch".
+  const std::string dir = freshTestDir("badkey");
+  const BatchCliResult bad =
+      runStandoffCli(with(smallBatchArgs(dir, 2), {"--set", "nmpc.horizon_typo=8"}));
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("nmpc.horizon_typo"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/runs.jsonl") &&
+               !deterministicRecords(dir + "/runs.jsonl").empty());
+  const BatchCliResult fixed = runStandoffCli(smallBatchArgs(dir, 1));
+  EXPECT_EQ(fixed.exit_code, 0) << fixed.err;
+}
+
 TEST_F(BatchE2e, ARunOverItsTimeoutIsRecordedAsFailed) {
   const std::string dir = freshTestDir("timeout");
   const BatchCliResult r = runStandoffCli(with(smallBatchArgs(dir, 1), {"--run-timeout", "0.001"}));
