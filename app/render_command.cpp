@@ -36,7 +36,8 @@ struct BadInput : std::runtime_error {
 nlohmann::json readSummary(const fs::path& run_dir) {
   const fs::path p = run_dir / "summary.json";
   std::ifstream in(p);
-  if (!in) throw BadInput(p.string() + ": cannot open (is " + run_dir.string() + " a finished run?)");
+  if (!in)
+    throw BadInput(p.string() + ": cannot open (is " + run_dir.string() + " a finished run?)");
   try {
     return nlohmann::json::parse(in);
   } catch (const std::exception& e) {
@@ -93,15 +94,20 @@ int execute(const RenderArgs& a) {
 
 Action addRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand("render", "re-render a finished run's video from its recorded outputs");
+  CLI::App* cmd =
+      app.add_subcommand("render", "re-render a finished run's video from its recorded outputs");
   cmd->add_option("RUN_DIR", args->run_dir, "the output directory of a `standoff run`")->required();
   cmd->add_option("--out", args->out, "video path (default RUN_DIR/chase.mp4)");
-  cmd->add_option("--guidance", args->guidance, "nmpc, lvfg or both (side by side)")->capture_default_str();
+  cmd->add_option("--guidance", args->guidance, "nmpc, lvfg or both (side by side)")
+      ->capture_default_str();
   cmd->add_option("--size", args->size, "frame size WxH")->capture_default_str();
   cmd->add_option("--fps", args->fps, "frames per second")->capture_default_str();
-  cmd->add_option("--speed", args->speed, "simulated seconds per video second")->capture_default_str();
-  cmd->add_option("--frames", args->frames_dir, "also write every frame as PNG into this directory");
-  cmd->add_flag("--whole-network", args->whole_network, "show the whole network instead of following the target");
+  cmd->add_option("--speed", args->speed, "simulated seconds per video second")
+      ->capture_default_str();
+  cmd->add_option("--frames", args->frames_dir,
+                  "also write every frame as PNG into this directory");
+  cmd->add_flag("--whole-network", args->whole_network,
+                "show the whole network instead of following the target");
   cmd->add_flag("--figures", args->figures, "also write the paper's figures into RUN_DIR/figures");
   return [args] { return execute(*args); };
 }

@@ -37,7 +37,9 @@ void Link::send(const AgentMessage& message, int step) {
 
 std::vector<AgentMessage> Link::deliver(int receiver, int step) {
   std::vector<AgentMessage> out;
-  auto arrived = [&](const InFlight& f) { return f.receiver == receiver && f.arrival_step <= step; };
+  auto arrived = [&](const InFlight& f) {
+    return f.receiver == receiver && f.arrival_step <= step;
+  };
   for (const InFlight& f : in_flight_) {
     if (!arrived(f)) continue;
     auto same = std::find_if(out.begin(), out.end(),

@@ -15,11 +15,11 @@ namespace standoff::cosim {
 // What one agent tells the others each control step.
 struct AgentMessage {
   int sender = -1;
-  int sent_step = -1;                       // control step at which it was sent
-  Eigen::Matrix<double, 5, 1> state;        // sender's UAV state (x, y, psi, v, omega)
-  std::vector<Eigen::Vector2d> plan;        // sender's last optimal control sequence (u0 first)
-  bool has_track = false;                   // false until the sender's EKF has a track
-  tracking::Track track;                    // sender's local (unfused) target track
+  int sent_step = -1;                 // control step at which it was sent
+  Eigen::Matrix<double, 5, 1> state;  // sender's UAV state (x, y, psi, v, omega)
+  std::vector<Eigen::Vector2d> plan;  // sender's last optimal control sequence (u0 first)
+  bool has_track = false;             // false until the sender's EKF has a track
+  tracking::Track track;              // sender's local (unfused) target track
 };
 
 struct LinkOptions {

@@ -23,7 +23,8 @@ std::vector<guidance::UavState> initialPlacement(const Eigen::Vector2d& target, 
                 (s.placement_max_range_factor - s.placement_min_range_factor) * unit(rng));
     const double heading = M_PI * (2 * unit(rng) - 1);
     guidance::UavState x;
-    x << target.x() + range * std::cos(theta), target.y() + range * std::sin(theta), heading, s.v0, 0.0;
+    x << target.x() + range * std::cos(theta), target.y() + range * std::sin(theta), heading, s.v0,
+        0.0;
     team.push_back(x);
     theta += min_gap + (2 * M_PI - n * min_gap) * share[i] / total;
   }

@@ -38,15 +38,34 @@ const std::vector<Key>& keyTable() {
       {"name", &Scenario::name, -kInf, kInf, false, {}, "scenario name (free text)"},
       {"control.Ts", &Scenario::Ts, 0, 10, true, {}, "control and radar period, s"},
       {"control.sumo_step_s", &Scenario::sumo_step_s, 0, 1, true, {}, "SUMO step, s"},
-      {"control.warmup_s", &Scenario::warmup_s, 0, kInf, false, {}, "metrics start at t >= warmup_s"},
+      {"control.warmup_s",
+       &Scenario::warmup_s,
+       0,
+       kInf,
+       false,
+       {},
+       "metrics start at t >= warmup_s"},
       {"target_model.alpha", &Scenario::alpha, 0, 100, true, {}, "Singer correlation, 1/s"},
-      {"target_model.sigma_a", &Scenario::sigma_a, 0, 100, true, {}, "Singer acceleration sigma, m/s^2"},
+      {"target_model.sigma_a",
+       &Scenario::sigma_a,
+       0,
+       100,
+       true,
+       {},
+       "Singer acceleration sigma, m/s^2"},
       {"radar.sigma_r_m", &Scenario::radar_sigma_r_m, 0, 1e4, true, {}, "range noise per UAV, m"},
-      {"radar.sigma_phi_deg", &Scenario::radar_sigma_phi_deg, 0, 90, true, {}, "azimuth noise per UAV, deg"},
+      {"radar.sigma_phi_deg",
+       &Scenario::radar_sigma_phi_deg,
+       0,
+       90,
+       true,
+       {},
+       "azimuth noise per UAV, deg"},
       {"radar.max_range_m", &Scenario::radar_max_range_m, 0, kInf, false, {}, "0 = unlimited"},
       {"radar.detection_probability", &Scenario::radar_detection_probability, 0, 1, true},
       {"ekf.init_velocity_sigma_mps", &Scenario::ekf_init_velocity_sigma_mps, 0, 1e3, true},
-      {"ekf.init_acceleration_sigma_mps2", &Scenario::ekf_init_acceleration_sigma_mps2, 0, 1e3, true},
+      {"ekf.init_acceleration_sigma_mps2", &Scenario::ekf_init_acceleration_sigma_mps2, 0, 1e3,
+       true},
       {"ekf.gate_probability", &Scenario::ekf_gate_probability, 0, 1, false, {}, "0 = no gate"},
       {"fusion.enabled", &Scenario::fusion},
       {"uav.count", &Scenario::uavs, 2, 16},
@@ -55,16 +74,32 @@ const std::vector<Key>& keyTable() {
       {"uav.wmax", &Scenario::wmax, 0, 10, true, {}, "|u_omega| limit, rad/s"},
       {"uav.tau_v", &Scenario::tau_v, 0, 100, true},
       {"uav.tau_w", &Scenario::tau_w, 0, 100, true},
-      {"uav.hard_limits", &Scenario::hard_limits, -kInf, kInf, false, {}, "the aircraft saturates commands"},
+      {"uav.hard_limits",
+       &Scenario::hard_limits,
+       -kInf,
+       kInf,
+       false,
+       {},
+       "the aircraft saturates commands"},
       {"uav.truth_substeps", &Scenario::truth_substeps, 1, 1000},
       {"standoff.rd", &Scenario::rd, 0, 1e5, true, {}, "desired standoff distance, m"},
       {"standoff.rc", &Scenario::rc, 0, 1e4, true, {}, "collision radius, m"},
       {"nmpc.horizon", &Scenario::nmpc_horizon, 1, 32, false, {}, "N"},
       {"nmpc.solver", &Scenario::nmpc_solver, -kInf, kInf, false, {"paper", "lm"}},
       {"nmpc.prediction", &Scenario::nmpc_prediction, -kInf, kInf, false, {"euler", "exact_lag"}},
-      {"nmpc.phase_term", &Scenario::nmpc_phase_term, -kInf, kInf, false, {"paper", "angular"},
+      {"nmpc.phase_term",
+       &Scenario::nmpc_phase_term,
+       -kInf,
+       kInf,
+       false,
+       {"paper", "angular"},
        "paper: eq. 29's inner product (scaled by the ranges); angular: 1 - cos of the gap error"},
-      {"nmpc.orbit_restart", &Scenario::nmpc_orbit_restart, -kInf, kInf, false, {},
+      {"nmpc.orbit_restart",
+       &Scenario::nmpc_orbit_restart,
+       -kInf,
+       kInf,
+       false,
+       {},
        "also solve from the nominal orbit, keep the better"},
       {"nmpc.pr", &Scenario::nmpc_pr, 0, kInf},
       {"nmpc.pd", &Scenario::nmpc_pd, 0, kInf},
@@ -91,7 +126,13 @@ const std::vector<Key>& keyTable() {
       {"placement.min_range_factor", &Scenario::placement_min_range_factor, 0, 100, true},
       {"placement.max_range_factor", &Scenario::placement_max_range_factor, 0, 100, true},
       {"placement.min_phase_gap_deg", &Scenario::placement_min_phase_gap_deg, 0, 180},
-      {"traffic.period_s", &Scenario::traffic_period_s, 0, kInf, false, {}, "0 = no background traffic"},
+      {"traffic.period_s",
+       &Scenario::traffic_period_s,
+       0,
+       kInf,
+       false,
+       {},
+       "0 = no background traffic"},
       {"traffic.warmup_s", &Scenario::traffic_warmup_s, 0, kInf},
       {"traffic.target_min_route_m", &Scenario::target_min_route_m, 0, kInf},
       {"traffic.target_continuous", &Scenario::target_continuous},
@@ -185,7 +226,8 @@ void applyYamlNode(Scenario& s, const YAML::Node& node, const std::string& prefi
     if (!key) unknownKey(name, file + ": ");
     if (value.IsSequence()) {
       if (!std::holds_alternative<ListField>(key->field))
-        throw ScenarioError(file + ": scenario key '" + name + "' takes a single value, not a list");
+        throw ScenarioError(file + ": scenario key '" + name +
+                            "' takes a single value, not a list");
       std::string joined;
       for (const auto& v : value) joined += (joined.empty() ? "" : ",") + v.as<std::string>();
       setFromText(s, *key, joined);
@@ -294,14 +336,16 @@ void validateScenario(const Scenario& s) {
             }
           } else if constexpr (std::is_same_v<F, ListField>) {
             if ((s.*field).empty())
-              throw ScenarioError("scenario key '" + std::string(key.name) + "' needs at least one value");
+              throw ScenarioError("scenario key '" + std::string(key.name) +
+                                  "' needs at least one value");
             for (double v : s.*field) checkRange(key, v);
           }
         },
         key.field);
   }
   if (s.placement_max_range_factor < s.placement_min_range_factor)
-    throw ScenarioError("scenario key 'placement.max_range_factor' is below placement.min_range_factor");
+    throw ScenarioError(
+        "scenario key 'placement.max_range_factor' is below placement.min_range_factor");
   if (s.placement_min_phase_gap_deg * s.uavs > 360.0 * 0.9)
     throw ScenarioError("scenario key 'placement.min_phase_gap_deg' is too large for uav.count");
   if (s.fault_uav >= s.uavs)
@@ -322,12 +366,14 @@ void validateScenario(const Scenario& s) {
         "loss_probability <= L / (L + 1))");
   const double steps = s.Ts / s.sumo_step_s;
   if (std::fabs(steps - std::round(steps)) > 1e-9)
-    throw ScenarioError("scenario key 'control.Ts' must be a whole multiple of control.sumo_step_s");
+    throw ScenarioError(
+        "scenario key 'control.Ts' must be a whole multiple of control.sumo_step_s");
 }
 
 std::string scenarioToYaml(const Scenario& s) {
   std::ostringstream out;
-  out << "# standoff effective scenario: `standoff run --config THIS_FILE --seed N` repeats the run\n";
+  out << "# standoff effective scenario: `standoff run --config THIS_FILE --seed N` repeats the "
+         "run\n";
   std::string section;
   for (const Key& key : keyTable()) {
     const std::string name = key.name;

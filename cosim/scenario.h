@@ -13,18 +13,18 @@ struct Scenario {
   std::string name = "default";
 
   // Timing.
-  double Ts = 0.5;            // control and radar period, s (Table 1)
-  double sumo_step_s = 0.1;   // SUMO step length, s
-  double warmup_s = 60;       // metrics ignore control steps with t < warmup_s
+  double Ts = 0.5;           // control and radar period, s (Table 1)
+  double sumo_step_s = 0.1;  // SUMO step length, s
+  double warmup_s = 60;      // metrics ignore control steps with t < warmup_s
 
   // Target model for the EKF (Singer).
-  double alpha = 0.6;    // 1/s (Table 1)
-  double sigma_a = 0.66; // m/s^2 (Table 1)
+  double alpha = 0.6;     // 1/s (Table 1)
+  double sigma_a = 0.66;  // m/s^2 (Table 1)
 
   // Radars, one entry per UAV (cycled when the team is larger). Eqs. 67-68.
   std::vector<double> radar_sigma_r_m{5.0, 7.5};
   std::vector<double> radar_sigma_phi_deg{3.5, 2.0};
-  double radar_max_range_m = 0;          // 0 = unlimited
+  double radar_max_range_m = 0;  // 0 = unlimited
   double radar_detection_probability = 1.0;
 
   // EKF.
@@ -37,13 +37,13 @@ struct Scenario {
 
   // Team and aircraft (Table 1).
   int uavs = 2;
-  double v0 = 40;       // nominal and LVFG desired speed, m/s
-  double vmax = 10;     // |u_v - v0| <= vmax, m/s
-  double wmax = 0.2;    // |u_omega| <= wmax, rad/s
+  double v0 = 40;     // nominal and LVFG desired speed, m/s
+  double vmax = 10;   // |u_v - v0| <= vmax, m/s
+  double wmax = 0.2;  // |u_omega| <= wmax, rad/s
   double tau_v = 1.0 / 3.0;
   double tau_w = 1.0 / 3.0;
-  bool hard_limits = true;   // the aircraft saturates its commands (false: the paper's soft limits)
-  int truth_substeps = 10;   // RK4 sub-steps per Ts for the flown aircraft
+  bool hard_limits = true;  // the aircraft saturates its commands (false: the paper's soft limits)
+  int truth_substeps = 10;  // RK4 sub-steps per Ts for the flown aircraft
 
   // Standoff geometry (Table 1).
   double rd = 500;  // desired standoff distance, m
@@ -84,11 +84,11 @@ struct Scenario {
   double placement_min_phase_gap_deg = 60;  // between any two UAVs
 
   // Traffic.
-  double traffic_period_s = 2.0;        // one background trip every period (randomTrips -p)
-  double traffic_warmup_s = 120;        // SUMO runs this long before the target departs
-  double target_min_route_m = 2000;     // a random target's first route is at least this long
-  bool target_continuous = true;        // a random target gets new destinations until the end
-  double time_to_teleport_s = 300;      // SUMO --time-to-teleport
+  double traffic_period_s = 2.0;     // one background trip every period (randomTrips -p)
+  double traffic_warmup_s = 120;     // SUMO runs this long before the target departs
+  double target_min_route_m = 2000;  // a random target's first route is at least this long
+  bool target_continuous = true;     // a random target gets new destinations until the end
+  double time_to_teleport_s = 300;   // SUMO --time-to-teleport
 
   double nmpcQr() const { return nmpc_qr < 0 ? nmpc_pr / nmpc_horizon : nmpc_qr; }
   double nmpcQd() const { return nmpc_qd < 0 ? nmpc_pd / nmpc_horizon : nmpc_qd; }

@@ -12,7 +12,13 @@ inline uint64_t splitmix64(uint64_t x) {
   return x ^ (x >> 31);
 }
 
-enum class SeedStream : uint64_t { Route = 1, Placement = 2, Link = 3, Radar = 100, BatchRun = 1000 };
+enum class SeedStream : uint64_t {
+  Route = 1,
+  Placement = 2,
+  Link = 3,
+  Radar = 100,
+  BatchRun = 1000
+};
 
 inline uint64_t deriveSeed(uint64_t seed, SeedStream stream, uint64_t index = 0) {
   return splitmix64(splitmix64(seed) ^ splitmix64(static_cast<uint64_t>(stream) + index));

@@ -36,7 +36,8 @@ SumoConfigFiles readSumoConfig(const std::string& path) {
     throw std::runtime_error(path + ": no such SUMO configuration file");
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
-    throw std::runtime_error(path + ": not a readable XML file (" + std::string(doc.ErrorStr()) + ")");
+    throw std::runtime_error(path + ": not a readable XML file (" + std::string(doc.ErrorStr()) +
+                             ")");
   const tinyxml2::XMLElement* root = doc.RootElement();
   if (!root || std::string(root->Name()) != "configuration")
     throw std::runtime_error(path + ": not a SUMO configuration (no <configuration> root)");

@@ -22,7 +22,8 @@ class HandshakeWatchdog {
   HandshakeWatchdog(std::string where, double seconds) : where_(std::move(where)) {
     thread_ = std::thread([this, seconds] {
       std::unique_lock<std::mutex> lock(mutex_);
-      if (!done_cv_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return done_; })) {
+      if (!done_cv_.wait_for(lock, std::chrono::duration<double>(seconds),
+                             [this] { return done_; })) {
         std::fprintf(stderr, "standoff: %s: no answer from a SUMO server within %.0f s\n",
                      where_.c_str(), seconds);
         std::fflush(stderr);
@@ -90,8 +91,8 @@ class TraciSource : public detail::SumoSource<LibtraciApi> {
 
 }  // namespace
 
-std::unique_ptr<TrafficSource> makeTraciSource(const TrafficRequest& request, const std::string& host,
-                                               int port) {
+std::unique_ptr<TrafficSource> makeTraciSource(const TrafficRequest& request,
+                                               const std::string& host, int port) {
   return std::make_unique<TraciSource>(request, host, port, 1);
 }
 

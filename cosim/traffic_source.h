@@ -14,29 +14,29 @@ namespace standoff::cosim {
 
 // The target's truth at one instant, in SUMO network coordinates.
 struct TargetTruth {
-  double t = 0;                       // seconds since the chase began
-  Eigen::Vector2d position{0, 0};     // CENTRE of the car, m
-  Eigen::Vector2d velocity{0, 0};     // m/s
-  double heading_rad = 0;             // from the x axis, counter-clockwise
+  double t = 0;                    // seconds since the chase began
+  Eigen::Vector2d position{0, 0};  // CENTRE of the car, m
+  Eigen::Vector2d velocity{0, 0};  // m/s
+  double heading_rad = 0;          // from the x axis, counter-clockwise
   double speed_mps = 0;
-  std::string edge;                   // current edge ("" when unknown)
+  std::string edge;  // current edge ("" when unknown)
 };
 
 enum class DriveEnd { Running, Arrived, Teleported };
 
 // What a run's traffic needs to start.
 struct TrafficRequest {
-  std::string net_path;       // .net.xml(.gz); may be empty with a sumocfg
-  std::string sumocfg_path;   // user's SUMO configuration, or empty
+  std::string net_path;                  // .net.xml(.gz); may be empty with a sumocfg
+  std::string sumocfg_path;              // user's SUMO configuration, or empty
   std::vector<std::string> route_files;  // background traffic generated for this run
-  std::string target_id;      // follow this vehicle; empty = a new car on a random route
+  std::string target_id;                 // follow this vehicle; empty = a new car on a random route
   uint64_t seed = 1;
   double step_s = 0.1;
-  double traffic_warmup_s = 120;     // SUMO time before a random target departs
+  double traffic_warmup_s = 120;  // SUMO time before a random target departs
   double target_min_route_m = 2000;
   bool target_continuous = true;
   double time_to_teleport_s = 300;
-  std::string log_path;       // SUMO's message log
+  std::string log_path;  // SUMO's message log
 };
 
 // Raised for SUMO failures (exit 3) as opposed to bad input (exit 2).
@@ -58,18 +58,18 @@ class TrafficSource {
   virtual const TargetTruth& current() const = 0;
   virtual DriveEnd driveEnd() const = 0;
   // Everything the summary wants to know about the drive so far.
-  virtual std::string sourceName() const = 0;   // libsumo | traci | trajectory
+  virtual std::string sourceName() const = 0;  // libsumo | traci | trajectory
   virtual std::string targetId() const = 0;
-  virtual double routeLengthM() const = 0;      // distance driven, m
+  virtual double routeLengthM() const = 0;  // distance driven, m
   // The edges the target drove, in order (for the replayable route file); empty if unknown.
   virtual std::vector<std::string> drivenEdges() const { return {}; }
-  virtual double targetDepartTime() const { return 0; }   // SUMO time the chase began
+  virtual double targetDepartTime() const { return 0; }  // SUMO time the chase began
   virtual void close() {}
 };
 
 std::unique_ptr<TrafficSource> makeLibsumoSource(const TrafficRequest& request);
-std::unique_ptr<TrafficSource> makeTraciSource(const TrafficRequest& request, const std::string& host,
-                                               int port);
+std::unique_ptr<TrafficSource> makeTraciSource(const TrafficRequest& request,
+                                               const std::string& host, int port);
 std::unique_ptr<TrafficSource> makeTrajectorySource(const std::string& csv_path);
 
 }  // namespace standoff::cosim

@@ -72,7 +72,8 @@ std::vector<Sample> readTrajectory(const std::string& path, bool& has_kinematics
       throw TrafficInputError(where + "time must increase strictly (t = " + cells[0] + ")");
     samples.push_back({v[0], v[1], v[2], v[3], v[4]});
   }
-  if (samples.size() < 2) throw TrafficInputError(path + ": a trajectory needs at least two samples");
+  if (samples.size() < 2)
+    throw TrafficInputError(path + ": a trajectory needs at least two samples");
   return samples;
 }
 
@@ -118,12 +119,13 @@ class TrajectorySource : public TrafficSource {
       truth_.speed_mps = a.speed + w * (b.speed - a.speed);
       const double dh = std::remainder(b.heading - a.heading, 2 * M_PI);
       truth_.heading_rad = std::remainder(a.heading + w * dh, 2 * M_PI);
-      truth_.velocity =
-          truth_.speed_mps * Eigen::Vector2d(std::cos(truth_.heading_rad), std::sin(truth_.heading_rad));
+      truth_.velocity = truth_.speed_mps *
+                        Eigen::Vector2d(std::cos(truth_.heading_rad), std::sin(truth_.heading_rad));
     } else {
       truth_.velocity = Eigen::Vector2d(b.x - a.x, b.y - a.y) / (b.t - a.t);
       truth_.speed_mps = truth_.velocity.norm();
-      if (truth_.speed_mps > 1e-6) truth_.heading_rad = std::atan2(truth_.velocity.y(), truth_.velocity.x());
+      if (truth_.speed_mps > 1e-6)
+        truth_.heading_rad = std::atan2(truth_.velocity.y(), truth_.velocity.x());
     }
   }
 

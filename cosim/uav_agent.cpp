@@ -14,7 +14,8 @@ using guidance::ControlSequence;
 using guidance::PositionSequence;
 
 double microsecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 }  // namespace
@@ -47,8 +48,8 @@ void UavAgent::sense(const Eigen::Vector2d& target_true) {
   last_range_.reset();
   if (z) {
     const tracking::UpdateStatus status = ekf_.update(*z, own, radar_.noiseCovariance());
-    measured_ = status == tracking::UpdateStatus::Accepted ||
-                status == tracking::UpdateStatus::Initialised;
+    measured_ =
+        status == tracking::UpdateStatus::Accepted || status == tracking::UpdateStatus::Initialised;
     last_range_ = z->range_m;
   }
 }
@@ -85,7 +86,8 @@ tracking::Track UavAgent::partnerTrackNow(const AgentMessage& m, int step) const
   return t;
 }
 
-void UavAgent::predictPartnerPositions(const AgentMessage& m, int step, PositionSequence& out) const {
+void UavAgent::predictPartnerPositions(const AgentMessage& m, int step,
+                                       PositionSequence& out) const {
   // The plan in a message was computed one step before it was sent, and the message may be old:
   // shift it by one (eq. 58) and roll the partner forward past its age, then keep k = 0..N.
   const int N = config_.nmpc.horizon;
@@ -136,7 +138,8 @@ AgentDecision UavAgent::decide(int step) {
     // Nothing known of the target yet: hold a nominal orbit until a detection arrives.
     d.command = Control(config_.limits.v0, config_.limits.v0 / config_.nmpc.rd);
   } else {
-    const AgentDecision law = config_.law == Law::Nmpc ? decideNmpc(d.fused) : decideLvfg(d.fused, step);
+    const AgentDecision law =
+        config_.law == Law::Nmpc ? decideNmpc(d.fused) : decideLvfg(d.fused, step);
     d.command = law.command;
     d.solve_us = law.solve_us;
     d.iterations = law.iterations;
@@ -189,7 +192,8 @@ AgentDecision UavAgent::decideLvfg(const tracking::Track& fused, int step) {
   const guidance::LvfgCommand cmd =
       guidance::lvfgCommand(state_, target, target_vel, gap, desired, config_.lvfg, config_.limits);
   AgentDecision d;
-  d.command = cmd.commanded;  // before saturation: limit_violation_frac reports how often LVFG asks for more
+  d.command = cmd.commanded;  // before saturation: limit_violation_frac reports how often LVFG asks
+                              // for more
   // The LVFG "plan" sent to partners is its current command held over the horizon.
   plan_.colwise() = d.command;
   d.solve_us = microsecondsSince(start);
@@ -197,8 +201,8 @@ AgentDecision UavAgent::decideLvfg(const tracking::Track& fused, int step) {
 }
 
 void UavAgent::fly(const Control& flown) {
-  state_ = guidance::integrateTruth(state_, flown, config_.Ts, config_.truth_substeps,
-                                    config_.dynamics);
+  state_ =
+      guidance::integrateTruth(state_, flown, config_.Ts, config_.truth_substeps, config_.dynamics);
 }
 
 }  // namespace standoff::cosim

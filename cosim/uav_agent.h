@@ -20,7 +20,7 @@ const char* lawName(Law law);
 
 struct AgentConfig {
   Law law = Law::Nmpc;
-  int id = 0;          // slot number; slots are numbered counter-clockwise round the circle
+  int id = 0;  // slot number; slots are numbered counter-clockwise round the circle
   int team_size = 2;
   int timeout_steps = 6;  // a partner silent for more control steps is taken as lost
   double Ts = 0.5;
@@ -41,7 +41,7 @@ struct AgentDecision {
   double solve_us = 0;              // wall time of the guidance computation
   int iterations = 0;
   bool has_estimate = false;
-  tracking::Track fused;            // the track the guidance used
+  tracking::Track fused;  // the track the guidance used
 };
 
 class UavAgent {
@@ -71,7 +71,8 @@ class UavAgent {
   // A partner this agent has a message of and still takes as alive.
   bool heard(int slot) const;
   tracking::Track partnerTrackNow(const AgentMessage& m, int step) const;
-  void predictPartnerPositions(const AgentMessage& m, int step, guidance::PositionSequence& out) const;
+  void predictPartnerPositions(const AgentMessage& m, int step,
+                               guidance::PositionSequence& out) const;
   AgentDecision decideNmpc(const tracking::Track& fused);
   AgentDecision decideLvfg(const tracking::Track& fused, int step);
 

@@ -20,11 +20,11 @@ struct Lane {
 
 struct Edge {
   std::string id;
-  std::string type;      // SUMO edge type (may be empty)
+  std::string type;  // SUMO edge type (may be empty)
   int priority = -1;
-  double length_m = 0;   // of its first lane
-  double speed_mps = 0;  // maximum over its lanes
-  bool internal = false;  // function="internal" (ids starting with ':')
+  double length_m = 0;             // of its first lane
+  double speed_mps = 0;            // maximum over its lanes
+  bool internal = false;           // function="internal" (ids starting with ':')
   bool passenger_allowed = false;  // at least one lane allows vClass passenger
   std::vector<Lane> lanes;
 };
@@ -39,7 +39,7 @@ struct Junction {
 struct RoadNetwork {
   std::string path;
   std::array<double, 4> boundary_m{0, 0, 0, 0};  // convBoundary: xmin, ymin, xmax, ymax
-  std::vector<Edge> edges;  // internal edges included (flagged)
+  std::vector<Edge> edges;                       // internal edges included (flagged)
   std::vector<Junction> junctions;
 
   int nonInternalEdgeCount() const;

@@ -20,7 +20,9 @@ TEST(Metrics, PerfectAntipodalOrbitHasZeroErrors) {
   MetricsAccumulator m(2, MetricsOptions{0, 0.5, 500, 40, 10, 0.2});
   for (int k = 0; k < 10; ++k) {
     const double th = 0.1 * k;
-    m.add(0.5 * k, {0, 0}, {at(500 * std::cos(th), 500 * std::sin(th)), at(-500 * std::cos(th), -500 * std::sin(th))});
+    m.add(
+        0.5 * k, {0, 0},
+        {at(500 * std::cos(th), 500 * std::sin(th)), at(-500 * std::cos(th), -500 * std::sin(th))});
   }
   const LawMetrics r = m.result();
   EXPECT_NEAR(r.mean_standoff_error_m, 0, 1e-9);
@@ -66,7 +68,9 @@ TEST(Metrics, LimitViolationsCountTheLawsOwnCommand) {
 
 TEST(Metrics, ThreeUavPhaseErrorUsesNeighbourGaps) {
   MetricsAccumulator m(3, MetricsOptions{0, 0.5, 500, 40, 10, 0.2});
-  auto polar = [](double deg) { return at(500 * std::cos(deg * M_PI / 180), 500 * std::sin(deg * M_PI / 180)); };
+  auto polar = [](double deg) {
+    return at(500 * std::cos(deg * M_PI / 180), 500 * std::sin(deg * M_PI / 180));
+  };
   m.add(0, {0, 0}, {polar(0), polar(100), polar(240)});  // gaps 100, 140, 120
   EXPECT_NEAR(m.result().mean_phase_error_deg, (20 + 20 + 0) / 3.0, 1e-9);
 }

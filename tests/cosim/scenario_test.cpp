@@ -74,9 +74,12 @@ TEST(Scenario, SetOverridesOneKey) {
 TEST(Scenario, SetRejectsUnknownKeyMalformedAndNonNumeric) {
   Scenario s;
   EXPECT_NE(errorOf([&] { applyOverride(s, "nmpc.nope=1"); }).find("nmpc.nope"), std::string::npos);
-  EXPECT_NE(errorOf([&] { applyOverride(s, "nmpc.horizon"); }).find("KEY=VALUE"), std::string::npos);
-  EXPECT_NE(errorOf([&] { applyOverride(s, "standoff.rd=abc"); }).find("standoff.rd"), std::string::npos);
-  EXPECT_NE(errorOf([&] { applyOverride(s, "nmpc.horizon=2.5"); }).find("integer"), std::string::npos);
+  EXPECT_NE(errorOf([&] { applyOverride(s, "nmpc.horizon"); }).find("KEY=VALUE"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { applyOverride(s, "standoff.rd=abc"); }).find("standoff.rd"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { applyOverride(s, "nmpc.horizon=2.5"); }).find("integer"),
+            std::string::npos);
   EXPECT_NE(errorOf([&] { applyOverride(s, "uav.hard_limits=maybe"); }).find("true or false"),
             std::string::npos);
 }
@@ -86,11 +89,12 @@ TEST(Scenario, OutOfRangeValuesNameTheKey) {
     const char* set;
     const char* key;
   };
-  for (const Case& c : {Case{"nmpc.horizon=0", "nmpc.horizon"}, Case{"standoff.rd=0", "standoff.rd"},
-                        Case{"control.Ts=-1", "control.Ts"}, Case{"radar.sigma_r_m=-5", "radar.sigma_r_m"},
-                        Case{"radar.sigma_phi_deg=1,-2", "radar.sigma_phi_deg"},
-                        Case{"link.loss_probability=1.5", "link.loss_probability"},
-                        Case{"nmpc.solver=ipopt", "nmpc.solver"}, Case{"uav.count=1", "uav.count"}}) {
+  for (const Case& c :
+       {Case{"nmpc.horizon=0", "nmpc.horizon"}, Case{"standoff.rd=0", "standoff.rd"},
+        Case{"control.Ts=-1", "control.Ts"}, Case{"radar.sigma_r_m=-5", "radar.sigma_r_m"},
+        Case{"radar.sigma_phi_deg=1,-2", "radar.sigma_phi_deg"},
+        Case{"link.loss_probability=1.5", "link.loss_probability"},
+        Case{"nmpc.solver=ipopt", "nmpc.solver"}, Case{"uav.count=1", "uav.count"}}) {
     Scenario s;
     applyOverride(s, c.set);
     const std::string msg = errorOf([&] { validateScenario(s); });

@@ -38,8 +38,8 @@ TEST(TrajectorySource, InterpolatesPositionsAndDerivesVelocity) {
 }
 
 TEST(TrajectorySource, UsesGivenSpeedAndHeading) {
-  auto src = makeTrajectorySource(
-      writeTemp("kin.csv", "t,x,y,speed,heading\n0,0,0,3,0.5\n1,1,1,5,0.5\n"));
+  auto src =
+      makeTrajectorySource(writeTemp("kin.csv", "t,x,y,speed,heading\n0,0,0,3,0.5\n1,1,1,5,0.5\n"));
   src->start();
   const TargetTruth& a = src->advance(0.5);
   EXPECT_NEAR(a.speed_mps, 4, 1e-12);
