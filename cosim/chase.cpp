@@ -224,7 +224,16 @@ class StopCounter {
 };
 
 nlohmann::json lawJson(const LawMetrics& m) {
-  return {{"mean_standoff_error_m", m.mean_standoff_error_m},
+  nlohmann::json per_uav = nlohmann::json::array();
+  for (size_t i = 0; i < m.per_uav.size(); ++i)
+    per_uav.push_back({{"uav", i},
+                       {"mean_standoff_error_m", m.per_uav[i].mean_standoff_error_m},
+                       {"uv_consumption", m.per_uav[i].uv_consumption},
+                       {"uw_consumption", m.per_uav[i].uw_consumption},
+                       {"target_rmse_single_m", m.target_rmse_single_m[i]},
+                       {"steps", m.per_uav[i].steps}});
+  return {{"per_uav", per_uav},
+          {"mean_standoff_error_m", m.mean_standoff_error_m},
           {"rms_standoff_error_m", m.rms_standoff_error_m},
           {"mean_phase_error_deg", m.mean_phase_error_deg},
           {"uv_consumption", m.uv_consumption},

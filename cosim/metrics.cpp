@@ -38,6 +38,8 @@ MetricsAccumulator::MetricsAccumulator(int uavs, const MetricsOptions& options)
       options_(options),
       uv_(uavs, 0.0),
       uw_(uavs, 0.0),
+      sum_err_uav_(uavs, 0.0),
+      n_err_uav_(uavs, 0),
       min_sep_(std::numeric_limits<double>::infinity()),
       sum_own2_(uavs, 0.0),
       n_own_(uavs, 0) {}
@@ -58,6 +60,8 @@ void MetricsAccumulator::add(double t, const Eigen::Vector2d& target_true,
     sum_err_ += err;
     sum_err2_ += err * err;
     ++n_err_;
+    sum_err_uav_[i] += err;
+    ++n_err_uav_[i];
     uv_[i] += std::fabs(u.flown.x() - options_.v0) * options_.Ts;
     uw_[i] += std::fabs(u.flown.y()) * options_.Ts;
     if (u.has_estimate) {
@@ -90,6 +94,12 @@ LawMetrics MetricsAccumulator::result() const {
     m.uv_consumption += uv_[i] / uavs_;
     m.uw_consumption += uw_[i] / uavs_;
     m.target_rmse_single_m.push_back(n_own_[i] ? std::sqrt(sum_own2_[i] / n_own_[i]) : 0.0);
+    LawMetrics::PerUav u;
+    u.mean_standoff_error_m = n_err_uav_[i] ? sum_err_uav_[i] / n_err_uav_[i] : 0.0;
+    u.uv_consumption = uv_[i];
+    u.uw_consumption = uw_[i];
+    u.steps = static_cast<int>(n_err_uav_[i]);
+    m.per_uav.push_back(u);
   }
   m.min_separation_m = std::isfinite(min_sep_) ? min_sep_ : 0.0;
   if (n_fused_) m.target_rmse_m = std::sqrt(sum_fused2_ / n_fused_);

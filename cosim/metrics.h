@@ -38,6 +38,13 @@ struct LawMetrics {
   double limit_violation_frac = 0;
   double solve_us_mean = 0, solve_us_p99 = 0;
   int steps = 0;
+  // Per UAV, in slot order (the pooled figures above average these).
+  struct PerUav {
+    double mean_standoff_error_m = 0;
+    double uv_consumption = 0, uw_consumption = 0;
+    int steps = 0;  // steps after warm-up in which it flew (not lost)
+  };
+  std::vector<PerUav> per_uav;
 };
 
 class MetricsAccumulator {
@@ -55,6 +62,8 @@ class MetricsAccumulator {
   double sum_phase_ = 0;
   long n_phase_ = 0;
   std::vector<double> uv_, uw_;
+  std::vector<double> sum_err_uav_;
+  std::vector<long> n_err_uav_;
   double min_sep_;
   double sum_fused2_ = 0;
   long n_fused_ = 0;

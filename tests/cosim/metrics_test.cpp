@@ -41,6 +41,21 @@ TEST(Metrics, StandoffAndPhaseErrorsFollowTheContract) {
   EXPECT_NEAR(r.mean_phase_error_deg, 90, 1e-9);
 }
 
+TEST(Metrics, PerUavFiguresAreEachUavsOwnAndAverageToThePooledOnes) {
+  MetricsAccumulator m(2, MetricsOptions{0, 0.5, 500, 40, 10, 0.2});
+  for (int k = 0; k < 4; ++k) m.add(0.5 * k, {0, 0}, {at(510, 0, 45, 0.1), at(0, 480, 40, -0.1)});
+  const LawMetrics r = m.result();
+  ASSERT_EQ(r.per_uav.size(), 2u);
+  EXPECT_NEAR(r.per_uav[0].mean_standoff_error_m, 10, 1e-9);
+  EXPECT_NEAR(r.per_uav[1].mean_standoff_error_m, 20, 1e-9);
+  EXPECT_NEAR(r.per_uav[0].uv_consumption, 5 * 0.5 * 4, 1e-9);
+  EXPECT_NEAR(r.per_uav[1].uv_consumption, 0, 1e-9);
+  EXPECT_NEAR(r.per_uav[1].uw_consumption, 0.1 * 0.5 * 4, 1e-9);
+  EXPECT_EQ(r.per_uav[0].steps, 4);
+  EXPECT_NEAR((r.per_uav[0].mean_standoff_error_m + r.per_uav[1].mean_standoff_error_m) / 2,
+              r.mean_standoff_error_m, 1e-9);
+}
+
 TEST(Metrics, WarmupStepsAreIgnoredButSeparationCountsThroughout) {
   MetricsAccumulator m(2, MetricsOptions{10, 0.5, 500, 40, 10, 0.2});
   m.add(0, {0, 0}, {at(100, 0), at(105, 0)});  // close pass during warm-up
