@@ -25,6 +25,7 @@
 #include "sumo_net/osm_import.h"
 #include "sumo_net/random_trips.h"
 #include "sumo_net/road_network.h"
+#include "sumo_net/xml_text.h"
 
 namespace standoff::cosim {
 namespace fs = std::filesystem;
@@ -116,29 +117,6 @@ ResolvedInputs resolveInputs(const ChaseRequest& r) {
   return in;
 }
 
-std::string xmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
 
 // DIR/sumo/run.sumocfg: plain `sumo -c` replays the same traffic (background and target).
@@ -146,11 +124,12 @@ void writeReplayConfig(const fs::path& sumo_dir, const std::string& net,
                        const std::vector<std::string>& routes, const Scenario& s, uint64_t seed,
                        double end_time) {
   std::string joined;
-  for (const auto& f : routes) joined += (joined.empty() ? "" : ",") + xmlEscape(f);
+  for (const auto& f : routes) joined += (joined.empty() ? "" : ",") + sumo_net::xmlEscaped(f);
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<!-- written by standoff: `sumo -c run.sumocfg` replays this run's traffic -->\n"
-    << "<configuration>\n  <input>\n    <net-file value=\"" << xmlEscape(absolute(net)) << "\"/>\n";
+    << "<configuration>\n  <input>\n    <net-file value=\"" << sumo_net::xmlEscaped(absolute(net))
+    << "\"/>\n";
   if (!joined.empty()) x << "    <route-files value=\"" << joined << "\"/>\n";
   x << "  </input>\n  <time>\n    <begin value=\"0\"/>\n    <end value=\"" << end_time
     << "\"/>\n    <step-length value=\"" << s.sumo_step_s << "\"/>\n  </time>\n"
@@ -166,11 +145,12 @@ void writeReplayConfig(const fs::path& sumo_dir, const std::string& net,
 
 void writeTargetRoute(const fs::path& path, const TrafficSource& source) {
   std::string edges;
-  for (const auto& e : source.drivenEdges()) edges += (edges.empty() ? "" : " ") + xmlEscape(e);
+  for (const auto& e : source.drivenEdges())
+    edges += (edges.empty() ? "" : " ") + sumo_net::xmlEscaped(e);
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n"
     << "  <!-- the edges the target drove, in order -->\n"
-    << "  <vehicle id=\"" << xmlEscape(source.targetId()) << "\" depart=\""
+    << "  <vehicle id=\"" << sumo_net::xmlEscaped(source.targetId()) << "\" depart=\""
     << source.targetDepartTime()
     << "\" departLane=\"best\" departPos=\"base\" departSpeed=\"max\">\n"
     << "    <route edges=\"" << edges << "\"/>\n  </vehicle>\n</routes>\n";

@@ -16,7 +16,8 @@ add_library(sumo_net STATIC
   shape_text.cpp
   road_network.cpp
   random_trips.cpp
-  osm_import.cpp)
+  osm_import.cpp
+  xml_text.cpp)
 target_include_directories(sumo_net PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sumo_net PUBLIC Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 ZLIB::ZLIB)
 

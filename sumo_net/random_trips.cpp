@@ -8,35 +8,9 @@
 #include <random>
 #include <stdexcept>
 
+#include "sumo_net/xml_text.h"
+
 namespace standoff::sumo_net {
-namespace {
-
-// SUMO ids may contain characters that are special in XML attributes.
-std::string xmlEscaped(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 std::string TripOptions::validate() const {
   if (!std::isfinite(begin_s)) return "begin_s must be finite";
