@@ -7,4 +7,5 @@ standoff_test(sumo_net_test
     bundled_network_test.cpp
     random_trips_test.cpp
     osm_import_test.cpp
+    xml_text_test.cpp
   LIBS sumo_net ZLIB::ZLIB GTest::gmock)
