@@ -15,7 +15,10 @@ add_library(cosim STATIC
   link.cpp
   metrics.cpp
   placement.cpp
+  replay_files.cpp
+  run_inputs.cpp
   scenario.cpp
+  summary_json.cpp
   sumocfg.cpp
   team.cpp
   team_view.cpp

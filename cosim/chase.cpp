@@ -12,20 +12,21 @@
 #include <sstream>
 
 #include "cosim/atomic_file.h"
+#include "cosim/drive_stats.h"
 #include "cosim/fault_metrics.h"
 #include "cosim/metrics.h"
 #include "cosim/placement.h"
+#include "cosim/replay_files.h"
+#include "cosim/run_inputs.h"
+#include "cosim/run_progress.h"
 #include "cosim/seeds.h"
-#include "cosim/sumocfg.h"
+#include "cosim/summary_json.h"
 #include "cosim/team.h"
 #include "cosim/traffic_source.h"
 #include "render/chase_video.h"
 #include "render/figures.h"
 #include "render/timeseries.h"
-#include "sumo_net/osm_import.h"
-#include "sumo_net/random_trips.h"
 #include "sumo_net/road_network.h"
-#include "sumo_net/xml_text.h"
 
 namespace standoff::cosim {
 namespace fs = std::filesystem;
@@ -35,218 +36,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// The inputs of a run, resolved: which network, which traffic, which target.
-struct ResolvedInputs {
-  std::string net_path;  // may be empty (trajectory replay without --net)
-  std::vector<std::string> user_routes;
-  std::optional<sumo_net::RoadNetwork> network;
-  std::string traci_host;
-  int traci_port = 0;
-};
-
-void checkFileExists(const std::string& path, const std::string& option) {
-  if (!fs::is_regular_file(path)) throw InputError(option + " " + path + ": no such file");
-  std::ifstream probe(path);
-  if (!probe) throw InputError(option + " " + path + ": cannot read the file");
-}
-
-void parseTraci(const std::string& spec, ResolvedInputs& in) {
-  const auto colon = spec.rfind(':');
-  if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size())
-    throw InputError("--traci '" + spec + "': expected HOST:PORT");
-  in.traci_host = spec.substr(0, colon);
-  const std::string port = spec.substr(colon + 1);
-  char* end = nullptr;
-  const long p = std::strtol(port.c_str(), &end, 10);
-  if (*end != '\0' || p <= 0 || p > 65535)
-    throw InputError("--traci '" + spec + "': port must be a number in 1..65535");
-  in.traci_port = static_cast<int>(p);
-}
-
-ResolvedInputs resolveInputs(const ChaseRequest& r) {
-  int traffic_inputs = !r.sumocfg.empty() + !r.osm.empty() + !r.trajectory.empty();
-  if (!r.net.empty() && (!r.sumocfg.empty() || !r.osm.empty()))
-    throw InputError(
-        "--net cannot be combined with --sumocfg or --osm (the network would be ambiguous)");
-  if (traffic_inputs > 1) throw InputError("choose one of --sumocfg, --osm and --trajectory");
-  if (!r.traci.empty() && !r.trajectory.empty())
-    throw InputError("--traci cannot be combined with --trajectory");
-  if (!r.target.empty() && !r.trajectory.empty())
-    throw InputError(
-        "--target cannot be combined with --trajectory (the trajectory is the target)");
-  if (!(r.duration_s > 0) || !std::isfinite(r.duration_s))
-    throw InputError("--duration must be a positive number of seconds");
-  if (r.laws.empty()) throw InputError("--guidance: no guidance law selected");
-
-  ResolvedInputs in;
-  if (!r.traci.empty()) parseTraci(r.traci, in);
-  if (!r.trajectory.empty()) {
-    checkFileExists(r.trajectory, "--trajectory");
-    in.net_path = r.net;
-  } else if (!r.sumocfg.empty()) {
-    checkFileExists(r.sumocfg, "--sumocfg");
-    try {
-      SumoConfigFiles files = readSumoConfig(r.sumocfg);
-      in.net_path = files.net;
-      in.user_routes = files.routes;
-    } catch (const std::exception& e) {
-      throw InputError(std::string("--sumocfg ") + e.what());
-    }
-  } else if (!r.osm.empty()) {
-    checkFileExists(r.osm, "--osm");
-    try {
-      in.net_path = sumo_net::convertOsm(r.osm, (fs::path(r.out_dir) / "sumo").string());
-    } catch (const std::exception& e) {
-      throw InputError(std::string("--osm ") + e.what());
-    }
-  } else {
-    in.net_path = r.net.empty() ? defaultNetworkPath() : r.net;
-    if (!r.net.empty()) checkFileExists(r.net, "--net");
-  }
-  if (!in.net_path.empty()) {
-    try {
-      in.network = sumo_net::loadRoadNetwork(in.net_path);
-    } catch (const std::exception& e) {
-      throw InputError(e.what());
-    }
-    if (r.target.empty() && r.trajectory.empty() && in.network->passengerEdges().empty())
-      throw InputError(in.net_path + ": the network has no roads open to passenger cars");
-  }
-  return in;
-}
-
-std::string absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
-
-// DIR/sumo/run.sumocfg: plain `sumo -c` replays the same traffic (background and target).
-void writeReplayConfig(const fs::path& sumo_dir, const std::string& net,
-                       const std::vector<std::string>& routes, const Scenario& s, uint64_t seed,
-                       double end_time) {
-  std::string joined;
-  for (const auto& f : routes) joined += (joined.empty() ? "" : ",") + sumo_net::xmlEscaped(f);
-  std::ostringstream x;
-  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<!-- written by standoff: `sumo -c run.sumocfg` replays this run's traffic -->\n"
-    << "<configuration>\n  <input>\n    <net-file value=\"" << sumo_net::xmlEscaped(absolute(net))
-    << "\"/>\n";
-  if (!joined.empty()) x << "    <route-files value=\"" << joined << "\"/>\n";
-  x << "  </input>\n  <time>\n    <begin value=\"0\"/>\n    <end value=\"" << end_time
-    << "\"/>\n    <step-length value=\"" << s.sumo_step_s << "\"/>\n  </time>\n"
-    << "  <processing>\n    <time-to-teleport value=\"" << static_cast<int>(s.time_to_teleport_s)
-    << "\"/>\n    <ignore-route-errors value=\"true\"/>\n  </processing>\n"
-    << "  <random_number>\n    <seed value=\"" << (seed % 2147483647)
-    << "\"/>\n  </random_number>\n"
-    << "  <report>\n    <no-step-log value=\"true\"/>\n    <no-warnings value=\"true\"/>\n  "
-       "</report>\n"
-    << "</configuration>\n";
-  writeFileAtomically((sumo_dir / "run.sumocfg").string(), x.str());
-}
-
-void writeTargetRoute(const fs::path& path, const TrafficSource& source) {
-  std::string edges;
-  for (const auto& e : source.drivenEdges())
-    edges += (edges.empty() ? "" : " ") + sumo_net::xmlEscaped(e);
-  std::ostringstream x;
-  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n"
-    << "  <!-- the edges the target drove, in order -->\n"
-    << "  <vehicle id=\"" << sumo_net::xmlEscaped(source.targetId()) << "\" depart=\""
-    << source.targetDepartTime()
-    << "\" departLane=\"best\" departPos=\"base\" departSpeed=\"max\">\n"
-    << "    <route edges=\"" << edges << "\"/>\n  </vehicle>\n</routes>\n";
-  writeFileAtomically(path.string(), x.str());
-}
-
-// Progress on stderr: a bar on a terminal, a line every 10 % otherwise.
-class Progress {
- public:
-  explicit Progress(bool enabled) : enabled_(enabled), tty_(enabled && ::isatty(STDERR_FILENO)) {}
-  void update(double t, double total) {
-    if (!enabled_) return;
-    const int pct = static_cast<int>(100.0 * std::min(1.0, t / total));
-    if (tty_) {
-      if (pct == last_) return;
-      const int filled = pct * 30 / 100;
-      std::fprintf(stderr, "\rstandoff run [%s%s] %3d%%  t = %.0f / %.0f s",
-                   std::string(filled, '#').c_str(), std::string(30 - filled, '.').c_str(), pct, t,
-                   total);
-      std::fflush(stderr);
-    } else if (pct / 10 != last_ / 10) {
-      std::fprintf(stderr, "standoff run: %d%% (t = %.0f of %.0f s)\n", pct, t, total);
-    }
-    last_ = pct;
-  }
-  void done() {
-    if (tty_ && last_ >= 0) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool enabled_, tty_;
-  int last_ = -1;
-};
-
-// Counts stop episodes with hysteresis, so that creeping in a queue is one stop, not many.
-class StopCounter {
- public:
-  void add(double speed) {
-    if (moving_ && speed < 0.5) {
-      moving_ = false;
-      ++stops_;
-    } else if (!moving_ && speed > 2.0) {
-      moving_ = true;
-    }
-  }
-  int stops() const { return stops_; }
-
- private:
-  bool moving_ = true;
-  int stops_ = 0;
-};
-
-nlohmann::json lawJson(const LawMetrics& m) {
-  nlohmann::json per_uav = nlohmann::json::array();
-  for (size_t i = 0; i < m.per_uav.size(); ++i)
-    per_uav.push_back({{"uav", i},
-                       {"mean_standoff_error_m", m.per_uav[i].mean_standoff_error_m},
-                       {"uv_consumption", m.per_uav[i].uv_consumption},
-                       {"uw_consumption", m.per_uav[i].uw_consumption},
-                       {"target_rmse_single_m", m.target_rmse_single_m[i]},
-                       {"steps", m.per_uav[i].steps}});
-  return {{"per_uav", per_uav},
-          {"mean_standoff_error_m", m.mean_standoff_error_m},
-          {"rms_standoff_error_m", m.rms_standoff_error_m},
-          {"mean_phase_error_deg", m.mean_phase_error_deg},
-          {"uv_consumption", m.uv_consumption},
-          {"uw_consumption", m.uw_consumption},
-          {"min_separation_m", m.min_separation_m},
-          {"target_rmse_m", m.target_rmse_m},
-          {"target_rmse_single_m", m.target_rmse_single_m},
-          {"limit_violation_frac", m.limit_violation_frac},
-          {"solve_us_mean", m.solve_us_mean},
-          {"solve_us_p99", m.solve_us_p99},
-          {"steps", m.steps}};
-}
-
-nlohmann::json optionalJson(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json();
-}
-
-nlohmann::json windowJson(const ErrorWindow& w) {
-  return {{"mean_standoff_error_m", w.mean_standoff_error_m},
-          {"mean_phase_error_deg", optionalJson(w.mean_phase_error_deg)},
-          {"steps", w.steps}};
-}
-
-nlohmann::json faultJson(const FaultReport& f, const FaultOptions& o) {
-  return {{"uav", f.uav},
-          {"at_s", f.at_s},
-          {"survivors", f.survivors},
-          {"before", windowJson(f.before)},
-          {"after", windowJson(f.after)},
-          {"detected_s", optionalJson(f.detected_s)},
-          {"respace_tolerance_deg", o.respace_tolerance_deg},
-          {"respace_hold_s", o.respace_hold_s},
-          {"respace_time_s", optionalJson(f.respace_time_s)}};
 }
 
 // The ages of the newest message the agent holds from each slot, "-" for itself: "-;1;9".
@@ -304,37 +93,6 @@ render::TimeseriesRow makeRow(Law law, double t, const UavAgent& agent, const Ag
   return row;
 }
 
-std::unique_ptr<TrafficSource> makeSource(const ChaseRequest& r, const ResolvedInputs& in,
-                                          const fs::path& sumo_dir,
-                                          std::vector<std::string>& generated_routes) {
-  if (!r.trajectory.empty()) return makeTrajectorySource(r.trajectory);
-  const Scenario& s = r.scenario;
-  TrafficRequest t;
-  t.net_path = in.net_path;
-  t.sumocfg_path = r.sumocfg;
-  t.target_id = r.target;
-  t.seed = r.seed;
-  t.step_s = s.sumo_step_s;
-  t.traffic_warmup_s = s.traffic_warmup_s;
-  t.target_min_route_m = s.target_min_route_m;
-  t.target_continuous = s.target_continuous;
-  t.time_to_teleport_s = s.time_to_teleport_s;
-  t.log_path = (sumo_dir / "sumo.log").string();
-  // Background traffic per seed, unless the user's configuration or server brings its own.
-  if (r.sumocfg.empty() && r.traci.empty() && s.traffic_period_s > 0 && in.network) {
-    sumo_net::TripOptions trips;
-    trips.begin_s = 0;
-    trips.end_s = s.traffic_warmup_s + r.duration_s + 60;
-    trips.period_s = s.traffic_period_s;
-    const std::string path = (sumo_dir / "background.rou.xml").string();
-    sumo_net::writeRandomTrips(*in.network, trips, deriveSeed(r.seed, SeedStream::Route, 7), path);
-    t.route_files.push_back(path);
-    generated_routes.push_back(path);
-  }
-  if (!r.traci.empty()) return makeTraciSource(t, in.traci_host, in.traci_port);
-  return makeLibsumoSource(t);
-}
-
 }  // namespace
 
 std::string defaultNetworkPath() {
@@ -376,7 +134,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
   double traffic_s = 0;
   auto t0 = Clock::now();
   try {
-    source = makeSource(r, in, sumo_dir, generated_routes);
+    source = makeTrafficSource(r, in, sumo_dir, generated_routes);
     source->start();
   } catch (const TrafficInputError& e) {
     throw InputError(e.what());

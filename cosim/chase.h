@@ -8,15 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cosim/errors.h"
 #include "cosim/scenario.h"
 #include "cosim/uav_agent.h"
 
 namespace standoff::cosim {
-
-// Bad input (exit status 2): the message names the file, option or key.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct VideoRequest {
   std::string path;  // empty: no video

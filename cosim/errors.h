@@ -1,0 +1,19 @@
+#pragma once
+// The error kinds of a run, each with its own exit status (docs/contract.md):
+//   InputError      2  bad usage or bad input; the message names the file, option or key
+//   SimulationError 3  SUMO failed (declared in traffic_source.h, beside the sources that raise it)
+//   OutputError     4  the run's outputs could not be written (disk full, I/O error)
+// Anything else that escapes is a bug (exit 1, "internal error").
+#include <stdexcept>
+
+namespace standoff::cosim {
+
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace standoff::cosim

@@ -1,0 +1,34 @@
+#pragma once
+// A run's inputs resolved before anything is simulated: which network, which traffic, which
+// target, and the traffic source built from them.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cosim/chase.h"
+#include "cosim/traffic_source.h"
+#include "sumo_net/road_network.h"
+
+namespace standoff::cosim {
+
+// The inputs of a run, resolved: which network, which traffic, which target.
+struct ResolvedInputs {
+  std::string net_path;  // may be empty (trajectory replay without --net)
+  std::vector<std::string> user_routes;
+  std::optional<sumo_net::RoadNetwork> network;
+  std::string traci_host;
+  int traci_port = 0;
+};
+
+// Checks the combination of inputs and reads the network; throws InputError naming the culprit.
+ResolvedInputs resolveInputs(const ChaseRequest& r);
+
+// The traffic source of the run; background trips it generates are written to sumo_dir and
+// their paths appended to generated_routes.
+std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, const ResolvedInputs& in,
+                                                 const std::filesystem::path& sumo_dir,
+                                                 std::vector<std::string>& generated_routes);
+
+}  // namespace standoff::cosim
