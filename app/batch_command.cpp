@@ -16,9 +16,6 @@
 namespace standoff::app {
 namespace {
 
-// Ctrl-C or SIGTERM: the batch stops its workers and exits 130 (the shell's 128 + SIGINT).
-constexpr int kExitInterrupted = 130;
-
 volatile std::sig_atomic_t g_stop_requested = 0;
 
 void onStopSignal(int sig) {

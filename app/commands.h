@@ -12,6 +12,8 @@ using Action = std::function<int()>;
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitSimulationFailed = 3;
+inline constexpr int kExitOutputFailed = 4;   // the outputs could not be written (disk full, I/O)
+inline constexpr int kExitInterrupted = 130;  // SIGINT / SIGTERM (the shell's 128 + SIGINT)
 
 Action addRunCommand(CLI::App& app);
 Action addRenderCommand(CLI::App& app);

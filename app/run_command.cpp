@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "cosim/chase.h"
+#include "cosim/interrupt.h"
 #include "cosim/traffic_source.h"
 
 namespace standoff::app {
@@ -26,6 +27,14 @@ bool parseSize(const std::string& text, int& w, int& h) {
   return std::sscanf(text.c_str(), "%dx%d", &w, &h) == 2 && w > 0 && h > 0;
 }
 
+// A metric for the console: "n/a" when it does not exist (null in summary.json).
+std::string shown(const nlohmann::json& value, int decimals) {
+  if (!value.is_number()) return "n/a";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value.get<double>());
+  return text;
+}
+
 int execute(RunArgs& a) {
   cosim::ChaseRequest& r = a.request;
   try {
@@ -45,32 +54,27 @@ int execute(RunArgs& a) {
     // Checked whether or not a video is asked for: a typo must not pass silently.
     if (!parseSize(a.size, r.video.width, r.video.height))
       throw cosim::InputError("--size '" + a.size + "': expected WIDTHxHEIGHT, e.g. 1280x720");
-    if (a.video_option->count()) {
-      if (r.video.path.empty())
-        r.video.path = (std::filesystem::path(r.out_dir) / "chase.mp4").string();
-      // The video is written while simulating; find out now, not at the first frame, that its
-      // directory cannot exist.
-      const std::filesystem::path parent = std::filesystem::absolute(r.video.path).parent_path();
-      std::error_code ec;
-      std::filesystem::create_directories(parent, ec);
-      if (!std::filesystem::is_directory(parent))
-        throw cosim::InputError("--video " + r.video.path + ": cannot create the directory " +
-                                parent.string() + (ec ? " (" + ec.message() + ")" : ""));
-    }
+    if (a.video_option->count() && r.video.path.empty())
+      r.video.path = (std::filesystem::path(r.out_dir) / "chase.mp4").string();
     if (a.check_only) {
       cosim::checkChaseRequest(r);
       return kExitOk;
     }
+    cosim::installInterruptHandlers();
     const nlohmann::json summary = cosim::runChase(r);
     std::fprintf(stderr,
                  "standoff: outputs in %s (summary.json, timeseries.csv, scenario.yaml%s)\n",
                  r.out_dir.c_str(), r.video.path.empty() ? "" : ", chase.mp4");
+    if (summary.contains("figures_error"))
+      std::fprintf(stderr, "standoff: figures not written: %s\n",
+                   summary["figures_error"].get<std::string>().c_str());
     for (const auto& [law, m] : summary["guidance"].items())
       std::fprintf(stderr,
-                   "standoff: %-4s mean standoff error %.2f m, phase error %.2f deg, min "
-                   "separation %.0f m\n",
-                   law.c_str(), m["mean_standoff_error_m"].get<double>(),
-                   m["mean_phase_error_deg"].get<double>(), m["min_separation_m"].get<double>());
+                   "standoff: %-4s mean standoff error %s m, phase error %s deg, min separation "
+                   "%s m\n",
+                   law.c_str(), shown(m["mean_standoff_error_m"], 2).c_str(),
+                   shown(m["mean_phase_error_deg"], 2).c_str(),
+                   shown(m["min_separation_m"], 0).c_str());
     return kExitOk;
   } catch (const cosim::ScenarioError& e) {
     printError(e.what());
@@ -81,6 +85,12 @@ int execute(RunArgs& a) {
   } catch (const cosim::SimulationError& e) {
     printError(e.what());
     return kExitSimulationFailed;
+  } catch (const cosim::OutputError& e) {
+    printError(e.what());
+    return kExitOutputFailed;
+  } catch (const cosim::Interrupted&) {
+    printError("interrupted; the output folder is left as it was");
+    return kExitInterrupted;
   }
 }
 

@@ -11,11 +11,13 @@ add_library(cosim STATIC
   atomic_file.cpp
   chase.cpp
   fault_metrics.cpp
+  interrupt.cpp
   libsumo_source.cpp
   link.cpp
   metrics.cpp
   placement.cpp
   replay_files.cpp
+  run_folder.cpp
   run_inputs.cpp
   scenario.cpp
   summary_json.cpp

@@ -1,5 +1,7 @@
 #include "cosim/atomic_file.h"
 
+#include "cosim/errors.h"
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -14,16 +16,16 @@ std::string temporaryPathFor(const std::string& path) {
 
 void commitTemporary(const std::string& path) {
   if (std::rename(temporaryPathFor(path).c_str(), path.c_str()) != 0)
-    throw std::runtime_error(path + ": cannot write (rename failed)");
+    throw OutputError(path + ": cannot write (rename failed)");
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content) {
   {
     std::ofstream out(temporaryPathFor(path), std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write");
+    if (!out) throw OutputError(path + ": cannot write");
     out << content;
     out.flush();
-    if (!out) throw std::runtime_error(path + ": write failed");
+    if (!out) throw OutputError(path + ": write failed (disk full?)");
   }
   commitTemporary(path);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Outputs appear whole or not at all: written to a temporary name beside the target, then
 // renamed (atomic on POSIX), so a killed run never leaves a half-written file under the final name.
+// Failures throw OutputError (cosim/errors.h).
 #include <string>
 
 namespace standoff::cosim {

@@ -9,14 +9,17 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cosim/atomic_file.h"
 #include "cosim/drive_stats.h"
 #include "cosim/fault_metrics.h"
+#include "cosim/interrupt.h"
 #include "cosim/metrics.h"
 #include "cosim/placement.h"
 #include "cosim/replay_files.h"
+#include "cosim/run_folder.h"
 #include "cosim/run_inputs.h"
 #include "cosim/run_progress.h"
 #include "cosim/seeds.h"
@@ -93,77 +96,28 @@ render::TimeseriesRow makeRow(Law law, double t, const UavAgent& agent, const Ag
   return row;
 }
 
-}  // namespace
+// Video containers ffmpeg writes H.264 into; anything else named as --video is a mistake.
+const std::vector<std::string> kVideoExtensions = {".mp4", ".mkv", ".mov", ".avi"};
 
-std::string defaultNetworkPath() {
-  if (const char* env = std::getenv("STANDOFF_DEFAULT_NET")) return env;
-  return STANDOFF_DEFAULT_NET;
-}
+// What runChase knows once every input is checked, before it touches the disk.
+struct PreparedChase {
+  ResolvedInputs inputs;
+  std::optional<render::RenderOptions> video;
+};
 
-void checkChaseRequest(const ChaseRequest& r) {
+// The one validation layer: `standoff run --check`, the batch preflight and the run all go
+// through it, so --check rejects exactly what the run would.
+PreparedChase prepareChase(const ChaseRequest& r) {
   try {
     validateScenario(r.scenario);
   } catch (const ScenarioError& e) {
     throw InputError(e.what());
   }
-  resolveInputs(r);
-}
-
-nlohmann::json runChase(const ChaseRequest& r) {
-  const auto t_start = Clock::now();
-  const Scenario& s = r.scenario;
-  try {
-    validateScenario(s);
-  } catch (const ScenarioError& e) {
-    throw InputError(e.what());
-  }
-  ResolvedInputs in = resolveInputs(r);
-
-  const fs::path out(r.out_dir);
-  const fs::path sumo_dir = out / "sumo";
-  std::error_code ec;
-  fs::create_directories(sumo_dir, ec);
-  if (ec)
-    throw InputError("--out " + r.out_dir + ": cannot create the directory (" + ec.message() + ")");
-  // A summary from an earlier run in this directory must not outlive a failure of this one.
-  fs::remove(out / "summary.json", ec);
-  writeFileAtomically((out / "scenario.yaml").string(), scenarioToYaml(s));
-
-  std::vector<std::string> generated_routes;
-  std::unique_ptr<TrafficSource> source;
-  double traffic_s = 0;
-  auto t0 = Clock::now();
-  try {
-    source = makeTrafficSource(r, in, sumo_dir, generated_routes);
-    source->start();
-  } catch (const TrafficInputError& e) {
-    throw InputError(e.what());
-  }
-  traffic_s += secondsSince(t0);
-
-  // Both laws start from the same placement around the target's first position.
-  const TargetTruth first = source->current();
-  const auto placement =
-      initialPlacement(first.position, s, deriveSeed(r.seed, SeedStream::Placement));
-  std::vector<Team> teams;
-  std::vector<MetricsAccumulator> metrics;
-  std::vector<FaultAccumulator> faults;
-  const MetricsOptions mo{s.warmup_s, s.Ts, s.rd, s.v0, s.vmax, s.wmax};
-  FaultOptions fo;
-  fo.uav = s.fault_uav;
-  fo.warmup_s = s.warmup_s;
-  fo.rd = s.rd;
-  for (Law law : r.laws) {
-    teams.emplace_back(s, law, placement, r.seed);
-    metrics.emplace_back(s.uavs, mo);
-    faults.emplace_back(fo);
-  }
-
-  std::unique_ptr<render::ChaseVideo> video;
-  double render_s = 0;
+  if (r.out_dir.empty()) throw InputError("--out: no output directory given");
+  checkOutputDirectory(r.out_dir, "--out");
+  PreparedChase p;
   if (!r.video.path.empty()) {
-    if (!in.network)
-      throw InputError("--video needs a road network (give --net with --trajectory)");
+    checkOutputFile(r.video.path, "--video", kVideoExtensions, r.out_dir);
     render::RenderOptions ro;
     ro.output_path = r.video.path;
     ro.width = r.video.width;
@@ -173,118 +127,160 @@ nlohmann::json runChase(const ChaseRequest& r) {
     ro.frames_dir = r.video.frames_dir;
     if (r.video.whole_network) ro.camera = render::CameraMode::kWholeNetwork;
     if (const std::string bad = ro.validate(); !bad.empty()) throw InputError("--video: " + bad);
-    std::vector<std::string> names;
-    for (Law law : r.laws) names.push_back(lawName(law));
-    try {
-      video = std::make_unique<render::ChaseVideo>(*in.network, ro, names, s.rd);
-    } catch (const std::exception& e) {
-      throw InputError(std::string("--video: ") + e.what());
-    }
+    p.video = ro;
   }
+  p.inputs = resolveInputs(r);
+  if (p.video && !p.inputs.network)
+    throw InputError("--video needs a road network (give --net with --trajectory)");
+  return p;
+}
 
-  const std::string ts_path = (out / "timeseries.csv").string();
-  std::ofstream ts(temporaryPathFor(ts_path), std::ios::trunc);
-  if (!ts) throw InputError("--out " + r.out_dir + ": cannot write timeseries.csv");
-  render::writeTimeseriesHeader(ts);
+// One guidance law's team and what is measured of it.
+struct LawRun {
+  Team team;
+  MetricsAccumulator metrics;
+  FaultAccumulator faults;
+};
 
-  Progress progress(r.progress);
+// A diverged integration or estimate must fail the run, not be averaged into its metrics.
+void checkFinite(const LawRun& run, const TargetTruth& truth) {
+  const char* what = nullptr;
+  int uav = -1;
+  if (!truth.position.allFinite() || !truth.velocity.allFinite()) what = "the target's truth";
+  for (int i = 0; i < run.team.size() && !what; ++i) {
+    if (run.team.lost(i)) continue;
+    const UavAgent& a = run.team.agent(i);
+    if (!a.state().allFinite()) what = "the aircraft state";
+    if (a.ekf().initialised() && !a.ekf().state().allFinite()) what = "the target estimate";
+    uav = i;
+  }
+  if (what)
+    throw SimulationError(
+        std::string(what) +
+        (uav >= 0 ? " of " + std::string(lawName(run.team.law())) + " UAV " + std::to_string(uav)
+                  : std::string()) +
+        " became NaN or infinite at t = " + std::to_string(truth.t) +
+        " s (the integration diverged: check uav.tau_v, uav.tau_w, "
+        "uav.truth_substeps and the coordinates)");
+}
+
+// The samples the metrics see and the rows the record gets, for one law at one step.
+void observeStep(LawRun& run, const TargetTruth& truth, const Scenario& s,
+                 const std::vector<AgentDecision>& decisions, std::vector<UavSample>& samples,
+                 std::vector<render::TimeseriesRow>& rows, double& guidance_s) {
+  const Team& team = run.team;
+  samples.assign(team.size(), UavSample{});
+  for (int i = 0; i < team.size(); ++i) {
+    const UavAgent& a = team.agent(i);
+    const AgentDecision& d = decisions[i];
+    UavSample& u = samples[i];
+    u.position = a.state().head<2>();
+    u.command = d.command;
+    u.flown = d.flown;
+    u.fused_estimate = tracking::positionOf(d.fused.x);
+    u.own_estimate = tracking::positionOf(a.ekf().state());
+    u.has_estimate = d.has_estimate && a.ekf().initialised();
+    u.solve_us = d.solve_us;
+    u.lost = team.lost(i);
+    u.team_size = u.lost ? 0 : a.teamView().size();
+    if (!u.lost) guidance_s += d.solve_us * 1e-6;
+  }
+  run.metrics.add(truth.t, truth.position, samples);
+  run.faults.add(truth.t, truth.position, samples);
+  for (int i = 0; i < team.size(); ++i) {
+    // phase_deg: the gap to the next slot still flying (0 for a lone survivor).
+    int next = (i + 1) % team.size();
+    while (next != i && samples[next].lost) next = (next + 1) % team.size();
+    const double gap = slotGap(truth.position, samples[i].position, samples[next].position);
+    rows.push_back(
+        makeRow(team.law(), truth.t, team.agent(i), decisions[i], truth, s, gap, samples[i].lost));
+  }
+}
+
+// What the drive was like, for the summary's "target" object.
+struct DriveStats {
   StopCounter stops;
   double speed_sum = 0;
   int speed_n = 0;
-  double guidance_s = 0;
-  std::vector<render::TimeseriesRow> rows;
-  int step = 0;
-  TargetTruth truth = first;
   std::string end_reason = "duration";
-  try {
-    while (true) {
-      rows.clear();
-      stops.add(truth.speed_mps);
-      speed_sum += truth.speed_mps;
-      ++speed_n;
-      for (size_t l = 0; l < teams.size(); ++l) {
-        Team& team = teams[l];
-        const auto& decisions = team.decide(step, truth.position);
-        std::vector<UavSample> samples(team.size());
-        for (int i = 0; i < team.size(); ++i) {
-          const UavAgent& a = team.agent(i);
-          const AgentDecision& d = decisions[i];
-          UavSample& u = samples[i];
-          u.position = a.state().head<2>();
-          u.command = d.command;
-          u.flown = d.flown;
-          u.has_estimate = d.has_estimate;
-          u.fused_estimate = tracking::positionOf(d.fused.x);
-          u.own_estimate = tracking::positionOf(a.ekf().state());
-          u.has_estimate = d.has_estimate && a.ekf().initialised();
-          u.solve_us = d.solve_us;
-          u.lost = team.lost(i);
-          u.team_size = u.lost ? 0 : a.teamView().size();
-          if (!u.lost) guidance_s += d.solve_us * 1e-6;
-        }
-        metrics[l].add(truth.t, truth.position, samples);
-        faults[l].add(truth.t, truth.position, samples);
-        for (int i = 0; i < team.size(); ++i) {
-          // phase_deg: the gap to the next slot still flying (0 for a lone survivor).
-          int next = (i + 1) % team.size();
-          while (next != i && samples[next].lost) next = (next + 1) % team.size();
-          const double gap = slotGap(truth.position, samples[i].position, samples[next].position);
-          rows.push_back(makeRow(team.law(), truth.t, team.agent(i), decisions[i], truth, s, gap,
-                                 samples[i].lost));
-        }
-      }
-      for (const auto& row : rows) render::writeTimeseriesRow(ts, row);
-      if (video) {
-        const auto tv = Clock::now();
+  void add(double speed) {
+    stops.add(speed);
+    speed_sum += speed;
+    ++speed_n;
+  }
+};
+
+// Wall time per part of the run, for summary.json's timing_s.
+struct Timing {
+  Clock::time_point start = Clock::now();
+  double traffic = 0, guidance = 0, render = 0;
+};
+
+// The control loop: traffic -> radars -> agents -> link -> aircraft for every law on the same
+// drive, each step recorded. Returns the truth of the last recorded step.
+TargetTruth runLoop(const ChaseRequest& r, TrafficSource& source, std::vector<LawRun>& runs,
+                    std::ostream& ts, render::ChaseVideo* video, DriveStats& drive,
+                    Timing& timing) {
+  const Scenario& s = r.scenario;
+  Progress progress(r.progress);
+  std::vector<render::TimeseriesRow> rows;
+  std::vector<UavSample> samples;
+  TargetTruth truth = source.current();
+  struct ProgressDone {
+    Progress& p;
+    ~ProgressDone() { p.done(); }
+  } progress_done{progress};
+  for (int step = 0;; ++step) {
+    if (runInterrupted()) throw Interrupted("interrupted");
+    rows.clear();
+    drive.add(truth.speed_mps);
+    for (LawRun& run : runs) {
+      const auto& decisions = run.team.decide(step, truth.position);
+      checkFinite(run, truth);
+      observeStep(run, truth, s, decisions, samples, rows, timing.guidance);
+    }
+    for (const auto& row : rows) render::writeTimeseriesRow(ts, row);
+    if (!ts) throw OutputError("timeseries.csv: write failed (disk full?)");
+    if (video) {
+      const auto tv = Clock::now();
+      try {
         video->addStep(render::roundTripThroughText(rows));
-        render_s += secondsSince(tv);
+      } catch (const std::exception& e) {
+        // The encoder died (a full disk, a killed ffmpeg): the outputs cannot be written.
+        throw OutputError("--video " + r.video.path + ": " + e.what());
       }
-      progress.update(truth.t, r.duration_s);
-      if (truth.t + s.Ts > r.duration_s + 1e-9) break;
-      for (Team& team : teams) team.fly();
-      t0 = Clock::now();
-      truth = source->advance(s.Ts);
-      traffic_s += secondsSince(t0);
-      if (source->driveEnd() != DriveEnd::Running) {
-        end_reason = source->driveEnd() == DriveEnd::Arrived ? "arrived" : "teleported";
-        break;
-      }
-      ++step;
+      timing.render += secondsSince(tv);
     }
-  } catch (const SimulationError&) {
-    progress.done();
-    throw;
-  }
-  progress.done();
-  const double sumo_end = source->targetDepartTime() + truth.t + s.Ts;
-  source->close();
-
-  ts.close();
-  if (!ts) throw SimulationError("timeseries.csv: write failed");
-  commitTemporary(ts_path);
-  if (video) {
-    const auto tv = Clock::now();
-    try {
-      video->finish();
-    } catch (const std::exception& e) {
-      throw SimulationError(std::string("video: ") + e.what());
+    progress.update(truth.t, r.duration_s);
+    if (truth.t + s.Ts > r.duration_s + 1e-9) break;
+    for (LawRun& run : runs) run.team.fly();
+    const auto t0 = Clock::now();
+    truth = source.advance(s.Ts);
+    timing.traffic += secondsSince(t0);
+    if (source.driveEnd() != DriveEnd::Running) {
+      drive.end_reason = source.driveEnd() == DriveEnd::Arrived ? "arrived" : "teleported";
+      break;
     }
-    render_s += secondsSince(tv);
   }
+  return truth;
+}
 
-  if (source->sourceName() != "trajectory" && !in.net_path.empty()) {
-    std::vector<std::string> routes = in.user_routes;
-    for (const auto& g : generated_routes) routes.push_back(g);
-    if (r.target.empty()) {
-      writeTargetRoute(sumo_dir / "target.rou.xml", *source);
-      routes.push_back((sumo_dir / "target.rou.xml").string());
-    }
-    writeReplayConfig(sumo_dir, in.net_path, routes, s, r.seed, sumo_end);
-  }
+}  // namespace
 
-  double estimation_s = 0;
-  for (const Team& team : teams) estimation_s += team.estimationSeconds();
+std::string defaultNetworkPath() {
+  if (const char* env = std::getenv("STANDOFF_DEFAULT_NET")) return env;
+  return STANDOFF_DEFAULT_NET;
+}
 
+void checkChaseRequest(const ChaseRequest& r) { prepareChase(r); }
+
+namespace {
+
+nlohmann::json summaryJson(const ChaseRequest& r, const ResolvedInputs& in,
+                           const TrafficSource& source, const TargetTruth& last,
+                           const DriveStats& drive, const std::vector<LawRun>& runs,
+                           const FaultOptions& fo) {
+  const Scenario& s = r.scenario;
   nlohmann::json summary;
   summary["schema"] = "standoff.summary.v1";
   summary["seed"] = r.seed;
@@ -298,37 +294,132 @@ nlohmann::json runChase(const ChaseRequest& r) {
     net["boundary_m"] = {b[0], b[1], b[2], b[3]};
   }
   summary["network"] = net;
-  summary["target"] = {{"id", source->targetId()},
-                       {"source", source->sourceName()},
-                       {"route_length_m", source->routeLengthM()},
-                       {"duration_s", truth.t},
-                       {"mean_speed_mps", speed_n ? speed_sum / speed_n : 0.0},
-                       {"stops", stops.stops()},
-                       {"end", end_reason}};
+  summary["target"] = {
+      {"id", source.targetId()},
+      {"source", source.sourceName()},
+      {"route_length_m", source.routeLengthM()},
+      {"duration_s", last.t},
+      {"mean_speed_mps",
+       drive.speed_n ? nlohmann::json(drive.speed_sum / drive.speed_n) : nlohmann::json()},
+      {"stops", drive.stops.stops()},
+      {"end", drive.end_reason}};
   summary["warmup_s"] = s.warmup_s;
   nlohmann::json laws = nlohmann::json::object();
-  for (size_t l = 0; l < teams.size(); ++l) {
-    nlohmann::json law = lawJson(metrics[l].result());
-    if (const auto fault = faults[l].result()) law["fault"] = faultJson(*fault, fo);
-    laws[lawName(teams[l].law())] = law;
+  for (const LawRun& run : runs) {
+    nlohmann::json law = lawJson(run.metrics.result());
+    if (const auto fault = run.faults.result()) law["fault"] = faultJson(*fault, fo);
+    laws[lawName(run.team.law())] = law;
   }
   summary["guidance"] = laws;
+  return summary;
+}
 
+std::unique_ptr<render::ChaseVideo> startVideo(const PreparedChase& p, const ChaseRequest& r,
+                                               RunFolder& folder) {
+  if (!p.video) return nullptr;
+  // The video is encoded into the staging folder and published with the other outputs.
+  render::RenderOptions ro = *p.video;
+  ro.output_path = folder.staged("chase.mp4").string();
+  const fs::path wanted = fs::absolute(r.video.path).lexically_normal();
+  if (wanted != folder.dir() / "chase.mp4") folder.publishElsewhere("chase.mp4", wanted);
+  std::vector<std::string> names;
+  for (Law law : r.laws) names.push_back(lawName(law));
+  try {
+    return std::make_unique<render::ChaseVideo>(*p.inputs.network, ro, names, r.scenario.rd);
+  } catch (const std::exception& e) {
+    throw OutputError(std::string("--video: ") + e.what());
+  }
+}
+
+}  // namespace
+
+nlohmann::json runChase(const ChaseRequest& r) {
+  Timing timing;
+  const Scenario& s = r.scenario;
+  PreparedChase p = prepareChase(r);
+  const ResolvedInputs& in = p.inputs;
+
+  RunFolder folder(r.out_dir);
+  const fs::path sumo_dir = folder.staged("sumo");
+  std::error_code ec;
+  fs::create_directories(sumo_dir, ec);
+  if (ec) throw OutputError("--out " + r.out_dir + ": cannot write (" + ec.message() + ")");
+  writeFileAtomically(folder.staged("scenario.yaml").string(), scenarioToYaml(s));
+
+  std::vector<std::string> generated_routes;
+  std::unique_ptr<TrafficSource> source;
+  auto t0 = Clock::now();
+  try {
+    source = makeTrafficSource(r, in, sumo_dir, generated_routes);
+    source->start();
+  } catch (const TrafficInputError& e) {
+    throw InputError(e.what());
+  }
+  timing.traffic += secondsSince(t0);
+
+  // Every law starts from the same placement around the target's first position.
+  const TargetTruth first = source->current();
+  const auto placement =
+      initialPlacement(first.position, s, deriveSeed(r.seed, SeedStream::Placement));
+  const MetricsOptions mo{s.warmup_s, s.Ts, s.rd, s.v0, s.vmax, s.wmax};
+  FaultOptions fo;
+  fo.uav = s.fault_uav;
+  fo.warmup_s = s.warmup_s;
+  fo.rd = s.rd;
+  std::vector<LawRun> runs;
+  for (Law law : r.laws)
+    runs.push_back(
+        {Team(s, law, placement, r.seed), MetricsAccumulator(s.uavs, mo), FaultAccumulator(fo)});
+
+  std::unique_ptr<render::ChaseVideo> video = startVideo(p, r, folder);
+  std::ofstream ts(folder.staged("timeseries.csv"), std::ios::trunc);
+  if (!ts) throw OutputError("--out " + r.out_dir + ": cannot write timeseries.csv");
+  render::writeTimeseriesHeader(ts);
+  DriveStats drive;
+  const TargetTruth last = runLoop(r, *source, runs, ts, video.get(), drive, timing);
+  const double sumo_end = source->targetDepartTime() + last.t + s.Ts;
+  source->close();
+  ts.close();
+  if (!ts) throw OutputError("timeseries.csv: write failed (disk full?)");
+  if (video) {
+    const auto tv = Clock::now();
+    try {
+      video->finish();
+    } catch (const std::exception& e) {
+      throw OutputError("--video " + r.video.path + ": " + e.what());
+    }
+    timing.render += secondsSince(tv);
+  }
+
+  if (source->sourceName() != "trajectory" && !in.net_path.empty()) {
+    std::vector<std::string> routes = in.user_routes;
+    for (const auto& g : generated_routes) routes.push_back(g);
+    if (r.target.empty()) {
+      writeTargetRoute(sumo_dir / "target.rou.xml", *source);
+      routes.push_back((sumo_dir / "target.rou.xml").string());
+    }
+    writeReplayConfig(sumo_dir, in.net_path, routes, s, r.seed, sumo_end);
+  }
+
+  double estimation_s = 0;
+  for (const LawRun& run : runs) estimation_s += run.team.estimationSeconds();
+  nlohmann::json summary = summaryJson(r, in, *source, last, drive, runs, fo);
   if (r.figures) {
     const auto tf = Clock::now();
     try {
-      render::writeFigures(r.out_dir, (out / "figures").string());
+      render::writeFigures(folder.staging().string(), folder.staged("figures").string());
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "standoff: figures not written: %s\n", e.what());
+      summary["figures_error"] = e.what();
     }
-    render_s += secondsSince(tf);
+    timing.render += secondsSince(tf);
   }
-  summary["timing_s"] = {{"traffic", traffic_s},
+  summary["timing_s"] = {{"traffic", timing.traffic},
                          {"estimation", estimation_s},
-                         {"guidance", guidance_s},
-                         {"render", render_s},
-                         {"total", secondsSince(t_start)}};
-  writeFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
+                         {"guidance", timing.guidance},
+                         {"render", timing.render},
+                         {"total", secondsSince(timing.start)}};
+  writeFileAtomically(folder.staged("summary.json").string(), summary.dump(2) + "\n");
+  folder.commit();
   return summary;
 }
 

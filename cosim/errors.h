@@ -3,6 +3,7 @@
 //   InputError      2  bad usage or bad input; the message names the file, option or key
 //   SimulationError 3  SUMO failed (declared in traffic_source.h, beside the sources that raise it)
 //   OutputError     4  the run's outputs could not be written (disk full, I/O error)
+//   Interrupted   130  SIGINT or SIGTERM arrived (see cosim/interrupt.h)
 // Anything else that escapes is a bug (exit 1, "internal error").
 #include <stdexcept>
 
@@ -13,6 +14,10 @@ struct InputError : std::runtime_error {
 };
 
 struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Interrupted : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 

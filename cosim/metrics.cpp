@@ -88,20 +88,28 @@ LawMetrics MetricsAccumulator::result() const {
   if (n_err_ > 0) {
     m.mean_standoff_error_m = sum_err_ / n_err_;
     m.rms_standoff_error_m = std::sqrt(sum_err2_ / n_err_);
+    double uv = 0, uw = 0;
+    for (int i = 0; i < uavs_; ++i) {
+      uv += uv_[i] / uavs_;
+      uw += uw_[i] / uavs_;
+    }
+    m.uv_consumption = uv;
+    m.uw_consumption = uw;
   }
   if (n_phase_ > 0) m.mean_phase_error_deg = sum_phase_ / n_phase_;
   for (int i = 0; i < uavs_; ++i) {
-    m.uv_consumption += uv_[i] / uavs_;
-    m.uw_consumption += uw_[i] / uavs_;
-    m.target_rmse_single_m.push_back(n_own_[i] ? std::sqrt(sum_own2_[i] / n_own_[i]) : 0.0);
+    m.target_rmse_single_m.push_back(n_own_[i] ? Metric(std::sqrt(sum_own2_[i] / n_own_[i]))
+                                               : std::nullopt);
     LawMetrics::PerUav u;
-    u.mean_standoff_error_m = n_err_uav_[i] ? sum_err_uav_[i] / n_err_uav_[i] : 0.0;
-    u.uv_consumption = uv_[i];
-    u.uw_consumption = uw_[i];
     u.steps = static_cast<int>(n_err_uav_[i]);
+    if (n_err_uav_[i]) {
+      u.mean_standoff_error_m = sum_err_uav_[i] / n_err_uav_[i];
+      u.uv_consumption = uv_[i];
+      u.uw_consumption = uw_[i];
+    }
     m.per_uav.push_back(u);
   }
-  m.min_separation_m = std::isfinite(min_sep_) ? min_sep_ : 0.0;
+  if (std::isfinite(min_sep_)) m.min_separation_m = min_sep_;
   if (n_fused_) m.target_rmse_m = std::sqrt(sum_fused2_ / n_fused_);
   if (commands_) m.limit_violation_frac = static_cast<double>(violations_) / commands_;
   if (!solve_us_.empty()) {

@@ -1,6 +1,7 @@
 #pragma once
 // The run's figures of merit, per guidance law, exactly as defined in design/contract.md:
 // over control steps with t >= warmup_s, all UAVs pooled (min separation: the whole run).
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,19 +30,23 @@ struct MetricsOptions {
   double v0 = 40, vmax = 10, wmax = 0.2;
 };
 
+// A figure that has nothing to be computed from (no step after the warm-up, no estimate, fewer
+// than two UAVs flying) is empty, and summary.json writes it as null: a 0 would read as perfect.
+using Metric = std::optional<double>;
+
 struct LawMetrics {
-  double mean_standoff_error_m = 0, rms_standoff_error_m = 0, mean_phase_error_deg = 0;
-  double uv_consumption = 0, uw_consumption = 0;
-  double min_separation_m = 0;
-  double target_rmse_m = 0;
-  std::vector<double> target_rmse_single_m;
-  double limit_violation_frac = 0;
-  double solve_us_mean = 0, solve_us_p99 = 0;
+  Metric mean_standoff_error_m, rms_standoff_error_m, mean_phase_error_deg;
+  Metric uv_consumption, uw_consumption;  // empty when no UAV flew a step after the warm-up
+  Metric min_separation_m;                // empty when two UAVs never flew at the same step
+  Metric target_rmse_m;
+  std::vector<Metric> target_rmse_single_m;
+  Metric limit_violation_frac;
+  Metric solve_us_mean, solve_us_p99;
   int steps = 0;
   // Per UAV, in slot order (the pooled figures above average these).
   struct PerUav {
-    double mean_standoff_error_m = 0;
-    double uv_consumption = 0, uw_consumption = 0;
+    Metric mean_standoff_error_m;
+    Metric uv_consumption, uw_consumption;
     int steps = 0;  // steps after warm-up in which it flew (not lost)
   };
   std::vector<PerUav> per_uav;

@@ -1,44 +1,50 @@
 #include "cosim/summary_json.h"
 
 namespace standoff::cosim {
-
-nlohmann::json lawJson(const LawMetrics& m) {
-  nlohmann::json per_uav = nlohmann::json::array();
-  for (size_t i = 0; i < m.per_uav.size(); ++i)
-    per_uav.push_back({{"uav", i},
-                       {"mean_standoff_error_m", m.per_uav[i].mean_standoff_error_m},
-                       {"uv_consumption", m.per_uav[i].uv_consumption},
-                       {"uw_consumption", m.per_uav[i].uw_consumption},
-                       {"target_rmse_single_m", m.target_rmse_single_m[i]},
-                       {"steps", m.per_uav[i].steps}});
-  return {{"per_uav", per_uav},
-          {"mean_standoff_error_m", m.mean_standoff_error_m},
-          {"rms_standoff_error_m", m.rms_standoff_error_m},
-          {"mean_phase_error_deg", m.mean_phase_error_deg},
-          {"uv_consumption", m.uv_consumption},
-          {"uw_consumption", m.uw_consumption},
-          {"min_separation_m", m.min_separation_m},
-          {"target_rmse_m", m.target_rmse_m},
-          {"target_rmse_single_m", m.target_rmse_single_m},
-          {"limit_violation_frac", m.limit_violation_frac},
-          {"solve_us_mean", m.solve_us_mean},
-          {"solve_us_p99", m.solve_us_p99},
-          {"steps", m.steps}};
-}
-
 namespace {
 
+// A metric with nothing to be computed from is null, never 0.
 nlohmann::json optionalJson(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json();
 }
 
+nlohmann::json optionalListJson(const std::vector<std::optional<double>>& values) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& v : values) list.push_back(optionalJson(v));
+  return list;
+}
+
 nlohmann::json windowJson(const ErrorWindow& w) {
-  return {{"mean_standoff_error_m", w.mean_standoff_error_m},
+  return {{"mean_standoff_error_m", optionalJson(w.mean_standoff_error_m)},
           {"mean_phase_error_deg", optionalJson(w.mean_phase_error_deg)},
           {"steps", w.steps}};
 }
 
 }  // namespace
+
+nlohmann::json lawJson(const LawMetrics& m) {
+  nlohmann::json per_uav = nlohmann::json::array();
+  for (size_t i = 0; i < m.per_uav.size(); ++i)
+    per_uav.push_back({{"uav", i},
+                       {"mean_standoff_error_m", optionalJson(m.per_uav[i].mean_standoff_error_m)},
+                       {"uv_consumption", optionalJson(m.per_uav[i].uv_consumption)},
+                       {"uw_consumption", optionalJson(m.per_uav[i].uw_consumption)},
+                       {"target_rmse_single_m", optionalJson(m.target_rmse_single_m[i])},
+                       {"steps", m.per_uav[i].steps}});
+  return {{"per_uav", per_uav},
+          {"mean_standoff_error_m", optionalJson(m.mean_standoff_error_m)},
+          {"rms_standoff_error_m", optionalJson(m.rms_standoff_error_m)},
+          {"mean_phase_error_deg", optionalJson(m.mean_phase_error_deg)},
+          {"uv_consumption", optionalJson(m.uv_consumption)},
+          {"uw_consumption", optionalJson(m.uw_consumption)},
+          {"min_separation_m", optionalJson(m.min_separation_m)},
+          {"target_rmse_m", optionalJson(m.target_rmse_m)},
+          {"target_rmse_single_m", optionalListJson(m.target_rmse_single_m)},
+          {"limit_violation_frac", optionalJson(m.limit_violation_frac)},
+          {"solve_us_mean", optionalJson(m.solve_us_mean)},
+          {"solve_us_p99", optionalJson(m.solve_us_p99)},
+          {"steps", m.steps}};
+}
 
 nlohmann::json faultJson(const FaultReport& f, const FaultOptions& o) {
   return {{"uav", f.uav},

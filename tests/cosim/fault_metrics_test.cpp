@@ -45,9 +45,9 @@ TEST(FaultMetrics, WindowsSplitAtTheFirstStepWithoutTheUav) {
   EXPECT_EQ(r->survivors, 2);
   EXPECT_EQ(r->before.steps, 4);
   EXPECT_EQ(r->after.steps, 6);
-  EXPECT_NEAR(r->before.mean_standoff_error_m, 10, 1e-9);
+  EXPECT_NEAR(r->before.mean_standoff_error_m.value(), 10, 1e-9);
   EXPECT_NEAR(*r->before.mean_phase_error_deg, 0, 1e-9);
-  EXPECT_NEAR(r->after.mean_standoff_error_m, 20, 1e-9);
+  EXPECT_NEAR(r->after.mean_standoff_error_m.value(), 20, 1e-9);
   EXPECT_NEAR(*r->after.mean_phase_error_deg, 60, 1e-9);
   EXPECT_FALSE(r->respace_time_s);  // never within 10 deg
 }

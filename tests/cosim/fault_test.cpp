@@ -27,9 +27,9 @@ TEST(Fault, LossOfOneOfThreeLeavesTheOtherTwoAntipodal) {
     ASSERT_TRUE(o.fault) << lawName(law);
     EXPECT_EQ(o.fault->survivors, 2);
     EXPECT_TRUE(o.fault->respace_time_s) << lawName(law);
-    EXPECT_LT(o.late.mean_phase_error_deg, 10) << lawName(law);
-    EXPECT_LT(o.late.mean_standoff_error_m, 30) << lawName(law);
-    EXPECT_GT(o.metrics.min_separation_m, s.rc) << lawName(law);
+    EXPECT_LT(o.late.mean_phase_error_deg.value(), 10) << lawName(law);
+    EXPECT_LT(o.late.mean_standoff_error_m.value(), 30) << lawName(law);
+    EXPECT_GT(o.metrics.min_separation_m.value(), s.rc) << lawName(law);
   }
 }
 
@@ -42,7 +42,7 @@ TEST(Fault, LoneSurvivorOfTwoKeepsTheStandoffCircle) {
     ASSERT_TRUE(o.fault) << lawName(law);
     EXPECT_EQ(o.fault->survivors, 1);
     EXPECT_FALSE(o.fault->after.mean_phase_error_deg);  // no phase to keep alone
-    EXPECT_LT(o.late.mean_standoff_error_m, 25) << lawName(law);
+    EXPECT_LT(o.late.mean_standoff_error_m.value(), 25) << lawName(law);
   }
 }
 
@@ -55,9 +55,9 @@ TEST(Fault, SurvivorsRespaceOverADelayedLossyLinkWithAndWithoutBursts) {
     const Outcome o = fly(Law::Nmpc, s, 500, 3, kLossAt + 150);
     ASSERT_TRUE(o.fault);
     EXPECT_TRUE(o.fault->respace_time_s) << "burst " << burst;
-    EXPECT_LT(o.late.mean_phase_error_deg, 15) << "burst " << burst;
-    EXPECT_LT(o.late.mean_standoff_error_m, 40) << "burst " << burst;
-    EXPECT_GT(o.metrics.min_separation_m, s.rc) << "burst " << burst;
+    EXPECT_LT(o.late.mean_phase_error_deg.value(), 15) << "burst " << burst;
+    EXPECT_LT(o.late.mean_standoff_error_m.value(), 40) << "burst " << burst;
+    EXPECT_GT(o.metrics.min_separation_m.value(), s.rc) << "burst " << burst;
   }
 }
 
@@ -113,7 +113,7 @@ TEST(Fault, APartnerSilentThroughALossBurstIsTakenBackWhenHeardAgain) {
   EXPECT_GT(dropped, 0);
   EXPECT_GE(readmitted, dropped - 6);  // every drop but possibly one per link at the very end
   EXPECT_GT(readmitted, 0);
-  EXPECT_GT(o.metrics.min_separation_m, s.rc);
+  EXPECT_GT(o.metrics.min_separation_m.value(), s.rc);
 }
 
 TEST(Fault, NoFaultNoReportAndNobodyIsEverTakenAsLost) {

@@ -18,30 +18,32 @@ TEST(Team, BothLawsHoldTheCircleAndAntipodalPhaseWithHardLimits) {
   Scenario s;
   const Outcome nmpc = fly(Law::Nmpc, s, 400);
   const Outcome lvfg = fly(Law::Lvfg, s, 400);
-  EXPECT_LT(nmpc.metrics.mean_standoff_error_m, 25);
-  EXPECT_LT(lvfg.metrics.mean_standoff_error_m, 40);
-  EXPECT_LT(nmpc.metrics.mean_phase_error_deg, 20);
-  EXPECT_LT(lvfg.metrics.mean_phase_error_deg, 20);
+  EXPECT_LT(nmpc.metrics.mean_standoff_error_m.value(), 25);
+  EXPECT_LT(lvfg.metrics.mean_standoff_error_m.value(), 40);
+  EXPECT_LT(nmpc.metrics.mean_phase_error_deg.value(), 20);
+  EXPECT_LT(lvfg.metrics.mean_phase_error_deg.value(), 20);
   EXPECT_TRUE(nmpc.commands_within_limits);
   EXPECT_TRUE(lvfg.commands_within_limits);
-  EXPECT_GT(nmpc.metrics.min_separation_m, s.rc);
-  EXPECT_EQ(nmpc.metrics.limit_violation_frac, 0.0);
+  EXPECT_GT(nmpc.metrics.min_separation_m.value(), s.rc);
+  EXPECT_EQ(nmpc.metrics.limit_violation_frac.value(), 0.0);
 }
 
 TEST(Team, FusedEstimateBeatsEachOwnEstimate) {
   Scenario s;
   const Outcome nmpc = fly(Law::Nmpc, s, 400);
   ASSERT_EQ(nmpc.metrics.target_rmse_single_m.size(), 2u);
-  EXPECT_LT(nmpc.metrics.target_rmse_m, nmpc.metrics.target_rmse_single_m[0]);
-  EXPECT_LT(nmpc.metrics.target_rmse_m, nmpc.metrics.target_rmse_single_m[1]);
+  EXPECT_LT(nmpc.metrics.target_rmse_m.value(), nmpc.metrics.target_rmse_single_m[0].value());
+  EXPECT_LT(nmpc.metrics.target_rmse_m.value(), nmpc.metrics.target_rmse_single_m[1].value());
 }
 
 TEST(Team, SameSeedGivesTheSameFlight) {
   Scenario s;
-  const Outcome a = fly(Law::Nmpc, s, 100, 11);
-  const Outcome b = fly(Law::Nmpc, s, 100, 11);
-  EXPECT_EQ(a.metrics.mean_standoff_error_m, b.metrics.mean_standoff_error_m);
-  EXPECT_EQ(a.metrics.target_rmse_m, b.metrics.target_rmse_m);
+  // Longer than the closed loop's 120 s warm-up, so the metrics exist (at 100 s they were all
+  // empty, and the comparison could not fail).
+  const Outcome a = fly(Law::Nmpc, s, 140, 11);
+  const Outcome b = fly(Law::Nmpc, s, 140, 11);
+  EXPECT_EQ(a.metrics.mean_standoff_error_m.value(), b.metrics.mean_standoff_error_m.value());
+  EXPECT_EQ(a.metrics.target_rmse_m.value(), b.metrics.target_rmse_m.value());
 }
 
 TEST(Team, DelayedLossyLinkStillConverges) {
@@ -49,17 +51,17 @@ TEST(Team, DelayedLossyLinkStillConverges) {
   s.link_delay_steps = 2;
   s.link_loss_probability = 0.2;
   const Outcome nmpc = fly(Law::Nmpc, s, 400);
-  EXPECT_LT(nmpc.metrics.mean_standoff_error_m, 40);
-  EXPECT_LT(nmpc.metrics.mean_phase_error_deg, 30);
-  EXPECT_GT(nmpc.metrics.min_separation_m, s.rc);
+  EXPECT_LT(nmpc.metrics.mean_standoff_error_m.value(), 40);
+  EXPECT_LT(nmpc.metrics.mean_phase_error_deg.value(), 30);
+  EXPECT_GT(nmpc.metrics.min_separation_m.value(), s.rc);
 }
 
 TEST(Team, ThreeUavsSpreadToEqualSpacing) {
   Scenario s;
   s.uavs = 3;
   const Outcome nmpc = fly(Law::Nmpc, s, 400);
-  EXPECT_LT(nmpc.metrics.mean_phase_error_deg, 20);
-  EXPECT_GT(nmpc.metrics.min_separation_m, s.rc);
+  EXPECT_LT(nmpc.metrics.mean_phase_error_deg.value(), 20);
+  EXPECT_GT(nmpc.metrics.min_separation_m.value(), s.rc);
 }
 
 }  // namespace
