@@ -121,14 +121,18 @@ def main():
     team = load(os.path.join(b, "team", "report.json"))
     fault_runs = [r for r in runs(os.path.join(b, "fault", "runs.jsonl")) if r["status"] == "ok"]
     default_runs = [r for r in runs(os.path.join(b, "default", "runs.jsonl")) if r["status"] == "ok"]
+    # A metric that did not exist in a run is null (None): it counts in no mean.
     lm_errors = [r["guidance"]["nmpc"]["mean_standoff_error_m"]
-                 for r in runs(os.path.join(b, "paper-lm", "runs.jsonl")) if r["status"] == "ok"]
+                 for r in runs(os.path.join(b, "paper-lm", "runs.jsonl"))
+                 if r["status"] == "ok" and r["guidance"]["nmpc"]["mean_standoff_error_m"] is not None]
 
     # Facts of the default batch that the report does not aggregate.
     fused, single, per_route = [], [], []
     for r in default_runs:
         for law in ("nmpc", "lvfg"):
             g = r["guidance"][law]
+            if g["target_rmse_m"] is None or None in g["target_rmse_single_m"][:2]:
+                continue
             fused.append(g["target_rmse_m"])
             single.extend(g["target_rmse_single_m"])
             per_route.append((g["target_rmse_m"], *g["target_rmse_single_m"][:2]))
