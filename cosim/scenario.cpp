@@ -1,7 +1,9 @@
 #include "cosim/scenario.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -31,13 +33,20 @@ struct Key {
   bool min_exclusive = false;
   std::vector<std::string> choices = {};
   const char* doc = "";
+  bool max_exclusive = false;
 };
 
 const std::vector<Key>& keyTable() {
   static const std::vector<Key> keys = {
       {"name", &Scenario::name, -kInf, kInf, false, {}, "scenario name (free text)"},
       {"control.Ts", &Scenario::Ts, 0, 10, true, {}, "control and radar period, s"},
-      {"control.sumo_step_s", &Scenario::sumo_step_s, 0, 1, true, {}, "SUMO step, s"},
+      {"control.sumo_step_s",
+       &Scenario::sumo_step_s,
+       0,
+       1,
+       true,
+       {},
+       "SUMO step, s; a whole number of milliseconds (SUMO's clock resolution)"},
       {"control.warmup_s",
        &Scenario::warmup_s,
        0,
@@ -66,14 +75,34 @@ const std::vector<Key>& keyTable() {
       {"ekf.init_velocity_sigma_mps", &Scenario::ekf_init_velocity_sigma_mps, 0, 1e3, true},
       {"ekf.init_acceleration_sigma_mps2", &Scenario::ekf_init_acceleration_sigma_mps2, 0, 1e3,
        true},
-      {"ekf.gate_probability", &Scenario::ekf_gate_probability, 0, 1, false, {}, "0 = no gate"},
+      // 1 would be an infinite chi-square gate: "no gate" is spelt 0.
+      {"ekf.gate_probability",
+       &Scenario::ekf_gate_probability,
+       0,
+       1,
+       false,
+       {},
+       "0 = no gate; else below 1",
+       true},
       {"fusion.enabled", &Scenario::fusion},
       {"uav.count", &Scenario::uavs, 2, 16},
       {"uav.v0", &Scenario::v0, 0, 500, true, {}, "nominal speed, m/s"},
-      {"uav.vmax", &Scenario::vmax, 0, 500, true, {}, "|u_v - v0| limit, m/s"},
+      {"uav.vmax", &Scenario::vmax, 0, 500, true, {}, "|u_v - v0| limit, m/s; below uav.v0"},
       {"uav.wmax", &Scenario::wmax, 0, 10, true, {}, "|u_omega| limit, rad/s"},
-      {"uav.tau_v", &Scenario::tau_v, 0, 100, true},
-      {"uav.tau_w", &Scenario::tau_w, 0, 100, true},
+      {"uav.tau_v",
+       &Scenario::tau_v,
+       0,
+       100,
+       true,
+       {},
+       "speed lag, s; >= control.Ts / (2 uav.truth_substeps) (RK4 stability)"},
+      {"uav.tau_w",
+       &Scenario::tau_w,
+       0,
+       100,
+       true,
+       {},
+       "turn-rate lag, s; >= control.Ts / (2 uav.truth_substeps) (RK4 stability)"},
       {"uav.hard_limits",
        &Scenario::hard_limits,
        -kInf,
@@ -122,7 +151,13 @@ const std::vector<Key>& keyTable() {
       {"link.burst_length", &Scenario::link_burst_length, 0, 1e4, false, {}, "mean steps; 0 = off"},
       {"link.timeout_steps", &Scenario::link_timeout_steps, 1, 1e6, false, {}, "> delay_steps"},
       {"fault.uav", &Scenario::fault_uav, -1, 15, false, {}, "slot lost; -1 = none"},
-      {"fault.at_s", &Scenario::fault_at_s, 0, kInf, false, {}, "s since the target departed"},
+      {"fault.at_s",
+       &Scenario::fault_at_s,
+       0,
+       kInf,
+       false,
+       {},
+       "s since the target departed; after the run's end: never"},
       {"placement.min_range_factor", &Scenario::placement_min_range_factor, 0, 100, true},
       {"placement.max_range_factor", &Scenario::placement_max_range_factor, 0, 100, true},
       {"placement.min_phase_gap_deg", &Scenario::placement_min_phase_gap_deg, 0, 180},
@@ -132,7 +167,7 @@ const std::vector<Key>& keyTable() {
        kInf,
        false,
        {},
-       "0 = no background traffic"},
+       "0 = no background traffic; at most 1e6 trips per run"},
       {"traffic.warmup_s", &Scenario::traffic_warmup_s, 0, kInf},
       {"traffic.target_min_route_m", &Scenario::target_min_route_m, 0, kInf},
       {"traffic.target_continuous", &Scenario::target_continuous},
@@ -176,28 +211,67 @@ bool parseBool(const std::string& key, const std::string& text) {
   throw ScenarioError("scenario key '" + key + "': '" + text + "' is not true or false");
 }
 
-// Sets one key from its textual value (lists: comma separated).
-void setFromText(Scenario& s, const Key& key, const std::string& text) {
+std::vector<double> parseList(const std::string& key, const std::string& text) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) values.push_back(parseDouble(key, item));
+  return values;
+}
+
+// Sets one key from its YAML value: the one parser behind both a scenario file and --set.
+// Lists take a YAML sequence ([3, 4]) or comma-separated text (3,4).
+void setFromNode(Scenario& s, const Key& key, const YAML::Node& value) {
+  const std::string name = key.name;
+  if (value.IsSequence()) {
+    if (!std::holds_alternative<ListField>(key.field))
+      throw ScenarioError("scenario key '" + name + "' takes a single value, not a list");
+    std::vector<double> values;
+    for (const auto& v : value) {
+      if (!v.IsScalar())
+        throw ScenarioError("scenario key '" + name + "': list items must be numbers");
+      values.push_back(parseDouble(name, v.Scalar()));
+    }
+    s.*std::get<ListField>(key.field) = values;
+    return;
+  }
+  if (!value.IsScalar()) throw ScenarioError("scenario key '" + name + "' has no value");
+  const std::string text = value.Scalar();
   std::visit(
       [&](auto field) {
         using F = decltype(field);
         if constexpr (std::is_same_v<F, DoubleField>) {
-          s.*field = parseDouble(key.name, text);
+          s.*field = parseDouble(name, text);
         } else if constexpr (std::is_same_v<F, IntField>) {
-          s.*field = parseInt(key.name, text);
+          s.*field = parseInt(name, text);
         } else if constexpr (std::is_same_v<F, BoolField>) {
-          s.*field = parseBool(key.name, text);
+          s.*field = parseBool(name, text);
         } else if constexpr (std::is_same_v<F, StringField>) {
-          s.*field = trim(text);
+          s.*field = text;
         } else {
-          std::vector<double> values;
-          std::stringstream in(text);
-          std::string item;
-          while (std::getline(in, item, ',')) values.push_back(parseDouble(key.name, item));
-          s.*field = values;
+          s.*field = parseList(name, text);
         }
       },
       key.field);
+}
+
+// The YAML value of `--set KEY=TEXT`, read as the same text would be in a scenario file.
+YAML::Node overrideValue(const Key& key, const std::string& text) {
+  const std::string t = trim(text);
+  // Free text stays verbatim unless quoted: a name may hold '#', ': ' or '[' without becoming a
+  // comment, a mapping or a list.
+  if (std::holds_alternative<StringField>(key.field) &&
+      (t.empty() || (t[0] != '"' && t[0] != '\'')))
+    return YAML::Node(t);
+  YAML::Node node;
+  try {
+    node = YAML::Load(t);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("--set " + std::string(key.name) + ": '" + text +
+                        "' is not a YAML value (" + e.msg + ")");
+  }
+  if (node.IsNull() && !t.empty() && t != "~" && t != "null") return YAML::Node(t);
+  return node;
 }
 
 [[noreturn]] void unknownKey(const std::string& name, const std::string& where) {
@@ -224,21 +298,10 @@ void applyYamlNode(Scenario& s, const YAML::Node& node, const std::string& prefi
       continue;
     }
     if (!key) unknownKey(name, file + ": ");
-    if (value.IsSequence()) {
-      if (!std::holds_alternative<ListField>(key->field))
-        throw ScenarioError(file + ": scenario key '" + name +
-                            "' takes a single value, not a list");
-      std::string joined;
-      for (const auto& v : value) joined += (joined.empty() ? "" : ",") + v.as<std::string>();
-      setFromText(s, *key, joined);
-    } else if (value.IsScalar()) {
-      try {
-        setFromText(s, *key, value.as<std::string>());
-      } catch (const ScenarioError& e) {
-        throw ScenarioError(file + ": " + e.what());
-      }
-    } else {
-      throw ScenarioError(file + ": scenario key '" + name + "' has no value");
+    try {
+      setFromNode(s, *key, value);
+    } catch (const ScenarioError& e) {
+      throw ScenarioError(file + ": " + e.what());
     }
   }
 }
@@ -251,41 +314,78 @@ std::string formatDouble(double v) {
   return std::string(buf, res.ptr);
 }
 
-std::string valueText(const Scenario& s, const Key& key) {
-  return std::visit(
-      [&](auto field) -> std::string {
-        using F = decltype(field);
-        if constexpr (std::is_same_v<F, DoubleField>) {
-          return formatDouble(s.*field);
-        } else if constexpr (std::is_same_v<F, IntField>) {
-          return std::to_string(s.*field);
-        } else if constexpr (std::is_same_v<F, BoolField>) {
-          return s.*field ? "true" : "false";
-        } else if constexpr (std::is_same_v<F, StringField>) {
-          return "\"" + s.*field + "\"";
-        } else {
-          std::string out = "[";
-          for (size_t i = 0; i < (s.*field).size(); ++i)
-            out += (i ? ", " : "") + formatDouble((s.*field)[i]);
-          return out + "]";
-        }
-      },
-      key.field);
-}
-
 void checkRange(const Key& key, double v) {
   const bool below = key.min_exclusive ? v <= key.min : v < key.min;
-  if (below || v > key.max) {
+  const bool above = key.max_exclusive ? v >= key.max : v > key.max;
+  if (below || above) {
     std::string range = std::string(key.min_exclusive ? "(" : "[") + formatDouble(key.min) + ", " +
-                        formatDouble(key.max) + "]";
+                        formatDouble(key.max) + (key.max_exclusive ? ")" : "]");
     throw ScenarioError("scenario key '" + std::string(key.name) + "' = " + formatDouble(v) +
                         " is out of range " + range);
   }
 }
 
+void emitValue(YAML::Emitter& e, const Scenario& s, const Key& key) {
+  std::visit(
+      [&](auto field) {
+        using F = decltype(field);
+        if constexpr (std::is_same_v<F, DoubleField>) {
+          e << formatDouble(s.*field);
+        } else if constexpr (std::is_same_v<F, IntField>) {
+          e << s.*field;
+        } else if constexpr (std::is_same_v<F, BoolField>) {
+          e << (s.*field ? "true" : "false");
+        } else if constexpr (std::is_same_v<F, StringField>) {
+          // Always quoted: "null", "true" or "" must stay strings.
+          e << YAML::DoubleQuoted << s.*field;
+        } else {
+          e << YAML::Flow << YAML::BeginSeq;
+          for (double v : s.*field) e << formatDouble(v);
+          e << YAML::EndSeq;
+        }
+      },
+      key.field);
+}
+
+// SUMO 1.15 keeps time as integer milliseconds and rounds --step-length to them, so a step that
+// is not a whole number of ms would make SUMO's clock and ours drift apart. With both the step and
+// Ts whole ms, Ts / step is an exact integer and every clock is an integer step count.
+void checkClock(const Scenario& s) {
+  const double step_ms = s.sumo_step_s * 1000.0;
+  if (std::fabs(step_ms - std::round(step_ms)) > 1e-6 * std::max(1.0, step_ms) ||
+      std::round(step_ms) < 1)
+    throw ScenarioError("scenario key 'control.sumo_step_s' = " + formatDouble(s.sumo_step_s) +
+                        " is not a whole number of milliseconds (SUMO's time resolution)");
+  const double ts_ms = s.Ts * 1000.0;
+  if (std::fabs(ts_ms - std::round(ts_ms)) > 1e-6 * std::max(1.0, ts_ms) ||
+      static_cast<long long>(std::round(ts_ms)) % static_cast<long long>(std::round(step_ms)) != 0)
+    throw ScenarioError(
+        "scenario key 'control.Ts' must be a whole multiple of control.sumo_step_s");
+}
+
+// The flown aircraft's speed and turn rate are first-order lags integrated by RK4 with step
+// h = Ts / truth_substeps. RK4 on x' = -x / tau is stable only for h / tau < ~2.785; beyond it
+// the truth diverges to inf/NaN. We ask for h / tau <= 2, a margin that also keeps the
+// integration accurate enough to be worth reporting.
+void checkLagStability(const Scenario& s, const char* name, double tau) {
+  const double h = s.Ts / s.truth_substeps;
+  if (h / tau > 2.0)
+    throw ScenarioError(std::string("scenario key '") + name + "' = " + formatDouble(tau) +
+                        " is too small for control.Ts / uav.truth_substeps = " + formatDouble(h) +
+                        " s: the RK4 truth integration would diverge (needs " + name +
+                        " >= " + formatDouble(h / 2) + ", or more uav.truth_substeps)");
+}
+
 }  // namespace
 
 Scenario loadScenario(const std::string& path) {
+  // A FIFO would block the read forever and a directory "opens" on Linux: refuse both first.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status))
+    throw ScenarioError(path + ": cannot open scenario file: no such file");
+  if (!std::filesystem::is_regular_file(status))
+    throw ScenarioError(path + ": not a regular file (a scenario must be a YAML file)");
   std::ifstream in(path);
   if (!in) throw ScenarioError(path + ": cannot open scenario file");
   YAML::Node root;
@@ -312,7 +412,11 @@ void applyOverride(Scenario& s, const std::string& assignment) {
   const std::string name = trim(assignment.substr(0, eq));
   const Key* key = findKey(name);
   if (!key) unknownKey(name, "--set: ");
-  setFromText(s, *key, assignment.substr(eq + 1));
+  try {
+    setFromNode(s, *key, overrideValue(*key, assignment.substr(eq + 1)));
+  } catch (const ScenarioError& e) {
+    throw ScenarioError(std::string("--set: ") + e.what());
+  }
 }
 
 void validateScenario(const Scenario& s) {
@@ -364,34 +468,43 @@ void validateScenario(const Scenario& s) {
     throw ScenarioError(
         "scenario key 'link.burst_length' is too short for link.loss_probability (needs "
         "loss_probability <= L / (L + 1))");
-  const double steps = s.Ts / s.sumo_step_s;
-  if (std::fabs(steps - std::round(steps)) > 1e-9)
-    throw ScenarioError(
-        "scenario key 'control.Ts' must be a whole multiple of control.sumo_step_s");
+  checkClock(s);
+  // The aircraft flies at v0 + u_v with |u_v| <= vmax: vmax >= v0 would allow zero or negative
+  // airspeed, which the dynamics and the guidance laws cannot represent.
+  if (s.vmax >= s.v0)
+    throw ScenarioError("scenario key 'uav.vmax' = " + formatDouble(s.vmax) +
+                        " must be below uav.v0 = " + formatDouble(s.v0) +
+                        " (the aircraft would fly at zero or negative speed)");
+  checkLagStability(s, "uav.tau_v", s.tau_v);
+  checkLagStability(s, "uav.tau_w", s.tau_w);
 }
 
 std::string scenarioToYaml(const Scenario& s) {
-  std::ostringstream out;
-  out << "# standoff effective scenario: `standoff run --config THIS_FILE --seed N` repeats the "
-         "run\n";
+  // yaml-cpp's emitter quotes and escapes, so every string (quotes, backslashes, '#', ': ',
+  // newlines, unicode) reads back as itself.
+  YAML::Emitter e;
+  e << YAML::BeginMap;
   std::string section;
   for (const Key& key : keyTable()) {
     const std::string name = key.name;
     const auto dot = name.find('.');
-    if (dot == std::string::npos) {
-      out << name << ": " << valueText(s, key) << "\n";
-      continue;
-    }
-    const std::string sec = name.substr(0, dot);
+    const std::string sec = dot == std::string::npos ? "" : name.substr(0, dot);
     if (sec != section) {
-      out << sec << ":\n";
+      if (!section.empty()) e << YAML::EndMap;
+      if (!sec.empty()) e << YAML::Key << sec << YAML::Value << YAML::BeginMap;
       section = sec;
     }
-    out << "  " << name.substr(dot + 1) << ": " << valueText(s, key);
-    if (*key.doc) out << "  # " << key.doc;
-    out << "\n";
+    e << YAML::Key << (dot == std::string::npos ? name : name.substr(dot + 1)) << YAML::Value;
+    emitValue(e, s, key);
+    if (*key.doc) e << YAML::Comment(key.doc);
   }
-  return out.str();
+  if (!section.empty()) e << YAML::EndMap;
+  e << YAML::EndMap;
+  if (!e.good())
+    throw ScenarioError(std::string("scenario.yaml: cannot emit: ") + e.GetLastError());
+  return "# standoff effective scenario: `standoff run --config THIS_FILE --seed N` repeats the "
+         "run\n" +
+         std::string(e.c_str()) + "\n";
 }
 
 std::vector<std::string> scenarioKeys() {

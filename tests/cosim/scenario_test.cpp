@@ -1,6 +1,9 @@
 #include "cosim/scenario.h"
 
+#include <sys/stat.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -166,6 +169,138 @@ TEST(Scenario, ShippedScenarioFilesLoadAndValidate) {
 TEST(Scenario, ShippedDefaultFileEqualsBuiltInDefaults) {
   const Scenario s = loadScenario(std::string(STANDOFF_SOURCE_DIR) + "/config/default.yaml");
   EXPECT_EQ(scenarioToYaml(s), scenarioToYaml(Scenario{}));
+}
+
+TEST(Scenario, SumoStepMustBeAWholeNumberOfMilliseconds) {
+  // SUMO 1.15 rounds its step to whole ms: 0.0005 s would run at another rate than ours.
+  Scenario s;
+  s.sumo_step_s = 0.0005;
+  s.Ts = 0.5;
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("control.sumo_step_s"), std::string::npos);
+  s.sumo_step_s = 0.0015;
+  s.Ts = 0.003;
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("control.sumo_step_s"), std::string::npos);
+  s.sumo_step_s = 0.001;
+  s.Ts = 0.5;
+  EXPECT_NO_THROW(validateScenario(s));
+  s.sumo_step_s = 0.025;
+  s.Ts = 0.1;
+  EXPECT_NO_THROW(validateScenario(s));
+}
+
+TEST(Scenario, GateProbabilityOfOneIsRefused) {
+  Scenario s;
+  s.ekf_gate_probability = 1;  // an infinite chi-square gate
+  const std::string msg = errorOf([&] { validateScenario(s); });
+  EXPECT_NE(msg.find("ekf.gate_probability"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("1)"), std::string::npos) << msg;  // the range is shown open at 1
+  s.ekf_gate_probability = 0.9999;
+  EXPECT_NO_THROW(validateScenario(s));
+}
+
+TEST(Scenario, SpeedLimitMustBeBelowTheNominalSpeed) {
+  Scenario s;
+  s.vmax = s.v0;
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("uav.vmax"), std::string::npos);
+  s.vmax = s.v0 + 5;
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("uav.vmax"), std::string::npos);
+  s.vmax = s.v0 - 1;
+  EXPECT_NO_THROW(validateScenario(s));
+}
+
+TEST(Scenario, LagsTooShortForTheTruthIntegrationAreRefused) {
+  Scenario s;
+  s.tau_v = 1e-4;  // h / tau = 0.05 / 1e-4 = 500: RK4 diverges
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("uav.tau_v"), std::string::npos);
+  s = Scenario{};
+  s.tau_w = 0.02;  // h = 0.05: h / tau = 2.5 > 2
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("uav.tau_w"), std::string::npos);
+  s.truth_substeps = 20;  // h = 0.025: h / tau = 1.25, stable
+  EXPECT_NO_THROW(validateScenario(s));
+}
+
+TEST(Scenario, SetTakesYamlFlowValuesLikeAFile) {
+  for (const char* list : {"[3,4]", "[3, 4]", "3,4", " [3 , 4] "}) {
+    Scenario s;
+    applyOverride(s, std::string("radar.sigma_r_m=") + list);
+    EXPECT_EQ(s.radar_sigma_r_m, (std::vector<double>{3, 4})) << list;
+  }
+  Scenario s;
+  applyOverride(s, "radar.sigma_r_m=[7]");
+  EXPECT_EQ(s.radar_sigma_r_m, std::vector<double>{7});
+  applyOverride(s, "uav.hard_limits=false");
+  EXPECT_FALSE(s.hard_limits);
+  applyOverride(s, "uav.hard_limits=true");
+  EXPECT_TRUE(s.hard_limits);
+  applyOverride(s, "name=\"quoted: # name\"");
+  EXPECT_EQ(s.name, "quoted: # name");
+  applyOverride(s, "name='single'");
+  EXPECT_EQ(s.name, "single");
+  applyOverride(s, "name=a\"b\\c");  // unquoted free text stays verbatim
+  EXPECT_EQ(s.name, "a\"b\\c");
+  applyOverride(s, "name=run #3: fast");
+  EXPECT_EQ(s.name, "run #3: fast");
+  EXPECT_NE(errorOf([&] { applyOverride(s, "standoff.rd=[1,2]"); }).find("not a list"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { applyOverride(s, "radar.sigma_r_m=[3,x]"); }).find("radar.sigma_r_m"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { applyOverride(s, "radar.sigma_r_m=[3,4"); }).find("radar.sigma_r_m"),
+            std::string::npos);
+}
+
+TEST(Scenario, SetAndFileReadTheSameValueTheSameWay) {
+  for (const char* value : {"[3, 4]", "3,4", "[5]"}) {
+    Scenario by_set;
+    applyOverride(by_set, std::string("radar.sigma_r_m=") + value);
+    const Scenario by_file =
+        loadScenario(writeTemp("list.yaml", std::string("radar:\n  sigma_r_m: ") + value + "\n"));
+    EXPECT_EQ(by_set.radar_sigma_r_m, by_file.radar_sigma_r_m) << value;
+  }
+}
+
+TEST(Scenario, AwkwardNamesRoundTripThroughScenarioYaml) {
+  for (const std::string name : {"a\"b\\c",
+                                 "it's",
+                                 "key: value",
+                                 "# not a comment",
+                                 "  leading and trailing  ",
+                                 "line one\nline two",
+                                 "tab\there",
+                                 "unicode: \xc3\xa9t\xc3\xa9 \xe2\x86\x92 \xe6\x97\xa5",
+                                 "",
+                                 "null",
+                                 "true",
+                                 "~",
+                                 "[1, 2]",
+                                 "{a: b}",
+                                 "&anchor",
+                                 "*alias",
+                                 "!tag",
+                                 "- dash",
+                                 "%percent",
+                                 "@at",
+                                 "`tick`",
+                                 "1e3",
+                                 "---",
+                                 "..."}) {
+    Scenario s;
+    s.name = name;
+    const Scenario back = loadScenario(writeTemp("awkward.yaml", scenarioToYaml(s)));
+    EXPECT_EQ(back.name, name);
+    EXPECT_EQ(scenarioToYaml(back), scenarioToYaml(s)) << name;
+  }
+}
+
+TEST(Scenario, ConfigThatIsNotARegularFileIsRefusedWithoutOpening) {
+  const std::string dir = testing::TempDir() + "scenario_dir";
+  std::filesystem::create_directories(dir);
+  EXPECT_NE(errorOf([&] { loadScenario(dir); }).find("not a regular file"), std::string::npos);
+  const std::string fifo = testing::TempDir() + "scenario.fifo";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // Would block forever in the read if the FIFO were opened.
+  EXPECT_NE(errorOf([&] { loadScenario(fifo); }).find("not a regular file"), std::string::npos);
+  std::filesystem::remove(fifo);
 }
 
 }  // namespace
