@@ -12,6 +12,7 @@
 #include "cosim/batch/batch_runner.h"
 #include "cosim/batch/progress.h"
 #include "cosim/batch/sweep.h"
+#include "cosim/seed_text.h"
 
 namespace standoff::app {
 namespace {
@@ -38,6 +39,7 @@ void installStopHandlers() {
 struct BatchArgs {
   batch::BatchOptions options;
   std::string shard = "0/1";
+  std::string seed = "1";
   std::string sweep;
   std::string net, sumocfg, config, guidance = "both";
   std::vector<std::string> sets;
@@ -98,6 +100,12 @@ void printResult(const batch::BatchResult& r, const std::string& dir) {
 
 int execute(BatchArgs& a) {
   batch::BatchOptions& o = a.options;
+  const auto seed = cosim::parseSeedText(a.seed);
+  if (!seed) {
+    printError(cosim::seedTextProblem("--seed", a.seed));
+    return kExitBadInput;
+  }
+  o.seed = *seed;
   if (const std::string bad = batch::parseShard(a.shard, o.shard); !bad.empty()) {
     printError(bad);
     return kExitBadInput;
@@ -181,7 +189,7 @@ Action addBatchCommand(CLI::App& app) {
   cmd->add_option("--sumocfg", args->sumocfg,
                   "SUMO configuration; its routes are the background traffic");
   cmd->add_option("--runs", o.runs, "number of runs of the whole batch (all shards)")->required();
-  cmd->add_option("--seed", o.seed, "batch seed; run i's seed is derived from (seed, i)")
+  cmd->add_option("--seed", args->seed, "batch seed; run i's seed is derived from (seed, i)")
       ->capture_default_str();
   cmd->add_option("--jobs", o.jobs, "concurrent worker processes")->capture_default_str();
   cmd->add_option("--shard", args->shard, "run only the runs i with i % K == I (I/K)")

@@ -1,4 +1,5 @@
 // `standoff render RUN_DIR`: the video (and figures) of a finished run, from its recorded outputs.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -33,28 +34,74 @@ struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-nlohmann::json readSummary(const fs::path& run_dir) {
-  const fs::path p = run_dir / "summary.json";
+// A recorded file of the run: a regular file (a FIFO would block the read forever).
+fs::path runFile(const fs::path& run_dir, const char* name) {
+  const fs::path p = run_dir / name;
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec))
+    throw BadInput(p.string() + ": missing or not a regular file (is " + run_dir.string() +
+                   " a finished run?)");
+  return p;
+}
+
+// The parts of summary.json the renderer uses, checked for shape so that a summary of another
+// kind is refused by name instead of failing inside the JSON library.
+struct RecordedRun {
+  std::string net_path;
+  std::vector<std::string> laws;  // the guidance laws the run flew
+};
+
+RecordedRun readSummary(const fs::path& run_dir) {
+  const fs::path p = runFile(run_dir, "summary.json");
   std::ifstream in(p);
-  if (!in)
-    throw BadInput(p.string() + ": cannot open (is " + run_dir.string() + " a finished run?)");
+  if (!in) throw BadInput(p.string() + ": cannot open");
+  nlohmann::json summary;
   try {
-    return nlohmann::json::parse(in);
+    summary = nlohmann::json::parse(in);
   } catch (const std::exception& e) {
     throw BadInput(p.string() + ": not valid JSON (" + e.what() + ")");
   }
+  const std::string where = p.string() + ": ";
+  if (!summary.is_object()) throw BadInput(where + "not a run summary (expected a JSON object)");
+  RecordedRun run;
+  const auto network = summary.find("network");
+  if (network == summary.end() || !network->is_object())
+    throw BadInput(where + "key 'network' is missing or not an object");
+  const auto path = network->find("path");
+  if (path == network->end() || !path->is_string())
+    throw BadInput(where + "key 'network.path' is missing or not a string");
+  run.net_path = path->get<std::string>();
+  const auto guidance = summary.find("guidance");
+  if (guidance == summary.end() || !guidance->is_object())
+    throw BadInput(where + "key 'guidance' is missing or not an object");
+  for (const auto& item : guidance->items()) run.laws.push_back(item.key());
+  return run;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out.empty() ? "none" : out;
 }
 
 int execute(const RenderArgs& a) {
   try {
     const fs::path dir(a.run_dir);
     if (!fs::is_directory(dir)) throw BadInput(a.run_dir + ": no such run directory");
-    const nlohmann::json summary = readSummary(dir);
-    const cosim::Scenario scenario = cosim::loadScenario((dir / "scenario.yaml").string());
-    const std::string net_path = summary.value("/network/path"_json_pointer, std::string());
-    if (net_path.empty()) throw BadInput(a.run_dir + ": the run has no road network to draw");
-    const sumo_net::RoadNetwork network = sumo_net::loadRoadNetwork(net_path);
-    const auto rows = render::readTimeseries((dir / "timeseries.csv").string());
+    const RecordedRun run = readSummary(dir);
+    std::vector<std::string> laws;
+    if (a.guidance == "nmpc" || a.guidance == "lvfg")
+      laws = {a.guidance};
+    else if (a.guidance != "both")
+      throw BadInput("--guidance '" + a.guidance + "': expected nmpc, lvfg or both");
+    for (const std::string& law : laws)
+      if (std::find(run.laws.begin(), run.laws.end(), law) == run.laws.end())
+        throw BadInput("--guidance " + law +
+                       ": the run did not fly it (it flew: " + joined(run.laws) + ")");
+    const cosim::Scenario scenario = cosim::loadScenario(runFile(dir, "scenario.yaml").string());
+    if (run.net_path.empty()) throw BadInput(a.run_dir + ": the run has no road network to draw");
+    const sumo_net::RoadNetwork network = sumo_net::loadRoadNetwork(run.net_path);
+    const auto rows = render::readTimeseries(runFile(dir, "timeseries.csv").string());
 
     render::RenderOptions o;
     o.output_path = a.out.empty() ? (dir / "chase.mp4").string() : a.out;
@@ -65,11 +112,16 @@ int execute(const RenderArgs& a) {
     o.frames_dir = a.frames_dir;
     if (a.whole_network) o.camera = render::CameraMode::kWholeNetwork;
     if (const std::string bad = o.validate(); !bad.empty()) throw BadInput(bad);
-    std::vector<std::string> laws;
-    if (a.guidance == "nmpc" || a.guidance == "lvfg")
-      laws = {a.guidance};
-    else if (a.guidance != "both")
-      throw BadInput("--guidance '" + a.guidance + "': expected nmpc, lvfg or both");
+    if (rows.empty()) throw BadInput(a.run_dir + "/timeseries.csv: no rows to render");
+    double t_min = rows.front().t, t_max = rows.front().t;
+    for (const auto& row : rows) {
+      t_min = std::min(t_min, row.t);
+      t_max = std::max(t_max, row.t);
+    }
+    // A zero-length recording still makes one frame; the bound is on too many frames.
+    if (const std::string bad = o.validateFrameCount(std::max(t_max - t_min, o.frameInterval_s()));
+        !bad.empty())
+      throw BadInput(bad);
     render::renderRecording(network, rows, o, scenario.rd, laws);
     std::fprintf(stderr, "standoff: wrote %s\n", o.output_path.c_str());
     if (a.figures) {

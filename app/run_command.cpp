@@ -5,7 +5,9 @@
 
 #include "app/commands.h"
 #include "cosim/chase.h"
+#include "cosim/seed_text.h"
 #include "cosim/traffic_source.h"
+#include "render/render_options.h"
 
 namespace standoff::app {
 namespace {
@@ -14,6 +16,7 @@ struct RunArgs {
   cosim::ChaseRequest request;
   std::string guidance = "both";
   std::string config;
+  std::string seed = "1";
   std::vector<std::string> sets;
   std::string size = "1280x720";
   int uavs = 0;
@@ -24,6 +27,15 @@ struct RunArgs {
 
 bool parseSize(const std::string& text, int& w, int& h) {
   return std::sscanf(text.c_str(), "%dx%d", &w, &h) == 2 && w > 0 && h > 0;
+}
+
+// A metric for the closing line; a null one (no finite value) must not abort a finished run.
+std::string metricText(const nlohmann::json& law, const char* key, int decimals) {
+  const auto it = law.find(key);
+  if (it == law.end() || !it->is_number()) return "n/a";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, it->get<double>());
+  return text;
 }
 
 int execute(RunArgs& a) {
@@ -38,6 +50,9 @@ int execute(RunArgs& a) {
     else
       throw cosim::InputError("--guidance '" + a.guidance + "': expected nmpc, lvfg or both");
 
+    const auto seed = cosim::parseSeedText(a.seed);
+    if (!seed) throw cosim::InputError(cosim::seedTextProblem("--seed", a.seed));
+    r.seed = *seed;
     r.scenario = a.config.empty() ? cosim::Scenario{} : cosim::loadScenario(a.config);
     for (const std::string& s : a.sets) cosim::applyOverride(r.scenario, s);
     if (a.uavs_option->count()) r.scenario.uavs = a.uavs;
@@ -46,6 +61,16 @@ int execute(RunArgs& a) {
     if (!parseSize(a.size, r.video.width, r.video.height))
       throw cosim::InputError("--size '" + a.size + "': expected WIDTHxHEIGHT, e.g. 1280x720");
     if (a.video_option->count()) {
+      // The frame geometry and count are known before the run: refuse a video of millions of
+      // frames (or none) now, in --check too.
+      render::RenderOptions ro;
+      ro.width = r.video.width;
+      ro.height = r.video.height;
+      ro.fps = r.video.fps;
+      ro.speed = r.video.speed;
+      std::string bad = ro.validate();
+      if (bad.empty()) bad = ro.validateFrameCount(r.duration_s);
+      if (!bad.empty()) throw cosim::InputError("--video: " + bad);
       if (r.video.path.empty())
         r.video.path = (std::filesystem::path(r.out_dir) / "chase.mp4").string();
       // The video is written while simulating; find out now, not at the first frame, that its
@@ -67,10 +92,11 @@ int execute(RunArgs& a) {
                  r.out_dir.c_str(), r.video.path.empty() ? "" : ", chase.mp4");
     for (const auto& [law, m] : summary["guidance"].items())
       std::fprintf(stderr,
-                   "standoff: %-4s mean standoff error %.2f m, phase error %.2f deg, min "
-                   "separation %.0f m\n",
-                   law.c_str(), m["mean_standoff_error_m"].get<double>(),
-                   m["mean_phase_error_deg"].get<double>(), m["min_separation_m"].get<double>());
+                   "standoff: %-4s mean standoff error %s m, phase error %s deg, min "
+                   "separation %s m\n",
+                   law.c_str(), metricText(m, "mean_standoff_error_m", 2).c_str(),
+                   metricText(m, "mean_phase_error_deg", 2).c_str(),
+                   metricText(m, "min_separation_m", 0).c_str());
     return kExitOk;
   } catch (const cosim::ScenarioError& e) {
     printError(e.what());
@@ -102,7 +128,8 @@ Action addRunCommand(CLI::App& app) {
                   "attach to a running SUMO server HOST:PORT instead of embedded libsumo");
   run->add_option("--target", r.target,
                   "follow this existing vehicle (default: a new car on a random route)");
-  run->add_option("--seed", r.seed, "seeds everything: SUMO, the route, sensor noise, placement")
+  run->add_option("--seed", args->seed,
+                  "seeds everything: SUMO, the route, sensor noise, placement")
       ->capture_default_str();
   run->add_option("--duration", r.duration_s, "simulated seconds")->capture_default_str();
   run->add_option("--guidance", args->guidance, "nmpc, lvfg or both")->capture_default_str();

@@ -23,6 +23,10 @@ struct VideoRequest {
   bool whole_network = false;
 };
 
+// Longest --duration (11.6 days of simulated time): beyond it the step counters, the background
+// trips and the recorded timeseries would grow without a useful bound.
+constexpr double kMaxDuration_s = 1e6;
+
 struct ChaseRequest {
   std::string net, sumocfg, osm, trajectory, traci;  // at most one traffic input besides --net
   std::string target;                                // follow this vehicle (else a random car)

@@ -1,6 +1,7 @@
 #include "cosim/run_inputs.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
@@ -14,9 +15,44 @@ namespace fs = std::filesystem;
 namespace {
 
 void checkFileExists(const std::string& path, const std::string& option) {
-  if (!fs::is_regular_file(path)) throw InputError(option + " " + path + ": no such file");
+  // Before anything opens it: a FIFO would block the read forever, a directory "opens" on Linux.
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) throw InputError(option + " " + path + ": no such file");
+  if (fs::is_directory(status))
+    throw InputError(option + " " + path + ": is a directory, not a file");
+  if (!fs::is_regular_file(status))
+    throw InputError(option + " " + path + ": not a regular file (a FIFO or device?)");
   std::ifstream probe(path);
   if (!probe) throw InputError(option + " " + path + ": cannot read the file");
+}
+
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+// The background trips a run would write: bounded before anything is allocated for them.
+void checkBackgroundTripCount(const ChaseRequest& r) {
+  const Scenario& s = r.scenario;
+  // Only runs that generate their own traffic (see makeTrafficSource) write background trips.
+  if (!(s.traffic_period_s > 0) || !r.sumocfg.empty() || !r.traci.empty() || !r.trajectory.empty())
+    return;
+  const double span_s = s.traffic_warmup_s + r.duration_s + 60;
+  if (span_s / s.traffic_period_s > sumo_net::kMaxTrips)
+    throw InputError("scenario key 'traffic.period_s' = " + shortNumber(s.traffic_period_s) +
+                     " would make more than 1e6 background trips over " + shortNumber(span_s) +
+                     " s (traffic.warmup_s + --duration + 60)");
+}
+
+// Coordinates this large leave doubles too few digits for ranges, angles and covariances.
+void checkNetworkCoordinates(const sumo_net::RoadNetwork& net, const std::string& path) {
+  for (double c : net.boundary_m)
+    if (!(std::fabs(c) <= 1e7))
+      throw InputError(path +
+                       ": network coordinates beyond +-1e7 m (convBoundary); "
+                       "re-project it to local coordinates (netconvert --offset.x/--offset.y)");
 }
 
 void parseTraci(const std::string& spec, ResolvedInputs& in) {
@@ -45,14 +81,20 @@ ResolvedInputs resolveInputs(const ChaseRequest& r) {
   if (!r.target.empty() && !r.trajectory.empty())
     throw InputError(
         "--target cannot be combined with --trajectory (the trajectory is the target)");
-  if (!(r.duration_s > 0) || !std::isfinite(r.duration_s))
-    throw InputError("--duration must be a positive number of seconds");
+  if (!(r.duration_s > 0) || !(r.duration_s <= kMaxDuration_s))
+    throw InputError("--duration must be a positive number of seconds, at most 1e6 (11.6 days)");
+  checkBackgroundTripCount(r);
   if (r.laws.empty()) throw InputError("--guidance: no guidance law selected");
 
   ResolvedInputs in;
   if (!r.traci.empty()) parseTraci(r.traci, in);
   if (!r.trajectory.empty()) {
     checkFileExists(r.trajectory, "--trajectory");
+    try {
+      checkTrajectoryFile(r.trajectory);  // --check refuses a bad trajectory as the run does
+    } catch (const TrafficInputError& e) {
+      throw InputError(e.what());
+    }
     in.net_path = r.net;
   } else if (!r.sumocfg.empty()) {
     checkFileExists(r.sumocfg, "--sumocfg");
@@ -80,6 +122,7 @@ ResolvedInputs resolveInputs(const ChaseRequest& r) {
     } catch (const std::exception& e) {
       throw InputError(e.what());
     }
+    checkNetworkCoordinates(*in.network, in.net_path);
     if (r.target.empty() && r.trajectory.empty() && in.network->passengerEdges().empty())
       throw InputError(in.net_path + ": the network has no roads open to passenger cars");
   }

@@ -1,5 +1,6 @@
 #include "cosim/team.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -74,6 +75,16 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id) {
   return c;
 }
 
+// The first control step at or after fault_at_s (step k is at t = k Ts). A fault later than any
+// run could reach is clamped to a step no run reaches (a plain int cast of 1e300 / Ts would be
+// undefined behaviour, in practice INT_MIN: the UAV lost at t = 0).
+int64_t faultStep(double fault_at_s, double Ts) {
+  const double k = std::ceil(fault_at_s / Ts - 1e-9);
+  constexpr double kNever = 9.0e18;  // < INT64_MAX, far beyond any step counter
+  if (!(k < kNever)) return static_cast<int64_t>(kNever);
+  return static_cast<int64_t>(std::max(0.0, k));
+}
+
 Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& initial,
            uint64_t seed)
     : law_(law),
@@ -81,8 +92,7 @@ Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& in
             deriveSeed(seed, SeedStream::Link)),
       lost_(s.uavs, false),
       fault_uav_(s.fault_uav),
-      // The first control step at or after fault.at_s (step k is at t = k Ts).
-      fault_step_(static_cast<int>(std::ceil(s.fault_at_s / s.Ts - 1e-9))) {
+      fault_step_(faultStep(s.fault_at_s, s.Ts)) {
   for (int i = 0; i < s.uavs; ++i)
     // Radar streams depend on the seed and the slot only, so both laws see the same noise.
     agents_.emplace_back(agentConfig(s, law, i), initial[i],

@@ -3,6 +3,7 @@
 // every agent senses, all send, each receives what the link delivers, decides, then all fly.
 // The scenario's fault removes one UAV at a control step: from then on it neither senses,
 // transmits, decides nor flies (it stays where it was lost); the others only notice its silence.
+#include <cstdint>
 #include <vector>
 
 #include "cosim/link.h"
@@ -13,6 +14,8 @@ namespace standoff::cosim {
 
 // The module options of agent `id` of a team flying `law`, from the scenario.
 AgentConfig agentConfig(const Scenario& s, Law law, int id);
+// The control step at which fault.at_s takes effect; overflow-free (a huge at_s: never).
+int64_t faultStep(double fault_at_s, double Ts);
 
 class Team {
  public:
@@ -39,7 +42,7 @@ class Team {
   std::vector<AgentDecision> decisions_;
   std::vector<bool> lost_;
   int fault_uav_ = -1;
-  int fault_step_ = 0;
+  int64_t fault_step_ = 0;  // first control step without the faulty UAV; may lie past the run
   double estimation_s_ = 0;
 };
 

@@ -71,5 +71,8 @@ std::unique_ptr<TrafficSource> makeLibsumoSource(const TrafficRequest& request);
 std::unique_ptr<TrafficSource> makeTraciSource(const TrafficRequest& request,
                                                const std::string& host, int port);
 std::unique_ptr<TrafficSource> makeTrajectorySource(const std::string& csv_path);
+// Reads and checks a trajectory CSV as makeTrajectorySource does (throws TrafficInputError), so
+// that `standoff run --check` refuses what the run would.
+void checkTrajectoryFile(const std::string& csv_path);
 
 }  // namespace standoff::cosim

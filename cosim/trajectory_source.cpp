@@ -3,6 +3,7 @@
 // between samples; without speed/heading the velocity is the slope of the segment.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -14,6 +15,13 @@ namespace {
 struct Sample {
   double t, x, y, speed, heading;
 };
+
+// Beyond these, doubles lose what the chase needs: at |t| = 1e9 s a double still resolves 0.1 us
+// (far below SUMO's 1 ms), at 1e17 s adding Ts = 0.5 changes nothing and the replay would never
+// advance; at |x| = 1e7 m positions still resolve ~2 nm, but squared ranges (~1e14 m^2) and the
+// EKF's covariances would start to lose all their digits.
+constexpr double kMaxAbsTime_s = 1e9;
+constexpr double kMaxAbsCoordinate_m = 1e7;
 
 bool parseNumber(const std::string& text, double& out) {
   char* end = nullptr;
@@ -68,6 +76,10 @@ std::vector<Sample> readTrajectory(const std::string& path, bool& has_kinematics
         throw TrafficInputError(where + "'" + cells[i] + "' is not a number");
       if (!std::isfinite(v[i])) throw TrafficInputError(where + "value is NaN or infinite");
     }
+    if (std::fabs(v[0]) > kMaxAbsTime_s)
+      throw TrafficInputError(where + "time " + cells[0] + " is beyond +-1e9 s (shift the clock)");
+    if (std::fabs(v[1]) > kMaxAbsCoordinate_m || std::fabs(v[2]) > kMaxAbsCoordinate_m)
+      throw TrafficInputError(where + "position beyond +-1e7 m (use local coordinates)");
     if (!samples.empty() && v[0] <= samples.back().t)
       throw TrafficInputError(where + "time must increase strictly (t = " + cells[0] + ")");
     samples.push_back({v[0], v[1], v[2], v[3], v[4]});
@@ -84,14 +96,22 @@ class TrajectorySource : public TrafficSource {
   }
 
   void start() override {
-    t_ = samples_.front().t;
+    t_ = origin_t_ = samples_.front().t;
+    steps_ = 0;
     evaluate();
   }
 
   const TargetTruth& advance(double dt) override {
     if (end_ != DriveEnd::Running) return truth_;
     const Eigen::Vector2d before = truth_.position;
-    t_ += dt;
+    // Step index times dt from the start, not t += dt: the clock cannot drift or stall.
+    if (dt != step_dt_) {
+      origin_t_ = t_;
+      step_dt_ = dt;
+      steps_ = 0;
+    }
+    ++steps_;
+    t_ = origin_t_ + static_cast<double>(steps_) * dt;
     if (t_ > samples_.back().t + 1e-9) {
       end_ = DriveEnd::Arrived;
       return truth_;
@@ -134,6 +154,9 @@ class TrajectorySource : public TrafficSource {
   bool has_kinematics_ = false;
   size_t segment_ = 0;
   double t_ = 0;
+  double origin_t_ = 0;  // t_ = origin_t_ + steps_ * step_dt_
+  double step_dt_ = 0;
+  int64_t steps_ = 0;
   double odometer_m_ = 0;
   TargetTruth truth_;
   DriveEnd end_ = DriveEnd::Running;
@@ -143,6 +166,11 @@ class TrajectorySource : public TrafficSource {
 
 std::unique_ptr<TrafficSource> makeTrajectorySource(const std::string& csv_path) {
   return std::make_unique<TrajectorySource>(csv_path);
+}
+
+void checkTrajectoryFile(const std::string& csv_path) {
+  bool has_kinematics = false;
+  readTrajectory(csv_path, has_kinematics);
 }
 
 }  // namespace standoff::cosim

@@ -15,6 +15,9 @@ enum class EncoderChoice {
   kOpenCv,  // OpenCV avc1 writer only
 };
 
+// A video longer than this (~2.3 h at 30 fps) is a mistake in --speed or --fps, not a wish.
+constexpr double kMaxFrames = 250000;
+
 struct RenderOptions {
   std::string output_path = "chase.mp4";  // final video; written as a temporary, then renamed
   int width = 1280;                       // frame size in pixels; both even (yuv420p)
@@ -33,6 +36,9 @@ struct RenderOptions {
 
   // Empty when valid, else a message naming the first bad field.
   std::string validate() const;
+  // Empty when a video of `simulated_s` seconds has a sane number of frames (1..kMaxFrames),
+  // else a message naming --speed/--fps. Checked before anything is simulated or drawn.
+  std::string validateFrameCount(double simulated_s) const;
   double frameInterval_s() const { return speed / fps; }  // simulated time between frames
 };
 

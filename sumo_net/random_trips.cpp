@@ -16,6 +16,8 @@ std::string TripOptions::validate() const {
   if (!std::isfinite(begin_s)) return "begin_s must be finite";
   if (!std::isfinite(end_s) || end_s < begin_s) return "end_s must be finite and >= begin_s";
   if (!(period_s > 0) || !std::isfinite(period_s)) return "period_s must be positive";
+  if ((end_s - begin_s) / period_s > kMaxTrips)
+    return "period_s too small: more than 1e6 trips between begin_s and end_s";
   if (!(min_distance_m >= 0)) return "min_distance_m must be >= 0";
   if (max_tries < 1) return "max_tries must be >= 1";
   if (id_prefix.empty()) return "id_prefix must not be empty";

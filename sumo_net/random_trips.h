@@ -12,6 +12,9 @@
 
 namespace standoff::sumo_net {
 
+// At most this many trips per call: more would take minutes to write and SUMO gigabytes to load.
+constexpr double kMaxTrips = 1e6;
+
 struct TripOptions {
   double begin_s = 0;            // first departure
   double end_s = 600;            // departures strictly before this time
@@ -20,7 +23,7 @@ struct TripOptions {
   int max_tries = 100;           // draws per trip before it is skipped (randomTrips: 100)
   std::string id_prefix = "bg";  // trip ids are prefix + index
 
-  // Empty if valid, else the name of the first bad field and why.
+  // Empty if valid (including at most kMaxTrips departures), else the first bad field and why.
   std::string validate() const;
 };
 

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdlib>
 
+#include "cosim/chase.h"
 #include "cosim/seeds.h"
 
 namespace standoff::batch {
@@ -45,11 +46,12 @@ std::vector<int> shardRunIndices(int runs, const Shard& shard) {
 }
 
 std::string BatchOptions::validate() const {
-  if (runs < 1) return "runs: must be >= 1 (--runs N)";
+  if (runs < 1 || runs > kMaxRuns) return "runs: must be in [1, 1000000] (--runs N)";
   if (jobs < 1) return "jobs: must be >= 1 (--jobs J)";
   if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
     return "shard: expected I/K with 0 <= I < K";
-  if (!(duration_s > 0)) return "duration_s: must be > 0 (--duration S)";
+  if (!(duration_s > 0) || !(duration_s <= cosim::kMaxDuration_s))
+    return "duration_s: must be in (0, 1e6] (--duration S)";
   if (run_timeout_s < 0) return "run_timeout_s: must be >= 0 (--run-timeout S; 0 = automatic)";
   if (out_dir.empty()) return "out_dir: required (--out DIR)";
   return "";

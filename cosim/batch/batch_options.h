@@ -21,8 +21,11 @@ int64_t batchRunSeed(uint64_t batch_seed, int run_index);
 // The run indices of `shard` among 0..runs-1.
 std::vector<int> shardRunIndices(int runs, const Shard& shard);
 
+// Most runs one batch may plan (its bookkeeping holds one index per run of this process's shard).
+constexpr int kMaxRuns = 1000000;
+
 struct BatchOptions {
-  int runs = 0;             // total runs of the whole batch (all shards together); >= 1
+  int runs = 0;             // total runs of the whole batch (all shards together); in [1, kMaxRuns]
   uint64_t seed = 1;        // batch seed; run i uses batchRunSeed(seed, i)
   int jobs = 1;             // concurrent `standoff run` worker processes; >= 1
   Shard shard;              // default 0/1: every run

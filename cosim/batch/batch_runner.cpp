@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <list>
+#include <memory>
 
 #include "cosim/atomic_file.h"
 #include "cosim/batch/child_process.h"
@@ -187,7 +188,16 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
   checkOrWriteIdentity(o);
   const double timeout_s = o.effectiveRunTimeout();
 
-  RunLog log(o.out_dir + "/runs.jsonl");
+  std::unique_ptr<RunLog> log_file;
+  std::vector<nlohmann::json> recorded_runs;
+  try {
+    log_file = std::make_unique<RunLog>(o.out_dir + "/runs.jsonl");
+    recorded_runs = deduplicateRuns(log_file->records());
+  } catch (const RunLogError& e) {
+    // A corrupt line in the middle is not a torn append: it is not ours to repair silently.
+    throw BatchError(std::string(e.what()) + " (repair or delete the line, or use another --out)");
+  }
+  RunLog& log = *log_file;
   const std::vector<int> indices = shardRunIndices(o.runs, o.shard);
   std::vector<int> todo;
   BatchResult result;
@@ -201,7 +211,7 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
     }
     ++result.skipped;
   }
-  for (const auto& r : deduplicateRuns(log.records()))
+  for (const auto& r : recorded_runs)
     if (r.value("status", "") != "ok") ++state.failed;
   state.recorded = result.skipped;
 

@@ -17,7 +17,14 @@ nlohmann::json readIdentity(const std::string& dir) {
   std::ifstream in(dir + "/batch.json");
   if (!in) return nlohmann::json();
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  return j.is_discarded() ? nlohmann::json() : j;
+  if (j.is_discarded()) return nlohmann::json();
+  // Checked here so that a batch.json of another shape is named, not a JSON library exception.
+  if (!j.is_object())
+    throw BatchError(dir + "/batch.json: not a batch description (expected a JSON object)");
+  if (j.contains("runs") && !(j["runs"].is_number_integer() && j["runs"].get<int64_t>() >= 1 &&
+                              j["runs"].get<int64_t>() <= kMaxRuns))
+    throw BatchError(dir + "/batch.json: key 'runs' is not an integer in [1, 1000000]");
+  return j;
 }
 
 // The batch description all inputs share (shard dropped), or a BatchError naming the culprit.

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -40,9 +41,17 @@ RunLogContents readRunLog(const std::string& path) {
     nlohmann::json record = nlohmann::json::parse(line, nullptr, false);
     if (record.is_discarded() || !record.is_object() || !record.contains("run") ||
         !record["run"].is_number_integer()) {
-      throw std::runtime_error(path + ":" + std::to_string(line_number) +
-                               ": not a run record (a JSON object with an integer \"run\")");
+      throw RunLogError(path + ":" + std::to_string(line_number) +
+                        ": not a run record (a JSON object with an integer \"run\")");
     }
+    // The readers compare "status" with strings; another type would throw inside the JSON library.
+    for (const char* key : {"status", "error"})
+      if (record.contains(key) && !record[key].is_string())
+        throw RunLogError(path + ":" + std::to_string(line_number) + ": \"" + key +
+                          "\" is not a string");
+    const int64_t run = record["run"].get<int64_t>();
+    if (run < 0 || run > std::numeric_limits<int>::max())
+      throw RunLogError(path + ":" + std::to_string(line_number) + ": \"run\" is out of range");
     contents.records.push_back(std::move(record));
   }
   return contents;
@@ -58,9 +67,9 @@ std::vector<nlohmann::json> deduplicateRuns(const std::vector<nlohmann::json>& r
       continue;
     }
     if (it->second.value("seed", nlohmann::json()) != r.value("seed", nlohmann::json())) {
-      throw std::runtime_error("run " + std::to_string(run) +
-                               " is recorded with two different seeds: the inputs come from "
-                               "different batches (different --seed?)");
+      throw RunLogError("run " + std::to_string(run) +
+                        " is recorded with two different seeds: the inputs come from "
+                        "different batches (different --seed?)");
     }
     // A run retried after a failure elsewhere: the successful record is the one that counts.
     if (it->second.value("status", "") != "ok" && r.value("status", "") == "ok") it->second = r;

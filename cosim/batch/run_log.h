@@ -4,6 +4,7 @@
 // any moment leaves either the whole line or (if the kernel was mid-write) a last line without
 // its newline, which the next open discards. Nothing else is ever written to the file.
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -11,9 +12,15 @@
 
 namespace standoff::batch {
 
+// The content of a runs.jsonl is not a batch's record (a corrupt line, runs of two batches):
+// bad input, as opposed to an I/O failure (plain std::runtime_error).
+struct RunLogError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Reads the complete lines of a runs.jsonl. A last line without a trailing newline is a torn
 // append and is ignored (reported in `torn_bytes`). Lines that are not JSON objects with an
-// integer "run" throw std::runtime_error naming the file and line number.
+// integer "run" throw RunLogError naming the file and line number.
 struct RunLogContents {
   std::vector<nlohmann::json> records;  // in file order
   size_t valid_bytes = 0;               // length of the complete lines
@@ -22,7 +29,7 @@ struct RunLogContents {
 RunLogContents readRunLog(const std::string& path);
 
 // Keeps one record per run index (the first "ok" one, else the first one) and sorts by index.
-// Throws std::runtime_error when two records of the same index carry different seeds: they come
+// Throws RunLogError when two records of the same index carry different seeds: they come
 // from different batches and must not be joined.
 std::vector<nlohmann::json> deduplicateRuns(const std::vector<nlohmann::json>& records);
 

@@ -20,7 +20,11 @@ bool readSweepSpec(const std::string& dir, SweepSpec& sweep) {
   std::ifstream in(dir + "/sweep.json");
   if (!in) return false;
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.contains("key") || !j.contains("values")) return false;
+  if (j.is_discarded() || !j.is_object() || !j.contains("key") || !j.contains("values") ||
+      !j["key"].is_string() || !j["values"].is_array())
+    return false;
+  for (const auto& v : j["values"])
+    if (!v.is_string()) return false;
   sweep.key = j["key"].get<std::string>();
   sweep.values = j["values"].get<std::vector<std::string>>();
   return true;

@@ -2,6 +2,8 @@
 
 #include <set>
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 namespace standoff::batch {
@@ -81,6 +83,20 @@ TEST(ParseSweep, RejectsEmptyOrRepeatedValues) {
 TEST(SweepDirectoryName, CannotEscapeTheOutputDirectory) {
   EXPECT_EQ(sweepDirectoryName("0.5"), "sweep-0.5");
   EXPECT_EQ(sweepDirectoryName("../x"), "sweep-.._x");
+}
+
+TEST(BatchOptionsValidate, BoundsRunsAndDuration) {
+  BatchOptions o;
+  o.runs = 1000000;
+  o.out_dir = "x";
+  EXPECT_EQ(o.validate(), "");
+  o.runs = 2000000000;  // planned up front, this once reached 16 GB before any run
+  EXPECT_EQ(o.validate().rfind("runs:", 0), 0u) << o.validate();
+  o.runs = 1;
+  o.duration_s = 1e15;
+  EXPECT_EQ(o.validate().rfind("duration_s:", 0), 0u) << o.validate();
+  o.duration_s = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(o.validate().rfind("duration_s:", 0), 0u) << o.validate();
 }
 
 }  // namespace

@@ -106,5 +106,29 @@ TEST(DeduplicateRuns, RefusesTheSameRunWithDifferentSeeds) {
                std::runtime_error);
 }
 
+TEST(RunLog, CorruptMiddleLineIsARunLogErrorNotATornLine) {
+  const std::string path =
+      tempFile("runs.jsonl",
+               "{\"run\":0,\"status\":\"ok\"}\n{\"run\":1,\"sta\n{\"run\":2,\"status\":\"ok\"}\n");
+  try {
+    RunLog log(path);
+    FAIL() << "expected an error";
+  } catch (const RunLogError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":2:"), std::string::npos) << e.what();
+  }
+  // Nothing was cut away: the user's file is left for them to repair.
+  EXPECT_NE(slurp(path).find("{\"run\":2"), std::string::npos);
+}
+
+TEST(RunLog, StatusOfAnotherTypeIsRefusedByLine) {
+  const std::string path = tempFile("runs.jsonl", "{\"run\":0,\"status\":7}\n");
+  try {
+    readRunLog(path);
+    FAIL() << "expected an error";
+  } catch (const RunLogError& e) {
+    EXPECT_NE(std::string(e.what()).find(":1:"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace standoff::batch

@@ -3,10 +3,12 @@
 #include "cosim/team.h"
 
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
 #include "cosim/closed_loop.h"
+#include "cosim/placement.h"
 
 namespace standoff::cosim {
 namespace {
@@ -60,6 +62,28 @@ TEST(Team, ThreeUavsSpreadToEqualSpacing) {
   const Outcome nmpc = fly(Law::Nmpc, s, 400);
   EXPECT_LT(nmpc.metrics.mean_phase_error_deg, 20);
   EXPECT_GT(nmpc.metrics.min_separation_m, s.rc);
+}
+
+TEST(Team, FaultStepIsOverflowFree) {
+  EXPECT_EQ(faultStep(0, 0.5), 0);
+  EXPECT_EQ(faultStep(150, 0.5), 300);
+  EXPECT_EQ(faultStep(150.2, 0.5), 301);
+  // A fault after any run's end never happens (an int cast of 1e300 / Ts lost the UAV at t = 0).
+  for (double at : {3e9, 1e18, 1e300, std::numeric_limits<double>::max()})
+    EXPECT_GT(faultStep(at, 0.5), int64_t{std::numeric_limits<int>::max()}) << at;
+}
+
+TEST(Team, HugeFaultTimeNeverLosesTheUav) {
+  Scenario s;
+  s.fault_uav = 0;
+  s.fault_at_s = 1e300;
+  const std::vector<guidance::UavState> placement = initialPlacement(Eigen::Vector2d(0, 0), s, 42);
+  Team team(s, Law::Lvfg, placement, 1);
+  for (int step = 0; step < 3; ++step) {
+    team.decide(step, Eigen::Vector2d(0, 0));
+    team.fly();
+  }
+  EXPECT_FALSE(team.lost(0));
 }
 
 }  // namespace

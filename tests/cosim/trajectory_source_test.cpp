@@ -63,5 +63,22 @@ TEST(TrajectorySource, MissingFileIsNamed) {
   }
 }
 
+TEST(TrajectorySource, ClockIsAnExactStepCountNotASum) {
+  auto src = makeTrajectorySource(writeTemp("long.csv", "t,x,y\n0,0,0\n5000,5000,0\n"));
+  src->start();
+  for (int k = 0; k < 10000; ++k) src->advance(0.1);
+  // Summing 0.1 ten thousand times gives 1000.0000000001588; 10000 * 0.1 is exactly 1000.
+  EXPECT_EQ(src->current().t, 1000.0);
+}
+
+TEST(TrajectorySource, TimesOrCoordinatesBeyondDoublePrecisionAreRefused) {
+  // At t ~ 1e17 s, t + 0.5 == t: the replay would never advance.
+  EXPECT_NE(errorOf("t,x,y\n1e17,0,0\n1.0000000000000001e17,1,0\n").find("1e9 s"),
+            std::string::npos);
+  EXPECT_NE(errorOf("t,x,y\n0,2e7,0\n1,2e7,1\n").find("1e7 m"), std::string::npos);
+  EXPECT_NE(errorOf("t,x,y\n0,0,-3e7\n1,0,1\n").find("1e7 m"), std::string::npos);
+  EXPECT_EQ(errorOf("t,x,y\n1e8,9e6,-9e6\n1.0000001e8,9e6,-9e6\n"), "");
+}
+
 }  // namespace
 }  // namespace standoff::cosim

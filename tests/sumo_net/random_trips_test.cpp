@@ -140,5 +140,15 @@ TEST(RandomPassengerEdgeOrder, IsAPermutationFixedBySeed) {
   EXPECT_EQ(std::set<std::string>(a.begin(), a.end()).size(), bundled().passengerEdges().size());
 }
 
+TEST(RandomTrips, MoreThanAMillionTripsAreRefusedBeforeAnyIsMade) {
+  TripOptions options;
+  options.end_s = 1000;
+  options.period_s = 1e-9;  // a trillion departures
+  EXPECT_NE(options.validate().find("period_s"), std::string::npos);
+  EXPECT_THROW(makeRandomTrips(bundled(), options, 1), std::invalid_argument);
+  options.period_s = 1e-3;  // exactly 1e6
+  EXPECT_TRUE(options.validate().empty()) << options.validate();
+}
+
 }  // namespace
 }  // namespace standoff::sumo_net
