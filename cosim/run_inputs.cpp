@@ -27,6 +27,8 @@ void checkFileExists(const std::string& path, const std::string& option) {
   if (!probe) throw InputError(option + " " + path + ": cannot read the file");
 }
 
+constexpr double kMaxControlSteps = 2e6;
+
 std::string shortNumber(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", v);
@@ -84,6 +86,11 @@ ResolvedInputs resolveInputs(const ChaseRequest& r) {
   if (!(r.duration_s > 0) || !(r.duration_s <= kMaxDuration_s))
     throw InputError("--duration must be a positive number of seconds, at most 1e6 (11.6 days)");
   checkBackgroundTripCount(r);
+  // Each control step writes timeseries rows: bounded like the duration itself (1e6 s at the
+  // default Ts = 0.5 s), so a tiny control.Ts cannot make a run of billions of steps.
+  if (r.duration_s / r.scenario.Ts > kMaxControlSteps)
+    throw InputError("--duration " + shortNumber(r.duration_s) + " at control.Ts = " +
+                     shortNumber(r.scenario.Ts) + " would be more than 2e6 control steps");
   if (r.laws.empty()) throw InputError("--guidance: no guidance law selected");
 
   ResolvedInputs in;

@@ -168,10 +168,18 @@ const std::vector<Key>& keyTable() {
        false,
        {},
        "0 = no background traffic; at most 1e6 trips per run"},
-      {"traffic.warmup_s", &Scenario::traffic_warmup_s, 0, kInf},
-      {"traffic.target_min_route_m", &Scenario::target_min_route_m, 0, kInf},
+      // Upper bounds: SUMO steps through the whole warm-up, and the teleport time is passed to
+      // SUMO as an int; neither may be unbounded.
+      {"traffic.warmup_s", &Scenario::traffic_warmup_s, 0, 1e6, false, {}, "s, at most 1e6"},
+      {"traffic.target_min_route_m", &Scenario::target_min_route_m, 0, 1e6},
       {"traffic.target_continuous", &Scenario::target_continuous},
-      {"traffic.time_to_teleport_s", &Scenario::time_to_teleport_s, -1, kInf},
+      {"traffic.time_to_teleport_s",
+       &Scenario::time_to_teleport_s,
+       -1,
+       1e6,
+       false,
+       {},
+       "-1 = never teleport"},
   };
   return keys;
 }

@@ -47,7 +47,7 @@ std::vector<int> shardRunIndices(int runs, const Shard& shard) {
 
 std::string BatchOptions::validate() const {
   if (runs < 1 || runs > kMaxRuns) return "runs: must be in [1, 1000000] (--runs N)";
-  if (jobs < 1) return "jobs: must be >= 1 (--jobs J)";
+  if (jobs < 1 || jobs > kMaxJobs) return "jobs: must be in [1, 1024] (--jobs J)";
   if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
     return "shard: expected I/K with 0 <= I < K";
   if (!(duration_s > 0) || !(duration_s <= cosim::kMaxDuration_s))

@@ -23,11 +23,13 @@ std::vector<int> shardRunIndices(int runs, const Shard& shard);
 
 // Most runs one batch may plan (its bookkeeping holds one index per run of this process's shard).
 constexpr int kMaxRuns = 1000000;
+// Most worker processes at once: each is a whole simulation; more would exhaust the process table.
+constexpr int kMaxJobs = 1024;
 
 struct BatchOptions {
   int runs = 0;             // total runs of the whole batch (all shards together); in [1, kMaxRuns]
   uint64_t seed = 1;        // batch seed; run i uses batchRunSeed(seed, i)
-  int jobs = 1;             // concurrent `standoff run` worker processes; >= 1
+  int jobs = 1;             // concurrent `standoff run` worker processes; in [1, kMaxJobs]
   Shard shard;              // default 0/1: every run
   double duration_s = 600;  // simulated seconds per run (forwarded as --duration)
   // Wall seconds a run may take before it is killed and recorded as failed. 0 = automatic:

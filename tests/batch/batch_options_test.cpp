@@ -97,6 +97,9 @@ TEST(BatchOptionsValidate, BoundsRunsAndDuration) {
   EXPECT_EQ(o.validate().rfind("duration_s:", 0), 0u) << o.validate();
   o.duration_s = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(o.validate().rfind("duration_s:", 0), 0u) << o.validate();
+  o.duration_s = 600;
+  o.jobs = 1000000000;
+  EXPECT_EQ(o.validate().rfind("jobs:", 0), 0u) << o.validate();
 }
 
 }  // namespace

@@ -188,6 +188,17 @@ TEST(Scenario, SumoStepMustBeAWholeNumberOfMilliseconds) {
   EXPECT_NO_THROW(validateScenario(s));
 }
 
+TEST(Scenario, TrafficTimesAreBounded) {
+  // SUMO steps through the whole warm-up; the teleport time goes to SUMO as an int.
+  for (const char* set : {"traffic.warmup_s=1e15", "traffic.time_to_teleport_s=1e300",
+                          "traffic.target_min_route_m=1e300"}) {
+    Scenario s;
+    applyOverride(s, set);
+    const std::string key = std::string(set).substr(0, std::string(set).find('='));
+    EXPECT_NE(errorOf([&] { validateScenario(s); }).find(key), std::string::npos) << set;
+  }
+}
+
 TEST(Scenario, GateProbabilityOfOneIsRefused) {
   Scenario s;
   s.ekf_gate_probability = 1;  // an infinite chi-square gate

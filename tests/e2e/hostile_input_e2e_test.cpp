@@ -172,6 +172,13 @@ TEST_F(HostileInput, VideoWithAnExtremeSpeedIsRefused) {
 TEST_F(HostileInput, UnboundedSizesAreRefusedBeforeAnythingIsAllocated) {
   expectRefusedByCheckAndRun("--duration 1e15", "--duration");
   expectRefusedByCheckAndRun("--set traffic.period_s=1e-9", "traffic.period_s");
+  expectRefusedByCheckAndRun("--set traffic.warmup_s=1e15", "traffic.warmup_s");
+  expectRefusedByCheckAndRun("--duration 1e5 --set control.Ts=0.01 --set control.sumo_step_s=0.01",
+                             "control steps");
+  const CliResult j =
+      runStandoff("batch --no-progress --runs 1 --jobs 1000000000 --out " + dir_ + "/batch");
+  EXPECT_EQ(j.exit_code, 2) << j.err;
+  EXPECT_NE(j.err.find("jobs"), std::string::npos) << j.err;
   const CliResult b = runStandoff("batch --no-progress --runs 2000000000 --out " + dir_ + "/batch");
   EXPECT_EQ(b.exit_code, 2) << b.err;
   EXPECT_NE(b.err.find("runs"), std::string::npos) << b.err;
