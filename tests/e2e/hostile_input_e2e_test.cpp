@@ -227,6 +227,32 @@ TEST_F(HostileInput, CorruptMiddleLineOfRunsJsonlNamesTheFileAndLine) {
   EXPECT_NE(r.err.find("runs.jsonl:2"), std::string::npos) << r.err;
 }
 
+TEST_F(HostileInput, MergeOfABatchJsonOfAnotherShapeNamesTheFile) {
+  for (const char* identity : {"[1]", "{\"runs\": \"many\"}", "{\"runs\": 2000000000}"}) {
+    const std::string in = freshDir("shard");
+    writeFile(in + "/runs.jsonl", "{\"run\":0,\"seed\":1,\"status\":\"failed\"}\n");
+    writeFile(in + "/batch.json", identity);
+    const CliResult r = runStandoff("merge " + in + " --out " + dir_ + "/merged");
+    EXPECT_EQ(r.exit_code, 2) << identity << "\n" << r.err;
+    EXPECT_NE(r.err.find("batch.json"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(HostileInput, LargestBatchSeedIsRecordedAndResumes) {
+  const std::string out = dir_ + "/batch";
+  const std::string cmd =
+      "batch --no-progress --runs 1 --duration 20 --seed 18446744073709551615 "
+      "--guidance lvfg --set traffic.period_s=0 --set control.warmup_s=5 "
+      "--out " +
+      out;
+  const CliResult first = runStandoff(cmd);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(readJson(out + "/batch.json")["seed"].get<uint64_t>(), 18446744073709551615ULL);
+  const CliResult again = runStandoff(cmd);  // same batch: resumes, nothing to run
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("1 resumed"), std::string::npos) << again.err;
+}
+
 // --- item 7: --set takes YAML flow values ---
 
 TEST_F(HostileInput, SetTakesAYamlListAsInAFile) {
