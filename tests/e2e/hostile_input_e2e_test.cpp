@@ -209,6 +209,7 @@ TEST_F(HostileInput, RenderOfASummaryOfAnotherShapeNamesTheFileAndKey) {
                         Case{"\"text\"", "object"}}) {
     const std::string run = freshDir("run");
     writeFile(run + "/summary.json", c.summary);
+    writeFile(run + "/scenario.yaml", "name: other\n");  // so only the summary is wrong
     const CliResult r = runStandoff("render " + run + " --out " + run + "/v.mp4");
     EXPECT_EQ(r.exit_code, 2) << c.summary << "\n" << r.err;
     EXPECT_NE(r.err.find("summary.json"), std::string::npos) << r.err;
