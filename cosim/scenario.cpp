@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -355,6 +356,42 @@ void emitValue(YAML::Emitter& e, const Scenario& s, const Key& key) {
       key.field);
 }
 
+// Well-formed UTF-8 (no overlong forms, surrogates or code points above U+10FFFF): the name goes
+// into summary.json, which JSON requires to be UTF-8.
+bool isValidUtf8(const std::string& text) {
+  size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    int extra = 0;
+    uint32_t cp = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      extra = 1;
+      cp = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2;
+      cp = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      extra = 3;
+      cp = c & 0x07;
+    } else {
+      return false;
+    }
+    if (i + extra >= text.size()) return false;  // truncated sequence
+    for (int k = 1; k <= extra; ++k) {
+      const auto d = static_cast<unsigned char>(text[i + k]);
+      if ((d & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    static constexpr uint32_t kMinForLength[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMinForLength[extra] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += extra + 1;
+  }
+  return true;
+}
+
 // SUMO 1.15 keeps time as integer milliseconds and rounds --step-length to them, so a step that
 // is not a whole number of ms would make SUMO's clock and ours drift apart. With both the step and
 // Ts whole ms, Ts / step is an exact integer and every clock is an integer step count.
@@ -476,6 +513,7 @@ void validateScenario(const Scenario& s) {
     throw ScenarioError(
         "scenario key 'link.burst_length' is too short for link.loss_probability (needs "
         "loss_probability <= L / (L + 1))");
+  if (!isValidUtf8(s.name)) throw ScenarioError("scenario key 'name' is not valid UTF-8 text");
   checkClock(s);
   // The aircraft flies at v0 + u_v with |u_v| <= vmax: vmax >= v0 would allow zero or negative
   // airspeed, which the dynamics and the guidance laws cannot represent.

@@ -302,6 +302,18 @@ TEST(Scenario, AwkwardNamesRoundTripThroughScenarioYaml) {
   }
 }
 
+TEST(Scenario, NameMustBeUtf8ForSummaryJson) {
+  Scenario s;
+  for (const char* bad : {"a\xff", "\xc3", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80"}) {
+    s.name = bad;
+    EXPECT_NE(errorOf([&] { validateScenario(s); }).find("'name'"), std::string::npos) << bad;
+  }
+  for (const char* good : {"", "plain", "\xc3\xa9t\xc3\xa9", "\xe6\x97\xa5", "\xf0\x9f\x9a\x81"}) {
+    s.name = good;
+    EXPECT_NO_THROW(validateScenario(s)) << good;
+  }
+}
+
 TEST(Scenario, ConfigThatIsNotARegularFileIsRefusedWithoutOpening) {
   const std::string dir = testing::TempDir() + "scenario_dir";
   std::filesystem::create_directories(dir);

@@ -110,6 +110,11 @@ TEST_F(HostileInput, QuotedAndBackslashedNameRepeatsTheRun) {
   EXPECT_EQ(readFile(second + "/scenario.yaml"), readFile(first + "/scenario.yaml"));
 }
 
+TEST_F(HostileInput, NameThatIsNotUtf8IsRefused) {
+  // summary.json must be UTF-8: the run used to end in "internal error" after simulating.
+  expectRefusedByCheckAndRun("--set \"$(printf 'name=a\\377b')\"", "'name'");
+}
+
 TEST_F(HostileInput, RenderOfALawTheRunDidNotFlyIsRefused) {
   const std::string out = dir_ + "/out";
   const CliResult r = replayRun(out, "--net " + gridNet());
