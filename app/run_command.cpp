@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "cosim/chase.h"
 #include "cosim/interrupt.h"
+#include "cosim/seed_text.h"
 #include "cosim/traffic_source.h"
 
 namespace standoff::app {
@@ -15,6 +16,7 @@ struct RunArgs {
   cosim::ChaseRequest request;
   std::string guidance = "both";
   std::string config;
+  std::string seed = "1";
   std::vector<std::string> sets;
   std::string size = "1280x720";
   int uavs = 0;
@@ -27,11 +29,12 @@ bool parseSize(const std::string& text, int& w, int& h) {
   return std::sscanf(text.c_str(), "%dx%d", &w, &h) == 2 && w > 0 && h > 0;
 }
 
-// A metric for the console: "n/a" when it does not exist (null in summary.json).
-std::string shown(const nlohmann::json& value, int decimals) {
-  if (!value.is_number()) return "n/a";
+// A metric for the closing line; a null one (no finite value) must not abort a finished run.
+std::string metricText(const nlohmann::json& law, const char* key, int decimals) {
+  const auto it = law.find(key);
+  if (it == law.end() || !it->is_number()) return "n/a";
   char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value.get<double>());
+  std::snprintf(text, sizeof text, "%.*f", decimals, it->get<double>());
   return text;
 }
 
@@ -47,6 +50,9 @@ int execute(RunArgs& a) {
     else
       throw cosim::InputError("--guidance '" + a.guidance + "': expected nmpc, lvfg or both");
 
+    const auto seed = cosim::parseSeedText(a.seed);
+    if (!seed) throw cosim::InputError(cosim::seedTextProblem("--seed", a.seed));
+    r.seed = *seed;
     r.scenario = a.config.empty() ? cosim::Scenario{} : cosim::loadScenario(a.config);
     for (const std::string& s : a.sets) cosim::applyOverride(r.scenario, s);
     if (a.uavs_option->count()) r.scenario.uavs = a.uavs;
@@ -70,11 +76,11 @@ int execute(RunArgs& a) {
                    summary["figures_error"].get<std::string>().c_str());
     for (const auto& [law, m] : summary["guidance"].items())
       std::fprintf(stderr,
-                   "standoff: %-4s mean standoff error %s m, phase error %s deg, min separation "
-                   "%s m\n",
-                   law.c_str(), shown(m["mean_standoff_error_m"], 2).c_str(),
-                   shown(m["mean_phase_error_deg"], 2).c_str(),
-                   shown(m["min_separation_m"], 0).c_str());
+                   "standoff: %-4s mean standoff error %s m, phase error %s deg, min "
+                   "separation %s m\n",
+                   law.c_str(), metricText(m, "mean_standoff_error_m", 2).c_str(),
+                   metricText(m, "mean_phase_error_deg", 2).c_str(),
+                   metricText(m, "min_separation_m", 0).c_str());
     return kExitOk;
   } catch (const cosim::ScenarioError& e) {
     printError(e.what());
@@ -112,7 +118,8 @@ Action addRunCommand(CLI::App& app) {
                   "attach to a running SUMO server HOST:PORT instead of embedded libsumo");
   run->add_option("--target", r.target,
                   "follow this existing vehicle (default: a new car on a random route)");
-  run->add_option("--seed", r.seed, "seeds everything: SUMO, the route, sensor noise, placement")
+  run->add_option("--seed", args->seed,
+                  "seeds everything: SUMO, the route, sensor noise, placement")
       ->capture_default_str();
   run->add_option("--duration", r.duration_s, "simulated seconds")->capture_default_str();
   run->add_option("--guidance", args->guidance, "nmpc, lvfg or both")->capture_default_str();

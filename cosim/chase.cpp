@@ -126,7 +126,10 @@ PreparedChase prepareChase(const ChaseRequest& r) {
     ro.speed = r.video.speed;
     ro.frames_dir = r.video.frames_dir;
     if (r.video.whole_network) ro.camera = render::CameraMode::kWholeNetwork;
-    if (const std::string bad = ro.validate(); !bad.empty()) throw InputError("--video: " + bad);
+    std::string bad = ro.validate();
+    // The frame count is known before the run: refuse millions of frames (or none) now.
+    if (bad.empty()) bad = ro.validateFrameCount(r.duration_s);
+    if (!bad.empty()) throw InputError("--video: " + bad);
     p.video = ro;
   }
   p.inputs = resolveInputs(r);
@@ -418,7 +421,9 @@ nlohmann::json runChase(const ChaseRequest& r) {
                          {"guidance", timing.guidance},
                          {"render", timing.render},
                          {"total", secondsSince(timing.start)}};
-  writeFileAtomically(folder.staged("summary.json").string(), summary.dump(2) + "\n");
+  // A path or vehicle id that is not UTF-8 must not fail a finished run: JSON needs UTF-8.
+  writeFileAtomically(folder.staged("summary.json").string(),
+                      summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   folder.commit();
   return summary;
 }
