@@ -96,6 +96,9 @@ Action addRunCommand(CLI::App& app) {
                   "SUMO configuration (network + routes); its routes are the background traffic");
   run->add_option("--osm", r.osm,
                   "OpenStreetMap file, converted with netconvert (cached in the output dir)");
+  run->add_option("--osm-typemap", r.osm_typemaps,
+                  "netconvert typemap read after SUMO's default one for --osm, e.g. to keep "
+                  "highway=raceway (repeatable)");
   run->add_option("--trajectory", r.trajectory,
                   "replay a target trajectory CSV (t,x,y[,speed,heading]) instead of SUMO");
   run->add_option("--traci", r.traci,

@@ -20,6 +20,8 @@ add_library(cosim STATIC
   scenario.cpp
   summary_json.cpp
   sumocfg.cpp
+  sumo_messages.cpp
+  scratch_dir.cpp
   team.cpp
   team_view.cpp
   traci_source.cpp

@@ -19,6 +19,7 @@
 #include "cosim/replay_files.h"
 #include "cosim/run_inputs.h"
 #include "cosim/run_progress.h"
+#include "cosim/scratch_dir.h"
 #include "cosim/seeds.h"
 #include "cosim/summary_json.h"
 #include "cosim/team.h"
@@ -106,7 +107,9 @@ void checkChaseRequest(const ChaseRequest& r) {
   } catch (const ScenarioError& e) {
     throw InputError(e.what());
   }
-  resolveInputs(r);
+  const ScratchDir scratch("check");  // an --osm conversion and SUMO's trips; leaves nothing
+  const ResolvedInputs in = resolveInputs(r, scratch.path());
+  checkTrafficLoads(r, in, scratch.path());
 }
 
 nlohmann::json runChase(const ChaseRequest& r) {

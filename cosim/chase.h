@@ -26,6 +26,8 @@ struct VideoRequest {
 struct ChaseRequest {
   std::string net, sumocfg, osm, trajectory, traci;  // at most one traffic input besides --net
   std::string target;                                // follow this vehicle (else a random car)
+  // netconvert typemaps read after SUMO's default one when converting --osm
+  std::vector<std::string> osm_typemaps;
   uint64_t seed = 1;
   double duration_s = 600;
   std::vector<Law> laws{Law::Nmpc, Law::Lvfg};
@@ -44,7 +46,9 @@ std::string defaultNetworkPath();
 nlohmann::json runChase(const ChaseRequest& request);
 
 // What runChase checks before it simulates (scenario ranges, the input files, the network), and
-// nothing else: no SUMO, no outputs. Throws InputError like runChase. A batch calls it once
+// whether embedded SUMO loads the inputs (loaded and closed at once); no outputs: an --osm file
+// is converted in a temporary directory that is removed. Throws InputError like runChase, also
+// for what SUMO refuses at load (the run reports that as SimulationError). A batch calls it once
 // (`standoff run --check`) so that a mistake fails the batch at once, not each of its runs.
 void checkChaseRequest(const ChaseRequest& request);
 

@@ -1,6 +1,8 @@
 // Embedded SUMO (libsumo): one simulation per process.
 #include <libsumo/libsumo.h>
 
+#include "cosim/sumo_load_check.h"
+#include "cosim/sumo_messages.h"
 #include "cosim/sumo_source_impl.h"
 
 namespace standoff::cosim {
@@ -14,20 +16,48 @@ struct LibsumoApi {
   using Lane = libsumo::Lane;
 };
 
+// Loads the simulation; throws SimulationError("SUMO could not load: <SUMO's reason>").
+void startLibsumo(const TrafficRequest& request) {
+  std::vector<std::string> cmd{"sumo"};
+  for (auto& a : detail::sumoArguments(request)) cmd.push_back(a);
+  SumoErrorCapture capture;
+  try {
+    libsumo::Simulation::start(cmd);
+  } catch (const std::exception& e) {
+    throw SimulationError("SUMO could not load: " + sumoReason(capture.text(), e.what()));
+  }
+}
+
+// The base class words SUMO's step failures "SUMO failed: <what()>"; libsumo's what() is often a
+// bare "Process Error" while the reason went to std::cerr, so the reason replaces it.
+[[noreturn]] void rethrowWithReason(const SimulationError& e, const SumoErrorCapture& capture) {
+  const std::string captured = capture.text();
+  if (captured.find("Error:") == std::string::npos) throw e;
+  throw SimulationError("SUMO failed: " + sumoReason(captured, e.what()));
+}
+
 class LibsumoSource : public detail::SumoSource<LibsumoApi> {
  public:
   explicit LibsumoSource(const TrafficRequest& request)
       : detail::SumoSource<LibsumoApi>(request, "libsumo") {}
 
   void start() override {
-    std::vector<std::string> cmd{"sumo"};
-    for (auto& a : detail::sumoArguments(request())) cmd.push_back(a);
+    startLibsumo(request());
+    SumoErrorCapture capture;
     try {
-      libsumo::Simulation::start(cmd);
-    } catch (const std::exception& e) {
-      throw SimulationError(std::string("SUMO could not start: ") + e.what());
+      detail::SumoSource<LibsumoApi>::start();
+    } catch (const SimulationError& e) {
+      rethrowWithReason(e, capture);
     }
-    detail::SumoSource<LibsumoApi>::start();
+  }
+
+  const TargetTruth& advance(double dt) override {
+    SumoErrorCapture capture;
+    try {
+      return detail::SumoSource<LibsumoApi>::advance(dt);
+    } catch (const SimulationError& e) {
+      rethrowWithReason(e, capture);
+    }
   }
 };
 
@@ -35,6 +65,27 @@ class LibsumoSource : public detail::SumoSource<LibsumoApi> {
 
 std::unique_ptr<TrafficSource> makeLibsumoSource(const TrafficRequest& request) {
   return std::make_unique<LibsumoSource>(request);
+}
+
+void checkSumoLoads(const TrafficRequest& request) {
+  TrafficRequest quiet = request;
+  quiet.log_path.clear();  // a check leaves nothing on disk
+  try {
+    startLibsumo(quiet);
+  } catch (const SimulationError& e) {
+    // The same reason the run would give, but as bad input: the user's files are what SUMO
+    // refused, and the batch preflight must stop on it.
+    const std::string what = e.what();
+    const std::string prefix = "SUMO could not load: ";
+    throw TrafficInputError("SUMO cannot load the inputs: " +
+                            (what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what));
+  }
+  SumoErrorCapture capture;  // closing prints nothing useful to a check
+  try {
+    libsumo::Simulation::close();
+  } catch (const std::exception&) {
+    // The inputs loaded; a failure to close is no verdict on them.
+  }
 }
 
 }  // namespace standoff::cosim

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "cosim/seeds.h"
+#include "cosim/sumo_load_check.h"
 #include "cosim/sumocfg.h"
 #include "sumo_net/osm_import.h"
 #include "sumo_net/random_trips.h"
@@ -34,7 +35,7 @@ void parseTraci(const std::string& spec, ResolvedInputs& in) {
 
 }  // namespace
 
-ResolvedInputs resolveInputs(const ChaseRequest& r) {
+ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache_dir) {
   int traffic_inputs = !r.sumocfg.empty() + !r.osm.empty() + !r.trajectory.empty();
   if (!r.net.empty() && (!r.sumocfg.empty() || !r.osm.empty()))
     throw InputError(
@@ -48,6 +49,8 @@ ResolvedInputs resolveInputs(const ChaseRequest& r) {
   if (!(r.duration_s > 0) || !std::isfinite(r.duration_s))
     throw InputError("--duration must be a positive number of seconds");
   if (r.laws.empty()) throw InputError("--guidance: no guidance law selected");
+  if (!r.osm_typemaps.empty() && r.osm.empty())
+    throw InputError("--osm-typemap needs --osm (it applies to the OpenStreetMap conversion)");
 
   ResolvedInputs in;
   if (!r.traci.empty()) parseTraci(r.traci, in);
@@ -65,8 +68,11 @@ ResolvedInputs resolveInputs(const ChaseRequest& r) {
     }
   } else if (!r.osm.empty()) {
     checkFileExists(r.osm, "--osm");
+    for (const std::string& typemap : r.osm_typemaps) checkFileExists(typemap, "--osm-typemap");
+    const std::string cache =
+        osm_cache_dir.empty() ? (fs::path(r.out_dir) / "sumo").string() : osm_cache_dir;
     try {
-      in.net_path = sumo_net::convertOsm(r.osm, (fs::path(r.out_dir) / "sumo").string());
+      in.net_path = sumo_net::convertOsm(r.osm, cache, r.osm_typemaps);
     } catch (const std::exception& e) {
       throw InputError(std::string("--osm ") + e.what());
     }
@@ -80,16 +86,31 @@ ResolvedInputs resolveInputs(const ChaseRequest& r) {
     } catch (const std::exception& e) {
       throw InputError(e.what());
     }
-    if (r.target.empty() && r.trajectory.empty() && in.network->passengerEdges().empty())
-      throw InputError(in.net_path + ": the network has no roads open to passenger cars");
+    if (r.target.empty() && r.trajectory.empty()) {
+      const auto edges = in.network->passengerEdges();
+      if (edges.empty())
+        throw InputError(in.net_path + ": the network has no roads open to passenger cars");
+      // A shortest route uses each edge at most once, so a network whose passenger roads
+      // (junction-internal ones included) are shorter in total than the minimum route can never
+      // give the random target its route.
+      double total_m = 0;
+      for (const sumo_net::Edge& edge : in.network->edges)
+        if (edge.passenger_allowed) total_m += edge.length_m;
+      const double min_m = r.scenario.target_min_route_m;
+      if (total_m < min_m)
+        throw InputError(in.net_path + ": all roads open to passenger cars add up to " +
+                         std::to_string(static_cast<long>(total_m)) +
+                         " m, less than the random target's minimum route of " +
+                         std::to_string(static_cast<long>(min_m)) +
+                         " m (lower traffic.target_min_route_m)");
+    }
   }
   return in;
 }
 
-std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, const ResolvedInputs& in,
-                                                 const fs::path& sumo_dir,
-                                                 std::vector<std::string>& generated_routes) {
-  if (!r.trajectory.empty()) return makeTrajectorySource(r.trajectory);
+TrafficRequest makeTrafficRequest(const ChaseRequest& r, const ResolvedInputs& in,
+                                  const fs::path& sumo_dir,
+                                  std::vector<std::string>& generated_routes) {
   const Scenario& s = r.scenario;
   TrafficRequest t;
   t.net_path = in.net_path;
@@ -113,8 +134,33 @@ std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, const Re
     t.route_files.push_back(path);
     generated_routes.push_back(path);
   }
+  return t;
+}
+
+std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, const ResolvedInputs& in,
+                                                 const fs::path& sumo_dir,
+                                                 std::vector<std::string>& generated_routes) {
+  if (!r.trajectory.empty()) return makeTrajectorySource(r.trajectory);
+  const TrafficRequest t = makeTrafficRequest(r, in, sumo_dir, generated_routes);
   if (!r.traci.empty()) return makeTraciSource(t, in.traci_host, in.traci_port);
   return makeLibsumoSource(t);
+}
+
+void checkTrafficLoads(const ChaseRequest& r, const ResolvedInputs& in,
+                       const fs::path& scratch_dir) {
+  if (!r.trajectory.empty() || !r.traci.empty()) return;
+  std::vector<std::string> generated_routes;
+  TrafficRequest t;
+  try {
+    t = makeTrafficRequest(r, in, scratch_dir, generated_routes);
+  } catch (const std::runtime_error& e) {
+    throw OutputError(std::string("--check: ") + e.what());
+  }
+  try {
+    checkSumoLoads(t);
+  } catch (const TrafficInputError& e) {
+    throw InputError(e.what());
+  }
 }
 
 }  // namespace standoff::cosim

@@ -23,7 +23,21 @@ struct ResolvedInputs {
 };
 
 // Checks the combination of inputs and reads the network; throws InputError naming the culprit.
-ResolvedInputs resolveInputs(const ChaseRequest& r);
+// An --osm file is converted into osm_cache_dir (default: DIR/sumo, where a rerun into the same
+// DIR finds the conversion again), which is created if needed.
+ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache_dir = "");
+
+// What the traffic source would ask SUMO to load; background trips it generates are written to
+// sumo_dir and their paths appended to generated_routes.
+TrafficRequest makeTrafficRequest(const ChaseRequest& r, const ResolvedInputs& in,
+                                  const std::filesystem::path& sumo_dir,
+                                  std::vector<std::string>& generated_routes);
+
+// Has embedded SUMO load what the run would load (its generated trips go to scratch_dir) and
+// throws InputError with SUMO's reason if SUMO refuses. Nothing to do for --trajectory or
+// --traci (a server's simulation is the server's).
+void checkTrafficLoads(const ChaseRequest& r, const ResolvedInputs& in,
+                       const std::filesystem::path& scratch_dir);
 
 // The traffic source of the run; background trips it generates are written to sumo_dir and
 // their paths appended to generated_routes.

@@ -91,6 +91,14 @@ int runLogged(const std::vector<std::string>& args, const std::string& log_path,
   return status;
 }
 
+// The file's bytes; a file that cannot be opened is reported through makeError(reason).
+template <class MakeError>
+std::string readAll(const std::string& path, MakeError makeError) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw makeError("cannot be opened: " + std::string(std::strerror(errno)));
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 }  // namespace
 
 std::string fnv1aHex(const std::string& bytes) {
@@ -104,13 +112,24 @@ std::string fnv1aHex(const std::string& bytes) {
   return text;
 }
 
-std::string convertOsm(const std::string& osm_path, const std::string& cache_dir) {
+std::string convertOsm(const std::string& osm_path, const std::string& cache_dir,
+                       const std::vector<std::string>& extra_typemaps) {
   std::error_code ec;
   if (!fs::is_regular_file(osm_path, ec)) throw osmError(osm_path, "file does not exist");
-  std::ifstream in(osm_path, std::ios::binary);
-  if (!in) throw osmError(osm_path, "cannot be opened: " + std::string(std::strerror(errno)));
-  std::string key((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string key =
+      readAll(osm_path, [&](const std::string& why) { return osmError(osm_path, why); });
   for (const std::string& option : conversionOptions()) key += '\0' + option;
+  std::string typemaps = typemapPath();
+  for (const std::string& typemap : extra_typemaps) {
+    const auto typemapError = [&](const std::string& why) {
+      return std::runtime_error("typemap '" + typemap + "': " + why);
+    };
+    if (!fs::is_regular_file(typemap, ec)) throw typemapError("file does not exist");
+    if (typemap.find(',') != std::string::npos)
+      throw typemapError("netconvert cannot take a file name with a comma");
+    key += '\0' + readAll(typemap, typemapError);
+    typemaps += "," + typemap;
+  }
   const std::string hash = fnv1aHex(key);
   key.clear();
 
@@ -126,7 +145,7 @@ std::string convertOsm(const std::string& osm_path, const std::string& cache_dir
       fs::path(cache_dir) / ("osm-" + hash + ".tmp" + std::to_string(getpid()) + "-" +
                              std::to_string(call_counter++) + ".net.xml.gz");
   const std::string log = (fs::path(cache_dir) / ("osm-" + hash + ".log")).string();
-  std::vector<std::string> args = {"netconvert", "--osm-files", osm_path, "-t", typemapPath()};
+  std::vector<std::string> args = {"netconvert", "--osm-files", osm_path, "-t", typemaps};
   for (const std::string& option : conversionOptions()) args.push_back(option);
   args.push_back("-o");
   args.push_back(temporary.string());
@@ -141,8 +160,15 @@ std::string convertOsm(const std::string& osm_path, const std::string& cache_dir
     const std::string why = WIFEXITED(status)
                                 ? "exit status " + std::to_string(WEXITSTATUS(status))
                                 : "killed by signal " + std::to_string(WTERMSIG(status));
-    throw osmError(osm_path, "netconvert failed (" + why + "): " + lastErrorLine(log) +
-                                 " (full log: " + log + ")");
+    const std::string error = lastErrorLine(log);
+    // The usual reason on a small or special map: every way's type is outside the typemaps or
+    // closed to passenger cars (e.g. highway=raceway, which SUMO's default typemap keeps for vip).
+    const std::string hint = error.find("No edges loaded") != std::string::npos
+                                 ? " (no way of the file is a road open to passenger cars under "
+                                   "the typemaps; --osm-typemap can add types)"
+                                 : "";
+    throw osmError(osm_path,
+                   "netconvert failed (" + why + "): " + error + hint + " (full log: " + log + ")");
   }
   fs::rename(temporary, output, ec);
   if (ec) {

@@ -73,6 +73,22 @@ TEST_F(OsmImport, MissingOsmFileIsReported) {
   }
 }
 
+TEST_F(OsmImport, TypemapChangesTheCacheKeyAndMissingOneIsReported) {
+  // A typemap that redefines a default type: the same OSM file then converts anew.
+  std::ofstream(dir_.file("narrow.typ.xml"))
+      << "<types><type id=\"highway.residential\" numLanes=\"1\" speed=\"8\" priority=\"3\" "
+         "oneway=\"false\"/></types>\n";
+  const std::string plain = convertOsm(kTinyOsm, dir_.file("cache"));
+  const std::string typed = convertOsm(kTinyOsm, dir_.file("cache"), {dir_.file("narrow.typ.xml")});
+  EXPECT_NE(plain, typed);
+  try {
+    convertOsm(kTinyOsm, dir_.file("cache"), {dir_.file("nope.typ.xml")});
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("nope.typ.xml"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Fnv1aHex, MatchesReferenceValues) {
   EXPECT_EQ(fnv1aHex(""), "cbf29ce484222325");
   EXPECT_EQ(fnv1aHex("a"), "af63dc4c8601ec8c");
