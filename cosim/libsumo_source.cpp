@@ -29,11 +29,13 @@ void startLibsumo(const TrafficRequest& request) {
 }
 
 // The base class words SUMO's step failures "SUMO failed: <what()>"; libsumo's what() is often a
-// bare "Process Error" while the reason went to std::cerr, so the reason replaces it.
+// bare "Process Error" while the reason went to std::cerr, so the reason replaces it. The base
+// class's own findings (a blocked insertion, a refused car) pass unchanged.
 [[noreturn]] void rethrowWithReason(const SimulationError& e, const SumoErrorCapture& capture) {
-  const std::string captured = capture.text();
-  if (captured.find("Error:") == std::string::npos) throw e;
-  throw SimulationError("SUMO failed: " + sumoReason(captured, e.what()));
+  const std::string what = e.what();
+  const std::string prefix = "SUMO failed: ";
+  if (what.rfind(prefix, 0) != 0) throw e;
+  throw SimulationError(prefix + sumoReason(capture.text(), what.substr(prefix.size())));
 }
 
 class LibsumoSource : public detail::SumoSource<LibsumoApi> {

@@ -122,8 +122,9 @@ TEST_F(SumoMessages, NetworkSumoRefusesThoughOurReaderReadsIt) {
 }
 
 TEST_F(SumoMessages, FailureWhileSteppingQuotesSumo) {
-  // SUMO reads routes 200 s ahead, so a bad vehicle behind 300 s of good ones is met while
-  // stepping (during the traffic warm-up), not at load; --check cannot see it.
+  // SUMO reads routes 200 s ahead in chunks, so a bad vehicle behind 300 s of good ones is met
+  // while stepping past 200 s, not at load; --check cannot see it. Warm-ups of 190 s and 250 s
+  // meet it while the chase advances and during the traffic warm-up.
   std::string routes = "<routes>";
   for (int t = 0; t < 300; t += 5)
     routes += "<vehicle id=\"ok" + std::to_string(t) + "\" depart=\"" + std::to_string(t) +
@@ -131,17 +132,23 @@ TEST_F(SumoMessages, FailureWhileSteppingQuotesSumo) {
   routes +=
       "<vehicle id=\"late\" type=\"bus2\" depart=\"300\"><route edges=\"A0A1 A1A2\"/>"
       "</vehicle></routes>";
-  const CliResult r = runStandoff("run --sumocfg " + config(file("r.rou.xml", routes)) +
-                                  " --no-progress --duration 20 --set "
-                                  "traffic.target_min_route_m=300 --out " +
-                                  out());
-  EXPECT_EQ(r.exit_code, 3) << r.err;
-  EXPECT_NE(r.err.find("SUMO failed: Error: The vehicle type 'bus2' for vehicle 'late' is not "
-                       "known."),
-            std::string::npos)
-      << r.err;
-  EXPECT_EQ(lineCount(r.err), 1) << r.err;
-  EXPECT_FALSE(fs::exists(out() + "/summary.json"));
+  const std::string cfg = config(file("r.rou.xml", routes));
+  for (const std::string warmup : {"190", "250"}) {
+    const CliResult r = runStandoff("run --sumocfg " + cfg +
+                                    " --no-progress --duration 20 --set "
+                                    "traffic.target_min_route_m=300 --set traffic.warmup_s=" +
+                                    warmup + " --out " + out());
+    EXPECT_EQ(r.exit_code, 3) << warmup << "\n" << r.err;
+    EXPECT_NE(r.err.find("SUMO failed: Error: The vehicle type 'bus2' for vehicle 'late' is not "
+                         "known."),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out() + "/summary.json"));
+  }
+  const CliResult check =
+      runStandoff("run --check --sumocfg " + cfg + " --out " + out() + "_check");
+  EXPECT_EQ(check.exit_code, 0) << check.err;
 }
 
 TEST_F(SumoMessages, CheckAcceptsWhatSumoLoads) {
