@@ -121,6 +121,20 @@ TEST_F(SumoMessages, NetworkSumoRefusesThoughOurReaderReadsIt) {
                    "SUMO could not load: Error: Unknown from-node 'Z9' for edge 'A0A1'.");
 }
 
+TEST_F(SumoMessages, BatchPreflightStopsOnWhatSumoRefuses) {
+  const std::string routes = file("r.rou.xml",
+                                  "<routes><vehicle id=\"v1\" type=\"bus2\" depart=\"0\">"
+                                  "<route edges=\"A0A1 A1A2\"/></vehicle></routes>");
+  const CliResult r = runStandoff("batch --sumocfg " + config(routes) +
+                                  " --runs 2 --duration 20 --no-progress --set "
+                                  "traffic.target_min_route_m=300 --out " +
+                                  out());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("The vehicle type 'bus2' for vehicle 'v1' is not known."), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out() + "/runs/run-0"));
+}
+
 TEST_F(SumoMessages, FailureWhileSteppingQuotesSumo) {
   // SUMO reads routes 200 s ahead in chunks, so a bad vehicle behind 300 s of good ones is met
   // while stepping past 200 s, not at load; --check cannot see it. Warm-ups of 190 s and 250 s
