@@ -51,6 +51,24 @@ class LibsumoSource : public detail::SumoSource<LibsumoApi> {
     } catch (const SimulationError& e) {
       rethrowWithReason(e, capture);
     }
+    if (!request().target_id.empty()) refuseUndrivableTargetRoute();
+  }
+
+  // Under --ignore-route-errors (which keeps unroutable background trips from aborting the run)
+  // SUMO inserts a vehicle whose route has a gap without a word; the car then waits at the gap
+  // until it is teleported, and the chase would follow a parked car. Refuse it as bad input.
+  void refuseUndrivableTargetRoute() {
+    const std::string id = targetId();
+    if (libsumo::Vehicle::isRouteValid(id)) return;
+    const std::vector<std::string> route = libsumo::Vehicle::getRoute(id);
+    std::string gap;
+    for (size_t i = 0; i + 1 < route.size() && gap.empty(); ++i) {
+      const auto stage = libsumo::Simulation::findRoute(route[i], route[i + 1]);
+      if (stage.edges.size() != 2)
+        gap = " (no connection between edge '" + route[i] + "' and edge '" + route[i + 1] + "')";
+    }
+    throw TrafficInputError("--target " + id + ": SUMO finds the vehicle's route not valid" + gap +
+                            "; the car could not drive it");
   }
 
   const TargetTruth& advance(double dt) override {

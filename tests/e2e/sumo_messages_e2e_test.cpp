@@ -165,6 +165,23 @@ TEST_F(SumoMessages, FailureWhileSteppingQuotesSumo) {
   EXPECT_EQ(check.exit_code, 0) << check.err;
 }
 
+TEST_F(SumoMessages, FollowedVehicleOnADisconnectedRouteIsRefused) {
+  // Under --ignore-route-errors SUMO inserts v1 silently and it waits at the gap until it is
+  // teleported: without this refusal the run "succeeded" following a parked car.
+  const std::string routes = file("r.rou.xml",
+                                  "<routes><vehicle id=\"v1\" depart=\"0\">"
+                                  "<route edges=\"A0A1 C2C1\"/></vehicle></routes>");
+  const CliResult r = runStandoff("run --sumocfg " + config(routes) +
+                                  " --target v1 --no-progress --duration 20 --out " + out());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--target v1: SUMO finds the vehicle's route not valid (no connection "
+                       "between edge 'A0A1' and edge 'C2C1')"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out() + "/summary.json"));
+}
+
 TEST_F(SumoMessages, CheckAcceptsWhatSumoLoads) {
   const std::string routes = file("r.rou.xml",
                                   "<routes><vehicle id=\"v1\" depart=\"0\">"
