@@ -24,6 +24,7 @@ void startLibsumo(const TrafficRequest& request) {
   try {
     libsumo::Simulation::start(cmd);
   } catch (const std::exception& e) {
+    capture.discard();  // quoted below
     throw SimulationError("SUMO could not load: " + sumoReason(capture.text(), e.what()));
   }
 }
@@ -31,10 +32,11 @@ void startLibsumo(const TrafficRequest& request) {
 // The base class words SUMO's step failures "SUMO failed: <what()>"; libsumo's what() is often a
 // bare "Process Error" while the reason went to std::cerr, so the reason replaces it. The base
 // class's own findings (a blocked insertion, a refused car) pass unchanged.
-[[noreturn]] void rethrowWithReason(const SimulationError& e, const SumoErrorCapture& capture) {
+[[noreturn]] void rethrowWithReason(const SimulationError& e, SumoErrorCapture& capture) {
   const std::string what = e.what();
   const std::string prefix = "SUMO failed: ";
   if (what.rfind(prefix, 0) != 0) throw e;
+  capture.discard();  // quoted below
   throw SimulationError(prefix + sumoReason(capture.text(), what.substr(prefix.size())));
 }
 
@@ -100,7 +102,8 @@ void checkSumoLoads(const TrafficRequest& request) {
     throw TrafficInputError("SUMO cannot load the inputs: " +
                             (what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what));
   }
-  SumoErrorCapture capture;  // closing prints nothing useful to a check
+  SumoErrorCapture capture;
+  capture.discard();  // closing prints nothing useful to a check
   try {
     libsumo::Simulation::close();
   } catch (const std::exception&) {

@@ -34,14 +34,23 @@ TEST(SumoReason, WithoutErrorLinesTheExceptionTextOnOneLine) {
   EXPECT_EQ(sumoReason("", ""), "Error: (SUMO gave no reason)");
 }
 
-TEST(SumoErrorCapture, TakesWhatIsWrittenToCerrAndRestoresIt) {
-  std::streambuf* before = std::cerr.rdbuf();
+TEST(SumoErrorCapture, TakesWhatIsWrittenToCerrAndPassesItOnUnlessDiscarded) {
+  std::ostringstream terminal;
+  std::streambuf* before = std::cerr.rdbuf(terminal.rdbuf());
   {
     SumoErrorCapture capture;
-    std::cerr << "Error: captured\n";
-    EXPECT_EQ(capture.text(), "Error: captured\n");
+    std::cerr << "Error: quoted\n";
+    EXPECT_EQ(capture.text(), "Error: quoted\n");
+    capture.discard();
   }
-  EXPECT_EQ(std::cerr.rdbuf(), before);
+  EXPECT_EQ(terminal.str(), "");
+  {
+    SumoErrorCapture capture;
+    std::cerr << "Warning: not quoted\n";
+  }
+  EXPECT_EQ(terminal.str(), "Warning: not quoted\n");
+  EXPECT_EQ(std::cerr.rdbuf(terminal.rdbuf()), terminal.rdbuf());
+  std::cerr.rdbuf(before);
 }
 
 }  // namespace
