@@ -109,7 +109,7 @@ void checkChaseRequest(const ChaseRequest& r) {
   }
   const ScratchDir scratch("check");  // an --osm conversion and SUMO's trips; leaves nothing
   const ResolvedInputs in = resolveInputs(r, scratch.path());
-  checkTrafficLoads(r, in, scratch.path());
+  checkRunTraffic(r, in, scratch.path());
 }
 
 nlohmann::json runChase(const ChaseRequest& r) {

@@ -46,9 +46,10 @@ std::string defaultNetworkPath();
 nlohmann::json runChase(const ChaseRequest& request);
 
 // What runChase checks before it simulates (scenario ranges, the input files, the network), and
-// whether embedded SUMO loads the inputs (loaded and closed at once); no outputs: an --osm file
-// is converted in a temporary directory that is removed. Throws InputError like runChase, also
-// for what SUMO refuses at load (the run reports that as SimulationError). A batch calls it once
+// whether the traffic starts (embedded SUMO loads the inputs, warms up and lets the target
+// depart, then closes); no outputs: an --osm file is converted, and trips are written, in a
+// temporary directory that is removed. Throws InputError like runChase, also for what SUMO
+// refuses (the run reports that as SimulationError, exit 3). A batch calls it once
 // (`standoff run --check`) so that a mistake fails the batch at once, not each of its runs.
 void checkChaseRequest(const ChaseRequest& request);
 

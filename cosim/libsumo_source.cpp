@@ -1,7 +1,7 @@
 // Embedded SUMO (libsumo): one simulation per process.
 #include <libsumo/libsumo.h>
 
-#include "cosim/sumo_load_check.h"
+#include "cosim/traffic_start_check.h"
 #include "cosim/sumo_messages.h"
 #include "cosim/sumo_source_impl.h"
 
@@ -89,26 +89,24 @@ std::unique_ptr<TrafficSource> makeLibsumoSource(const TrafficRequest& request) 
   return std::make_unique<LibsumoSource>(request);
 }
 
-void checkSumoLoads(const TrafficRequest& request) {
+void checkTrafficStarts(const TrafficRequest& request) {
   TrafficRequest quiet = request;
   quiet.log_path.clear();  // a check leaves nothing on disk
+  LibsumoSource source(quiet);
   try {
-    startLibsumo(quiet);
+    source.start();
   } catch (const SimulationError& e) {
-    // The same reason the run would give, but as bad input: the user's files are what SUMO
-    // refused, and the batch preflight must stop on it.
+    // The reason the run would give, but as bad input: the user's files are what SUMO refused,
+    // and the batch preflight must stop on it.
     const std::string what = e.what();
-    const std::string prefix = "SUMO could not load: ";
-    throw TrafficInputError("SUMO cannot load the inputs: " +
-                            (what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what));
+    const std::string load_prefix = "SUMO could not load: ";
+    if (what.rfind(load_prefix, 0) == 0)
+      throw TrafficInputError("SUMO cannot load the inputs: " + what.substr(load_prefix.size()));
+    throw TrafficInputError(what);
   }
   SumoErrorCapture capture;
   capture.discard();  // closing prints nothing useful to a check
-  try {
-    libsumo::Simulation::close();
-  } catch (const std::exception&) {
-    // The inputs loaded; a failure to close is no verdict on them.
-  }
+  source.close();
 }
 
 }  // namespace standoff::cosim

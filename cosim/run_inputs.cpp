@@ -5,8 +5,8 @@
 #include <fstream>
 
 #include "cosim/seeds.h"
-#include "cosim/sumo_load_check.h"
 #include "cosim/sumocfg.h"
+#include "cosim/traffic_start_check.h"
 #include "sumo_net/osm_import.h"
 #include "sumo_net/random_trips.h"
 
@@ -31,6 +31,11 @@ void parseTraci(const std::string& spec, ResolvedInputs& in) {
   if (*end != '\0' || p <= 0 || p > 65535)
     throw InputError("--traci '" + spec + "': port must be a number in 1..65535");
   in.traci_port = static_cast<int>(p);
+}
+
+// The network as the user gave it: a converted OSM file by its own name, not the cache's.
+std::string networkLabel(const ChaseRequest& r, const ResolvedInputs& in) {
+  return r.osm.empty() ? in.net_path : "--osm " + r.osm + " (converted)";
 }
 
 }  // namespace
@@ -89,7 +94,7 @@ ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache
     if (r.target.empty() && r.trajectory.empty()) {
       const auto edges = in.network->passengerEdges();
       if (edges.empty())
-        throw InputError(in.net_path + ": the network has no roads open to passenger cars");
+        throw InputError(networkLabel(r, in) + ": the network has no roads open to passenger cars");
       // A shortest route uses each edge at most once, so a network whose passenger roads
       // (junction-internal ones included) are shorter in total than the minimum route can never
       // give the random target its route.
@@ -98,7 +103,7 @@ ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache
         if (edge.passenger_allowed) total_m += edge.length_m;
       const double min_m = r.scenario.target_min_route_m;
       if (total_m < min_m)
-        throw InputError(in.net_path + ": all roads open to passenger cars add up to " +
+        throw InputError(networkLabel(r, in) + ": all roads open to passenger cars add up to " +
                          std::to_string(static_cast<long>(total_m)) +
                          " m, less than the random target's minimum route of " +
                          std::to_string(static_cast<long>(min_m)) +
@@ -146,8 +151,7 @@ std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, const Re
   return makeLibsumoSource(t);
 }
 
-void checkTrafficLoads(const ChaseRequest& r, const ResolvedInputs& in,
-                       const fs::path& scratch_dir) {
+void checkRunTraffic(const ChaseRequest& r, const ResolvedInputs& in, const fs::path& scratch_dir) {
   if (!r.trajectory.empty() || !r.traci.empty()) return;
   std::vector<std::string> generated_routes;
   TrafficRequest t;
@@ -157,7 +161,7 @@ void checkTrafficLoads(const ChaseRequest& r, const ResolvedInputs& in,
     throw OutputError(std::string("--check: ") + e.what());
   }
   try {
-    checkSumoLoads(t);
+    checkTrafficStarts(t);
   } catch (const TrafficInputError& e) {
     throw InputError(e.what());
   }

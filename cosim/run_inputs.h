@@ -33,11 +33,12 @@ TrafficRequest makeTrafficRequest(const ChaseRequest& r, const ResolvedInputs& i
                                   const std::filesystem::path& sumo_dir,
                                   std::vector<std::string>& generated_routes);
 
-// Has embedded SUMO load what the run would load (its generated trips go to scratch_dir) and
-// throws InputError with SUMO's reason if SUMO refuses. Nothing to do for --trajectory or
-// --traci (a server's simulation is the server's).
-void checkTrafficLoads(const ChaseRequest& r, const ResolvedInputs& in,
-                       const std::filesystem::path& scratch_dir);
+// Starts the run's traffic in embedded SUMO as the run would (its generated trips go to
+// scratch_dir) and closes it; throws InputError with SUMO's reason, or the run's message, for
+// whatever the run's traffic start would refuse. Nothing to do for --trajectory or --traci (a
+// server's simulation is the server's).
+void checkRunTraffic(const ChaseRequest& r, const ResolvedInputs& in,
+                     const std::filesystem::path& scratch_dir);
 
 // The traffic source of the run; background trips it generates are written to sumo_dir and
 // their paths appended to generated_routes.

@@ -137,8 +137,9 @@ TEST_F(SumoMessages, BatchPreflightStopsOnWhatSumoRefuses) {
 
 TEST_F(SumoMessages, FailureWhileSteppingQuotesSumo) {
   // SUMO reads routes 200 s ahead in chunks, so a bad vehicle behind 300 s of good ones is met
-  // while stepping past 200 s, not at load; --check cannot see it. Warm-ups of 190 s and 250 s
-  // meet it while the chase advances and during the traffic warm-up.
+  // while stepping past 200 s, not at load. Warm-ups of 190 s and 250 s meet it while the chase
+  // advances and during the traffic warm-up; --check, which warms up as the run does, sees the
+  // second only.
   std::string routes = "<routes>";
   for (int t = 0; t < 300; t += 5)
     routes += "<vehicle id=\"ok" + std::to_string(t) + "\" depart=\"" + std::to_string(t) +
@@ -160,9 +161,18 @@ TEST_F(SumoMessages, FailureWhileSteppingQuotesSumo) {
     EXPECT_EQ(lineCount(r.err), 1) << r.err;
     EXPECT_FALSE(fs::exists(out() + "/summary.json"));
   }
-  const CliResult check =
-      runStandoff("run --check --sumocfg " + cfg + " --out " + out() + "_check");
-  EXPECT_EQ(check.exit_code, 0) << check.err;
+  const std::string check = "run --check --sumocfg " + cfg +
+                            " --set traffic.target_min_route_m=300 --out " + out() +
+                            "_check --set traffic.warmup_s=";
+  const CliResult late = runStandoff(check + "190");
+  EXPECT_EQ(late.exit_code, 0) << late.err;
+  const CliResult early = runStandoff(check + "250");
+  EXPECT_EQ(early.exit_code, 2) << early.err;
+  EXPECT_NE(early.err.find("SUMO failed: Error: The vehicle type 'bus2' for vehicle 'late' is "
+                           "not known."),
+            std::string::npos)
+      << early.err;
+  EXPECT_FALSE(fs::exists(out() + "_check"));
 }
 
 TEST_F(SumoMessages, FollowedVehicleOnADisconnectedRouteIsRefused) {
@@ -180,14 +190,39 @@ TEST_F(SumoMessages, FollowedVehicleOnADisconnectedRouteIsRefused) {
       << r.err;
   EXPECT_EQ(lineCount(r.err), 1) << r.err;
   EXPECT_FALSE(fs::exists(out() + "/summary.json"));
+  const CliResult check = runStandoff("run --check --sumocfg " + config(routes) +
+                                      " --target v1 --no-progress --out " + out() + "_check");
+  EXPECT_EQ(check.exit_code, 2) << check.err;
+  EXPECT_NE(check.err.find("no connection between edge 'A0A1' and edge 'C2C1'"), std::string::npos)
+      << check.err;
+}
+
+TEST_F(SumoMessages, CheckRefusesWhatTheRunsTrafficStartRefuses) {
+  // The roads are long enough in total, but no route on the grid is 1500 m long; and a followed
+  // vehicle that never departs. Both are found only when the traffic starts.
+  const std::string routes = file("r.rou.xml",
+                                  "<routes><vehicle id=\"v1\" depart=\"0\">"
+                                  "<route edges=\"A0A1 A1A2\"/></vehicle></routes>");
+  const std::string short_routes = "--net " + grid() + " --set traffic.target_min_route_m=1500";
+  const std::string ghost = "--sumocfg " + config(routes) + " --target ghost";
+  for (const std::string mode : {"run", "run --check"}) {
+    const CliResult a =
+        runStandoff(mode + " " + short_routes + " --no-progress --duration 20 --out " + out());
+    EXPECT_EQ(a.exit_code, 2) << mode << "\n" << a.err;
+    EXPECT_NE(a.err.find("traffic.target_min_route_m"), std::string::npos) << a.err;
+    const CliResult b =
+        runStandoff(mode + " " + ghost + " --no-progress --duration 20 --out " + out());
+    EXPECT_EQ(b.exit_code, 2) << mode << "\n" << b.err;
+    EXPECT_NE(b.err.find("--target ghost"), std::string::npos) << b.err;
+  }
 }
 
 TEST_F(SumoMessages, CheckAcceptsWhatSumoLoads) {
   const std::string routes = file("r.rou.xml",
                                   "<routes><vehicle id=\"v1\" depart=\"0\">"
                                   "<route edges=\"A0A1 A1A2\"/></vehicle></routes>");
-  const CliResult r =
-      runStandoff("run --check --no-progress --sumocfg " + config(routes) + " --out " + out());
+  const CliResult r = runStandoff("run --check --no-progress --sumocfg " + config(routes) +
+                                  " --set traffic.target_min_route_m=300 --out " + out());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_FALSE(fs::exists(out()));

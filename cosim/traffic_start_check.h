@@ -1,0 +1,15 @@
+#pragma once
+// `standoff run --check` asks SUMO itself whether it accepts the run's inputs and starts its
+// traffic.
+#include "cosim/traffic_source.h"
+
+namespace standoff::cosim {
+
+// Starts the run's traffic in embedded SUMO exactly as the run would (the same arguments, without
+// a log file; the warm-up; the target's departure: a random car on a long enough route, or the
+// followed vehicle), then closes it. Throws TrafficInputError quoting SUMO's reason ("SUMO cannot
+// load the inputs: Error: ...") if SUMO refuses the network, routes or additional files, and
+// with the run's message for everything else the run's traffic start refuses.
+void checkTrafficStarts(const TrafficRequest& request);
+
+}  // namespace standoff::cosim
