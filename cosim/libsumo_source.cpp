@@ -1,9 +1,9 @@
 // Embedded SUMO (libsumo): one simulation per process.
 #include <libsumo/libsumo.h>
 
-#include "cosim/traffic_start_check.h"
 #include "cosim/sumo_messages.h"
 #include "cosim/sumo_source_impl.h"
+#include "cosim/traffic_start_check.h"
 
 namespace standoff::cosim {
 namespace {
