@@ -22,6 +22,7 @@
 #include "cosim/run_folder.h"
 #include "cosim/run_inputs.h"
 #include "cosim/run_progress.h"
+#include "cosim/scratch_dir.h"
 #include "cosim/seeds.h"
 #include "cosim/summary_json.h"
 #include "cosim/team.h"
@@ -107,7 +108,8 @@ struct PreparedChase {
 
 // The one validation layer: `standoff run --check`, the batch preflight and the run all go
 // through it, so --check rejects exactly what the run would.
-PreparedChase prepareChase(const ChaseRequest& r) {
+// An --osm file is converted into osm_cache_dir (empty: DIR/sumo, where a rerun finds it again).
+PreparedChase prepareChase(const ChaseRequest& r, const std::string& osm_cache_dir) {
   try {
     validateScenario(r.scenario);
   } catch (const ScenarioError& e) {
@@ -132,7 +134,7 @@ PreparedChase prepareChase(const ChaseRequest& r) {
     if (!bad.empty()) throw InputError("--video: " + bad);
     p.video = ro;
   }
-  p.inputs = resolveInputs(r);
+  p.inputs = resolveInputs(r, osm_cache_dir);
   if (p.video && !p.inputs.network)
     throw InputError("--video needs a road network (give --net with --trajectory)");
   return p;
@@ -275,7 +277,13 @@ std::string defaultNetworkPath() {
   return STANDOFF_DEFAULT_NET;
 }
 
-void checkChaseRequest(const ChaseRequest& r) { prepareChase(r); }
+void checkChaseRequest(const ChaseRequest& r) {
+  // What the run checks, plus SUMO's own verdict on the inputs and the traffic start; an --osm
+  // conversion and the check's trips go to a scratch folder, so nothing is left on disk.
+  const ScratchDir scratch("check");
+  const PreparedChase p = prepareChase(r, scratch.path());
+  checkRunTraffic(r, p.inputs, scratch.path());
+}
 
 namespace {
 
@@ -339,14 +347,20 @@ std::unique_ptr<render::ChaseVideo> startVideo(const PreparedChase& p, const Cha
 nlohmann::json runChase(const ChaseRequest& r) {
   Timing timing;
   const Scenario& s = r.scenario;
-  PreparedChase p = prepareChase(r);
-  const ResolvedInputs& in = p.inputs;
+  PreparedChase p = prepareChase(r, "");
+  ResolvedInputs& in = p.inputs;
 
   RunFolder folder(r.out_dir);
   const fs::path sumo_dir = folder.staged("sumo");
   std::error_code ec;
   fs::create_directories(sumo_dir, ec);
   if (ec) throw OutputError("--out " + r.out_dir + ": cannot write (" + ec.message() + ")");
+  if (!r.osm.empty()) {
+    // The conversion is cached in DIR/sumo; the run's own sumo/ (which replaces it) keeps it.
+    const std::string name = fs::path(in.net_path).filename().string();
+    folder.carryOver(in.net_path, "sumo/" + name);
+    in.net_path = (sumo_dir / name).string();
+  }
   writeFileAtomically(folder.staged("scenario.yaml").string(), scenarioToYaml(s));
 
   std::vector<std::string> generated_routes;
@@ -407,6 +421,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
   double estimation_s = 0;
   for (const LawRun& run : runs) estimation_s += run.team.estimationSeconds();
   nlohmann::json summary = summaryJson(r, in, *source, last, drive, runs, fo);
+  summary["network"]["path"] = folder.publishedPath(in.net_path);
   if (r.figures) {
     const auto tf = Clock::now();
     try {

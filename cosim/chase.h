@@ -30,6 +30,8 @@ constexpr double kMaxDuration_s = 1e6;
 struct ChaseRequest {
   std::string net, sumocfg, osm, trajectory, traci;  // at most one traffic input besides --net
   std::string target;                                // follow this vehicle (else a random car)
+  // netconvert typemaps read after SUMO's default one when converting --osm
+  std::vector<std::string> osm_typemaps;
   uint64_t seed = 1;
   double duration_s = 600;
   std::vector<Law> laws{Law::Nmpc, Law::Lvfg};
@@ -48,7 +50,10 @@ std::string defaultNetworkPath();
 nlohmann::json runChase(const ChaseRequest& request);
 
 // What runChase checks before it simulates (scenario ranges, the input files, the network), and
-// nothing else: no SUMO, no outputs. Throws InputError like runChase. A batch calls it once
+// whether the traffic starts (embedded SUMO loads the inputs, warms up and lets the target
+// depart, then closes); no outputs: an --osm file is converted, and trips are written, in a
+// temporary directory that is removed. Throws InputError like runChase, also for what SUMO
+// refuses (the run reports that as SimulationError, exit 3). A batch calls it once
 // (`standoff run --check`) so that a mistake fails the batch at once, not each of its runs.
 void checkChaseRequest(const ChaseRequest& request);
 

@@ -131,8 +131,17 @@ void RunFolder::carryOver(const fs::path& from, const std::string& relative) {
   const fs::path to = staging_ / relative;
   fs::create_directories(to.parent_path(), ec);
   if (fs::exists(to, ec)) return;
-  fs::rename(from, to, ec);
+  // A link (or a copy), not a move: a run that fails must not lose what it carried.
+  fs::create_hard_link(from, to, ec);
   if (ec) fs::copy(from, to, fs::copy_options::recursive, ec);
+  if (ec) throw OutputError(to.string() + ": cannot write (" + ec.message() + ")");
+}
+
+std::string RunFolder::publishedPath(const std::string& path) const {
+  const fs::path p = fs::absolute(path).lexically_normal();
+  const fs::path rel = p.lexically_relative(staging_);
+  if (rel.empty() || *rel.begin() == "..") return path;
+  return (dir_ / rel).string();
 }
 
 void RunFolder::publishElsewhere(const std::string& staged_name, const fs::path& to) {

@@ -41,7 +41,10 @@ class RunFolder {
   // Where this run writes `name` (a run output name, or a relative path under one).
   std::filesystem::path staged(const std::string& name) const { return staging_ / name; }
 
-  // Moves `from` (a path in the old DIR, e.g. a cache under DIR/sumo) into the staging folder at
+  // Where a path inside the staging folder will be once committed (other paths are returned as
+  // they are): what summary.json names.
+  std::string publishedPath(const std::string& path) const;
+  // Links (or copies) the file `from` (e.g. a cache under DIR/sumo) into the staging folder at
   // `relative`, so that the commit keeps it. Missing sources are ignored.
   void carryOver(const std::filesystem::path& from, const std::string& relative);
   // Publishes a staged file at an outside path (a --video PATH) as part of the commit.
