@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "cosim/errors.h"
+#include "cosim/run_folder.h"
 #include "cosim/scenario.h"
 #include "render/chase_video.h"
 #include "render/figures.h"
@@ -105,6 +107,12 @@ int execute(const RenderArgs& a) {
 
     render::RenderOptions o;
     o.output_path = a.out.empty() ? (dir / "chase.mp4").string() : a.out;
+    try {
+      // The run's own recordings (timeseries.csv, ...) and non-files are never overwritten.
+      cosim::checkOutputFile(o.output_path, "--out", {".mp4", ".mkv", ".mov", ".avi"}, a.run_dir);
+    } catch (const cosim::InputError& e) {
+      throw BadInput(e.what());
+    }
     if (std::sscanf(a.size.c_str(), "%dx%d", &o.width, &o.height) != 2)
       throw BadInput("--size '" + a.size + "': expected WIDTHxHEIGHT");
     o.fps = a.fps;

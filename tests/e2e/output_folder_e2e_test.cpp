@@ -86,6 +86,18 @@ TEST_F(OutputFolder, VideoPathsThatAreNotVideoFilesAreRefusedBeforeSimulating) {
   EXPECT_TRUE(fs::is_directory(dir_ + "/a_folder.mp4"));
 }
 
+TEST_F(OutputFolder, RenderNeverOverwritesTheRunsRecordings) {
+  ASSERT_EQ(runStandoff(quickDrive(dir_) + " --out " + out_).exit_code, 0);
+  const std::string csv = readFile(out_ + "/timeseries.csv");
+  for (const std::string& bad :
+       {out_ + "/timeseries.csv", std::string("/dev/null"), out_ + "/sumo/x.mp4"}) {
+    const CliResult r = runStandoff("render " + out_ + " --size 320x240 --out " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.err;
+    EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(readFile(out_ + "/timeseries.csv"), csv);
+}
+
 TEST_F(OutputFolder, VideoOutsideTheFolderIsPublishedWithTheRun) {
   const std::string video = dir_ + "/elsewhere/chase-7.mp4";
   const CliResult r =
