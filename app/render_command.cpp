@@ -110,6 +110,7 @@ int execute(const RenderArgs& a) {
     try {
       // The run's own recordings (timeseries.csv, ...) and non-files are never overwritten.
       cosim::checkOutputFile(o.output_path, "--out", {".mp4", ".mkv", ".mov", ".avi"}, a.run_dir);
+      if (!a.frames_dir.empty()) cosim::checkOutputDirectory(a.frames_dir, "--frames");
     } catch (const cosim::InputError& e) {
       throw BadInput(e.what());
     }

@@ -120,6 +120,7 @@ PreparedChase prepareChase(const ChaseRequest& r, const std::string& osm_cache_d
   PreparedChase p;
   if (!r.video.path.empty()) {
     checkOutputFile(r.video.path, "--video", kVideoExtensions, r.out_dir);
+    if (!r.video.frames_dir.empty()) checkOutputDirectory(r.video.frames_dir, "--frames");
     render::RenderOptions ro;
     ro.output_path = r.video.path;
     ro.width = r.video.width;

@@ -113,6 +113,10 @@ TEST_F(OutputFolder, OutputFolderThatCannotBeCreatedIsBadInput) {
   const CliResult r = runStandoff(quickDrive(dir_) + " --out " + dir_ + "/a_file/run");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  const CliResult f =
+      runStandoff(quickDrive(dir_) + " --check --video --frames " + dir_ + "/a_file --out " + out_);
+  EXPECT_EQ(f.exit_code, 2) << f.err;
+  EXPECT_NE(f.err.find("--frames"), std::string::npos) << f.err;
 }
 
 TEST_F(OutputFolder, CheckCreatesNothing) {
