@@ -9,19 +9,56 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# __FILE__ (in assertions) names files relative to the source tree: an installed binary must not
+# carry the path of the tree it was built from.
+add_compile_options(-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
 
 option(STANDOFF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STANDOFF_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
+include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
+# The files the program reads at run time, in the layout an install has (share/standoff/ beside
+# bin/), so the build tree runs exactly like an installed prefix (common/resources.h).
+set(STANDOFF_RESOURCES
+  sumo_net/default/urban.net.xml.gz
+  render/figures.py
+  render/boxplot.py)
+foreach(resource ${STANDOFF_RESOURCES})
+  get_filename_component(name ${resource} NAME)
+  configure_file(${resource} ${CMAKE_BINARY_DIR}/share/standoff/${name} COPYONLY)
+endforeach()
+
 # Modules: dependencies point one way (tracking, guidance <- cosim -> render; sumo_net used by both).
+add_subdirectory(common)
 add_subdirectory(tracking)
 add_subdirectory(guidance)
 add_subdirectory(sumo_net)
 add_subdirectory(render)
 add_subdirectory(cosim)
 add_subdirectory(app)
+
+# Install: bin/standoff, share/standoff/ (the resources above), and the estimator and guidance
+# libraries (plain Eigen) with their headers and a CMake package, so another project can
+# find_package(standoff) and link standoff::tracking / standoff::guidance.
+install(TARGETS standoff RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${STANDOFF_RESOURCES} DESTINATION ${CMAKE_INSTALL_DATADIR}/standoff)
+install(TARGETS tracking guidance EXPORT standoffTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(module tracking guidance)
+  install(DIRECTORY ${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/standoff/${module}
+          FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(EXPORT standoffTargets NAMESPACE standoff::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/standoff)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/standoffConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/standoffConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/standoff)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/standoffConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/standoffConfig.cmake ${CMAKE_BINARY_DIR}/standoffConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/standoff)
 
 if(STANDOFF_BUILD_TESTS)
   enable_testing()

@@ -12,6 +12,7 @@
 #include <optional>
 #include <sstream>
 
+#include "common/resources.h"
 #include "cosim/atomic_file.h"
 #include "cosim/drive_stats.h"
 #include "cosim/fault_metrics.h"
@@ -274,8 +275,12 @@ TargetTruth runLoop(const ChaseRequest& r, TrafficSource& source, std::vector<La
 }  // namespace
 
 std::string defaultNetworkPath() {
-  if (const char* env = std::getenv("STANDOFF_DEFAULT_NET")) return env;
-  return STANDOFF_DEFAULT_NET;
+  const std::string path = common::resourcePath("urban.net.xml.gz", "STANDOFF_DEFAULT_NET");
+  if (path.empty())
+    throw InputError(
+        "the bundled network was not found (it ships in share/standoff/ beside the standoff "
+        "binary's folder); give --net, or set STANDOFF_DEFAULT_NET");
+  return path;
 }
 
 void checkChaseRequest(const ChaseRequest& r) {

@@ -42,7 +42,8 @@ struct ChaseRequest {
   bool progress = true;  // progress on stderr
 };
 
-// The bundled default network (found beside the source tree; STANDOFF_DEFAULT_NET overrides).
+// The bundled default network: share/standoff/urban.net.xml.gz beside the binary's folder
+// (common/resources.h); STANDOFF_DEFAULT_NET overrides. Throws InputError when it is missing.
 std::string defaultNetworkPath();
 
 // Runs the chase and writes its outputs; returns the summary. Throws InputError (exit 2) or

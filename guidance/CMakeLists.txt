@@ -7,5 +7,7 @@ add_library(guidance STATIC
   nmpc_controller.cpp
   lvfg.cpp
 )
-target_include_directories(guidance PUBLIC ${PROJECT_SOURCE_DIR})
+add_library(standoff::guidance ALIAS guidance)
+target_include_directories(guidance PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                           $<INSTALL_INTERFACE:include/standoff>)
 target_link_libraries(guidance PUBLIC Eigen3::Eigen)

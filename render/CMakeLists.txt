@@ -13,8 +13,7 @@ add_library(render STATIC
   timeseries.cpp
   video_sink.cpp
 )
+add_library(standoff::render ALIAS render)
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(render PUBLIC sumo_net Eigen3::Eigen ${OpenCV_LIBS})
-# figures.py is run from the source tree (override: STANDOFF_FIGURES_SCRIPT).
-target_compile_definitions(render PRIVATE
-  STANDOFF_FIGURES_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/figures.py")
+target_link_libraries(render PUBLIC common sumo_net Eigen3::Eigen ${OpenCV_LIBS})
+# figures.py ships in share/standoff/ (common/resources.h; override: STANDOFF_FIGURES_SCRIPT).

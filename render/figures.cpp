@@ -6,11 +6,9 @@
 #include <memory>
 #include <stdexcept>
 
+#include "common/resources.h"
 #include "render/python_script.h"
 
-#ifndef STANDOFF_FIGURES_SCRIPT_DEFAULT
-#define STANDOFF_FIGURES_SCRIPT_DEFAULT "render/figures.py"
-#endif
 
 namespace standoff::render {
 
@@ -22,11 +20,7 @@ const std::vector<std::string>& figureFileNames() {
 }
 
 std::string figuresScriptPath() {
-  if (const char* override_path = std::getenv("STANDOFF_FIGURES_SCRIPT");
-      override_path && *override_path) {
-    return override_path;
-  }
-  return STANDOFF_FIGURES_SCRIPT_DEFAULT;
+  return common::resourcePath("figures.py", "STANDOFF_FIGURES_SCRIPT");
 }
 
 void writeFigures(const std::string& run_dir, const std::string& out_dir) {

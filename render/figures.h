@@ -8,7 +8,7 @@ namespace standoff::render {
 // The PNG files figures.py writes into OUT_DIR.
 const std::vector<std::string>& figureFileNames();
 
-// Path of figures.py: $STANDOFF_FIGURES_SCRIPT when set, else the copy in the source tree.
+// Path of figures.py: $STANDOFF_FIGURES_SCRIPT when set, else share/standoff/figures.py.
 std::string figuresScriptPath();
 
 // Runs figures.py on RUN_DIR/timeseries.csv. Throws std::runtime_error with a clear message when

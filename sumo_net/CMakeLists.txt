@@ -18,6 +18,7 @@ add_library(sumo_net STATIC
   random_trips.cpp
   osm_import.cpp
   xml_text.cpp)
+add_library(standoff::sumo_net ALIAS sumo_net)
 target_include_directories(sumo_net PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sumo_net PUBLIC Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 ZLIB::ZLIB)
 

@@ -6,5 +6,7 @@ add_library(tracking STATIC
   track_fusion.cpp
   target_prediction.cpp
 )
-target_include_directories(tracking PUBLIC ${PROJECT_SOURCE_DIR})
+add_library(standoff::tracking ALIAS tracking)
+target_include_directories(tracking PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                           $<INSTALL_INTERFACE:include/standoff>)
 target_link_libraries(tracking PUBLIC Eigen3::Eigen)

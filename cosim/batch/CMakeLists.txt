@@ -12,8 +12,7 @@ add_library(batch STATIC
   statistics.cpp
   sweep.cpp
 )
+add_library(standoff::batch ALIAS batch)
 target_include_directories(batch PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(batch PUBLIC cosim render nlohmann_json::nlohmann_json)
-# boxplot.py is run from the source tree, like figures.py (override: STANDOFF_BOXPLOT_SCRIPT).
-target_compile_definitions(batch PRIVATE
-  STANDOFF_BOXPLOT_SCRIPT_DEFAULT="${PROJECT_SOURCE_DIR}/render/boxplot.py")
+# boxplot.py ships in share/standoff/, like figures.py (override: STANDOFF_BOXPLOT_SCRIPT).

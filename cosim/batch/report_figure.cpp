@@ -4,17 +4,14 @@
 
 #include <cstdlib>
 
+#include "common/resources.h"
 #include "render/python_script.h"
 
-#ifndef STANDOFF_BOXPLOT_SCRIPT_DEFAULT
-#define STANDOFF_BOXPLOT_SCRIPT_DEFAULT "render/boxplot.py"
-#endif
 
 namespace standoff::batch {
 
 std::string boxplotScriptPath() {
-  if (const char* p = std::getenv("STANDOFF_BOXPLOT_SCRIPT"); p && *p) return p;
-  return STANDOFF_BOXPLOT_SCRIPT_DEFAULT;
+  return common::resourcePath("boxplot.py", "STANDOFF_BOXPLOT_SCRIPT");
 }
 
 std::string writeBoxplot(const std::string& runs_jsonl, const std::string& png_path) {

@@ -5,7 +5,7 @@
 
 namespace standoff::batch {
 
-// Path of boxplot.py: $STANDOFF_BOXPLOT_SCRIPT when set, else the copy in the source tree.
+// Path of boxplot.py: $STANDOFF_BOXPLOT_SCRIPT when set, else share/standoff/boxplot.py.
 std::string boxplotScriptPath();
 
 // Draws the box plot of RUNS_JSONL into PNG_PATH. Returns "" on success, else a one-line reason
