@@ -57,6 +57,9 @@ int execute(RunArgs& a) {
         throw cosim::InputError("--video " + r.video.path + ": cannot create the directory " +
                                 parent.string() + (ec ? " (" + ec.message() + ")" : ""));
     }
+    r.notice = [](const std::string& note) {
+      std::fprintf(stderr, "standoff: %s\n", note.c_str());
+    };
     if (a.check_only) {
       cosim::checkChaseRequest(r);
       return kExitOk;

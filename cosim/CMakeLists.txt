@@ -16,6 +16,7 @@ add_library(cosim STATIC
   metrics.cpp
   placement.cpp
   replay_files.cpp
+  route_vehicles.cpp
   run_inputs.cpp
   scenario.cpp
   summary_json.cpp

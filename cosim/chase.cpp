@@ -106,7 +106,8 @@ void checkChaseRequest(const ChaseRequest& r) {
   } catch (const ScenarioError& e) {
     throw InputError(e.what());
   }
-  resolveInputs(r);
+  const ResolvedInputs in = resolveInputs(r);
+  if (r.notice && !in.target_note.empty()) r.notice(in.target_note);
 }
 
 nlohmann::json runChase(const ChaseRequest& r) {
@@ -118,6 +119,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
     throw InputError(e.what());
   }
   ResolvedInputs in = resolveInputs(r);
+  if (r.notice && !in.target_note.empty()) r.notice(in.target_note);
 
   const fs::path out(r.out_dir);
   const fs::path sumo_dir = out / "sumo";
@@ -273,13 +275,14 @@ nlohmann::json runChase(const ChaseRequest& r) {
   }
 
   if (source->sourceName() != "trajectory" && !in.net_path.empty()) {
-    std::vector<std::string> routes = in.user_routes;
-    for (const auto& g : generated_routes) routes.push_back(g);
+    ReplaySpec replay{in.net_path, in.user_additionals, in.user_routes, in.sumo_step_s,
+                      in.sumo_begin_s, sumo_end, s.time_to_teleport_s, r.seed};
+    for (const auto& g : generated_routes) replay.routes.push_back(g);
     if (r.target.empty()) {
       writeTargetRoute(sumo_dir / "target.rou.xml", *source);
-      routes.push_back((sumo_dir / "target.rou.xml").string());
+      replay.routes.push_back((sumo_dir / "target.rou.xml").string());
     }
-    writeReplayConfig(sumo_dir, in.net_path, routes, s, r.seed, sumo_end);
+    writeReplayConfig(sumo_dir, replay);
   }
 
   double estimation_s = 0;

@@ -2,6 +2,7 @@
 // One chase (`standoff run`): a traffic source drives the target, one team of UAV agents per
 // guidance law tracks it, and the run's outputs (summary.json, timeseries.csv, scenario.yaml,
 // sumo/run.sumocfg, optionally chase.mp4) are written to the output directory.
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,6 +35,9 @@ struct ChaseRequest {
   VideoRequest video;
   bool figures = false;
   bool progress = true;  // progress on stderr
+  // Told what the user should know about how their inputs were read (e.g. "--target F is a
+  // flow; following its first vehicle, F.0"); the library itself never prints.
+  std::function<void(const std::string&)> notice;
 };
 
 // The bundled default network (found beside the source tree; STANDOFF_DEFAULT_NET overrides).

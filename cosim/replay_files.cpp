@@ -1,5 +1,7 @@
 #include "cosim/replay_files.h"
 
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "cosim/atomic_file.h"
@@ -9,26 +11,51 @@ namespace standoff::cosim {
 namespace fs = std::filesystem;
 namespace {
 
-std::string absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
+std::string number(double v) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+std::string joined(const fs::path& sumo_dir, const std::vector<std::string>& files) {
+  std::string out;
+  for (const auto& f : files)
+    out += (out.empty() ? "" : ",") + sumo_net::xmlEscaped(replayPath(sumo_dir, f));
+  return out;
+}
+
+bool inside(const fs::path& file, const fs::path& folder) {
+  const auto rel = file.lexically_relative(folder);
+  return !rel.empty() && *rel.begin() != "..";
+}
 
 }  // namespace
 
-void writeReplayConfig(const fs::path& sumo_dir, const std::string& net,
-                       const std::vector<std::string>& routes, const Scenario& s, uint64_t seed,
-                       double end_time) {
-  std::string joined;
-  for (const auto& f : routes) joined += (joined.empty() ? "" : ",") + sumo_net::xmlEscaped(f);
+std::string replayPath(const fs::path& sumo_dir, const std::string& file) {
+  const fs::path dir = fs::absolute(sumo_dir).lexically_normal();
+  const fs::path abs = fs::absolute(file).lexically_normal();
+  if (inside(abs, dir.parent_path())) return abs.lexically_relative(dir).string();
+  return abs.string();
+}
+
+void writeReplayConfig(const fs::path& sumo_dir, const ReplaySpec& spec) {
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<!-- written by standoff: `sumo -c run.sumocfg` replays this run's traffic -->\n"
-    << "<configuration>\n  <input>\n    <net-file value=\"" << sumo_net::xmlEscaped(absolute(net))
-    << "\"/>\n";
-  if (!joined.empty()) x << "    <route-files value=\"" << joined << "\"/>\n";
-  x << "  </input>\n  <time>\n    <begin value=\"0\"/>\n    <end value=\"" << end_time
-    << "\"/>\n    <step-length value=\"" << s.sumo_step_s << "\"/>\n  </time>\n"
-    << "  <processing>\n    <time-to-teleport value=\"" << static_cast<int>(s.time_to_teleport_s)
+    << "<!-- written by standoff: `sumo -c run.sumocfg` replays this run's traffic; files of the "
+       "run folder are named relative to this folder, others absolute -->\n"
+    << "<configuration>\n  <input>\n    <net-file value=\""
+    << sumo_net::xmlEscaped(replayPath(sumo_dir, spec.net)) << "\"/>\n";
+  // SUMO loads additional files before routes, so vTypes defined there are known to the routes.
+  if (!spec.additionals.empty())
+    x << "    <additional-files value=\"" << joined(sumo_dir, spec.additionals) << "\"/>\n";
+  if (!spec.routes.empty())
+    x << "    <route-files value=\"" << joined(sumo_dir, spec.routes) << "\"/>\n";
+  x << "  </input>\n  <time>\n    <begin value=\"" << number(spec.begin_s)
+    << "\"/>\n    <end value=\"" << number(spec.end_s) << "\"/>\n    <step-length value=\""
+    << number(spec.step_s) << "\"/>\n  </time>\n"
+    << "  <processing>\n    <time-to-teleport value=\"" << static_cast<int>(spec.time_to_teleport_s)
     << "\"/>\n    <ignore-route-errors value=\"true\"/>\n  </processing>\n"
-    << "  <random_number>\n    <seed value=\"" << (seed % 2147483647)
+    << "  <random_number>\n    <seed value=\"" << (spec.seed % 2147483647)
     << "\"/>\n  </random_number>\n"
     << "  <report>\n    <no-step-log value=\"true\"/>\n    <no-warnings value=\"true\"/>\n  "
        "</report>\n"
@@ -40,13 +67,17 @@ void writeTargetRoute(const fs::path& path, const TrafficSource& source) {
   std::string edges;
   for (const auto& e : source.drivenEdges())
     edges += (edges.empty() ? "" : " ") + sumo_net::xmlEscaped(e);
+  char depart[40];
+  // SUMO keeps times in milliseconds.
+  std::snprintf(depart, sizeof depart, "%.3f", source.targetInsertionTime());
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n"
-    << "  <!-- the edges the target drove, in order -->\n"
-    << "  <vehicle id=\"" << sumo_net::xmlEscaped(source.targetId()) << "\" depart=\""
-    << source.targetDepartTime()
-    << "\" departLane=\"best\" departPos=\"base\" departSpeed=\"max\">\n"
-    << "    <route edges=\"" << edges << "\"/>\n  </vehicle>\n</routes>\n";
+    << "  <!-- the target as it drove: its edges in order, inserted as standoff inserted it -->\n"
+    << "  <vehicle id=\"" << sumo_net::xmlEscaped(source.targetId()) << "\" depart=\"" << depart
+    << "\" departLane=\"best\" departPos=\"base\" departSpeed=\"max\"";
+  if (std::isfinite(source.targetSpeedFactor()))
+    x << " speedFactor=\"" << number(source.targetSpeedFactor()) << "\"";
+  x << ">\n    <route edges=\"" << edges << "\"/>\n  </vehicle>\n</routes>\n";
   writeFileAtomically(path.string(), x.str());
 }
 

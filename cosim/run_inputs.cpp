@@ -1,9 +1,11 @@
 #include "cosim/run_inputs.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
+#include "cosim/route_vehicles.h"
 #include "cosim/seeds.h"
 #include "cosim/sumocfg.h"
 #include "sumo_net/osm_import.h"
@@ -32,6 +34,83 @@ void parseTraci(const std::string& spec, ResolvedInputs& in) {
   in.traci_port = static_cast<int>(p);
 }
 
+// A configuration's step length is used when control.Ts is a whole number of them; otherwise the
+// run is refused, since replacing the user's step would silently change their traffic.
+void applySumocfgTimes(const ChaseRequest& r, const SumoConfigFiles& files, ResolvedInputs& in) {
+  const Scenario& s = r.scenario;
+  if (files.step_length_s) {
+    const double step = *files.step_length_s;
+    const double ratio = s.Ts / step;
+    char text[160];
+    if (s.sumo_step_s != Scenario{}.sumo_step_s && std::fabs(s.sumo_step_s - step) > 1e-12) {
+      std::snprintf(text, sizeof text,
+                    ": its step-length %g s differs from control.sumo_step_s %g s; set one to "
+                    "the other",
+                    step, s.sumo_step_s);
+      throw InputError("--sumocfg " + r.sumocfg + text);
+    }
+    if (ratio < 1 - 1e-9 || std::fabs(ratio - std::round(ratio)) > 1e-6) {
+      std::snprintf(text, sizeof text,
+                    ": its step-length %g s does not divide control.Ts %g s; make control.Ts a "
+                    "whole multiple of it, or change the configuration",
+                    step, s.Ts);
+      throw InputError("--sumocfg " + r.sumocfg + text);
+    }
+    in.sumo_step_s = step;
+  }
+  in.sumo_begin_s = files.begin_s.value_or(0);
+  if (files.end_s) {
+    // The run needs SUMO time up to begin (+ warm-up for a random target) + --duration.
+    const double needed =
+        in.sumo_begin_s + (r.target.empty() ? s.traffic_warmup_s : 0) + r.duration_s;
+    if (*files.end_s < needed) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    ": its end %g s comes before the run's end %g s (begin%s + --duration); "
+                    "raise <end> or shorten --duration",
+                    *files.end_s, needed, r.target.empty() ? " + traffic.warmup_s" : "");
+      throw InputError("--sumocfg " + r.sumocfg + text);
+    }
+  }
+}
+
+// --target ID must be declared in the configuration's files; a flow's id means its first vehicle.
+void resolveTarget(const ChaseRequest& r, const SumoConfigFiles& files, ResolvedInputs& in) {
+  std::vector<std::string> all = files.additionals;
+  all.insert(all.end(), files.routes.begin(), files.routes.end());
+  std::optional<DeclaredVehicle> found;
+  try {
+    found = findDeclaredVehicle(all, r.target);
+  } catch (const std::exception& e) {
+    throw InputError(std::string("--sumocfg ") + e.what());
+  }
+  if (!found) {
+    // F.3 names a flow's vehicle directly.
+    const size_t dot = r.target.rfind('.');
+    if (dot != std::string::npos && dot > 0) {
+      try {
+        found = findDeclaredVehicle(all, r.target.substr(0, dot));
+      } catch (const std::exception& e) {
+        throw InputError(std::string("--sumocfg ") + e.what());
+      }
+      if (found && found->kind == DeclaredVehicle::Kind::Flow) {
+        if (found->depart_s) in.target_depart_s = *found->depart_s;
+        return;
+      }
+      found.reset();
+    }
+  }
+  if (!found)
+    throw InputError("--target " + r.target + ": no <vehicle>, <trip> or <flow> with this id in " +
+                     r.sumocfg + "'s route or additional files");
+  if (found->depart_s) in.target_depart_s = *found->depart_s;
+  if (found->kind == DeclaredVehicle::Kind::Flow) {
+    in.target_vehicle = firstFlowVehicle(r.target);
+    in.target_note = "--target " + r.target + " is a flow (" + found->file +
+                     "); following its first vehicle, " + in.target_vehicle;
+  }
+}
+
 }  // namespace
 
 ResolvedInputs resolveInputs(const ChaseRequest& r) {
@@ -50,19 +129,25 @@ ResolvedInputs resolveInputs(const ChaseRequest& r) {
   if (r.laws.empty()) throw InputError("--guidance: no guidance law selected");
 
   ResolvedInputs in;
+  in.sumo_step_s = r.scenario.sumo_step_s;
+  in.target_vehicle = r.target;
   if (!r.traci.empty()) parseTraci(r.traci, in);
   if (!r.trajectory.empty()) {
     checkFileExists(r.trajectory, "--trajectory");
     in.net_path = r.net;
   } else if (!r.sumocfg.empty()) {
     checkFileExists(r.sumocfg, "--sumocfg");
+    SumoConfigFiles files;
     try {
-      SumoConfigFiles files = readSumoConfig(r.sumocfg);
-      in.net_path = files.net;
-      in.user_routes = files.routes;
+      files = readSumoConfig(r.sumocfg);
     } catch (const std::exception& e) {
       throw InputError(std::string("--sumocfg ") + e.what());
     }
+    in.net_path = files.net;
+    in.user_routes = files.routes;
+    in.user_additionals = files.additionals;
+    applySumocfgTimes(r, files, in);
+    if (!r.target.empty() && r.traci.empty()) resolveTarget(r, files, in);
   } else if (!r.osm.empty()) {
     checkFileExists(r.osm, "--osm");
     try {
@@ -94,9 +179,11 @@ std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, const Re
   TrafficRequest t;
   t.net_path = in.net_path;
   t.sumocfg_path = r.sumocfg;
-  t.target_id = r.target;
+  t.target_id = in.target_vehicle;
+  t.target_depart_s = in.target_depart_s;
+  t.duration_s = r.duration_s;
   t.seed = r.seed;
-  t.step_s = s.sumo_step_s;
+  t.step_s = in.sumo_step_s;
   t.traffic_warmup_s = s.traffic_warmup_s;
   t.target_min_route_m = s.target_min_route_m;
   t.target_continuous = s.target_continuous;

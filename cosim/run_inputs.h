@@ -15,8 +15,17 @@ namespace standoff::cosim {
 
 // The inputs of a run, resolved: which network, which traffic, which target.
 struct ResolvedInputs {
-  std::string net_path;  // may be empty (trajectory replay without --net)
-  std::vector<std::string> user_routes;
+  std::string net_path;                       // may be empty (trajectory replay without --net)
+  std::vector<std::string> user_routes;       // the user's .sumocfg route-files
+  std::vector<std::string> user_additionals;  // and its additional-files (vTypes, ...)
+  // SUMO's step and begin for this run: the scenario's, or the user's .sumocfg's when it sets them
+  // (a step the configuration sets is honoured, never replaced: see resolveInputs).
+  double sumo_step_s = 0.1;
+  double sumo_begin_s = 0;
+  // The vehicle --target follows: the id given, or a flow's first vehicle (F -> F.0).
+  std::string target_vehicle;
+  std::string target_note;      // for the user when the two differ ("" otherwise); not printed here
+  double target_depart_s = -1;  // the followed vehicle's declared departure, -1 if unknown
   std::optional<sumo_net::RoadNetwork> network;
   std::string traci_host;
   int traci_port = 0;

@@ -24,13 +24,21 @@ class SumoSource : public TrafficSource {
   void start() override {
     connected_ = true;
     target_ = request_.target_id.empty() ? "standoff_target" : request_.target_id;
+    // The warm-up counts from where the traffic starts: a configuration's <begin>, or a server's
+    // current time.
+    const double begin = Api::Simulation::getTime();
     if (request_.target_id.empty()) {
-      stepUntil(request_.traffic_warmup_s);
+      stepUntil(begin + request_.traffic_warmup_s);
       insertRandomTarget();
     } else {
-      waitForUserTarget();
+      waitForUserTarget(begin);
     }
     depart_time_ = Api::Simulation::getTime();
+    try {
+      speed_factor_ = Api::Vehicle::getSpeedFactor(target_);
+    } catch (const std::exception& e) {
+      throw SimulationError(std::string("SUMO failed: ") + e.what());
+    }
     readTruth();
   }
 
@@ -58,6 +66,8 @@ class SumoSource : public TrafficSource {
   double routeLengthM() const override { return odometer_m_; }
   std::vector<std::string> drivenEdges() const override { return driven_edges_; }
   double targetDepartTime() const override { return depart_time_; }
+  double targetInsertionTime() const override { return insertion_time_; }
+  double targetSpeedFactor() const override { return speed_factor_; }
 
   void close() override {
     if (closed_) return;
@@ -84,16 +94,23 @@ class SumoSource : public TrafficSource {
     }
   }
 
-  // Non-internal edges whose first lane admits passenger cars.
+  // Non-internal edges with a lane that admits passenger cars: the same rule as
+  // sumo_net::Edge::passenger_allowed. Lane 0 alone would not do: SUMO's imports with sidewalks
+  // or bus lanes make lane 0 a sidewalk or a bus lane, and most of a city would not count.
   std::vector<std::string> passengerEdges() {
     std::vector<std::string> edges;
     for (const std::string& id : Api::Edge::getIDList()) {
       if (id.empty() || id[0] == ':') continue;
-      const std::string lane = id + "_0";
-      const std::vector<std::string> allowed = Api::Lane::getAllowed(lane);
-      const bool ok = allowed.empty() ||
-                      std::find(allowed.begin(), allowed.end(), "passenger") != allowed.end();
-      if (ok) edges.push_back(id);
+      const int lanes = Api::Edge::getLaneNumber(id);
+      for (int i = 0; i < lanes; ++i) {
+        const std::vector<std::string> allowed =
+            Api::Lane::getAllowed(id + "_" + std::to_string(i));
+        if (allowed.empty() ||
+            std::find(allowed.begin(), allowed.end(), "passenger") != allowed.end()) {
+          edges.push_back(id);
+          break;
+        }
+      }
     }
     std::sort(edges.begin(), edges.end());  // a stable order, so the seed alone picks the route
     return edges;
@@ -125,10 +142,16 @@ class SumoSource : public TrafficSource {
     addTargetCar(route);
     // The car exists only once SUMO has found room for it on its first lane.
     const double give_up = Api::Simulation::getTime() + 600;
-    while (!present()) {
-      if (Api::Simulation::getTime() > give_up)
+    while (true) {
+      const double before = Api::Simulation::getTime();
+      if (before > give_up)
         throw SimulationError("SUMO could not insert the target car within 600 s (blocked lane)");
       stepOnce();
+      // SUMO's depart time is the time of the step that inserted it.
+      if (present()) {
+        insertion_time_ = before;
+        break;
+      }
     }
   }
 
@@ -153,14 +176,29 @@ class SumoSource : public TrafficSource {
     throw SimulationError("SUMO refused the target car: " + last_error);
   }
 
-  void waitForUserTarget() {
-    // A followed vehicle departs when its routes say; wait for it, but not past the end of traffic.
-    while (!present()) {
-      if (Api::Simulation::getMinExpectedNumber() <= 0 || Api::Simulation::getTime() > 86400)
-        throw TrafficInputError("--target " + target_ +
-                                ": no such vehicle ever departs in the routes");
+  void waitForUserTarget(double begin) {
+    // A followed vehicle departs when its routes say; wait for it, but not past the end of the
+    // traffic, nor longer than a run's duration past its declared departure (or the start, when
+    // the departure is unknown): a flow runs all day, and a blocked vehicle may never get in.
+    const double limit = std::max(begin, request_.target_depart_s) + request_.duration_s;
+    while (true) {
+      const double before = Api::Simulation::getTime();
+      if (present()) break;
+      if (Api::Simulation::getMinExpectedNumber() <= 0)
+        throw TrafficInputError("--target " + target_ + ": no such vehicle ever departs (SUMO's " +
+                                "traffic ended at " + seconds(before) + " without it)");
+      if (before > limit)
+        throw TrafficInputError("--target " + target_ + ": the vehicle had not departed by " +
+                                seconds(limit) + " (its departure + --duration)");
       stepOnce();
+      insertion_time_ = before;
     }
+  }
+
+  static std::string seconds(double t) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g s", t);
+    return text;
   }
 
   void stepOnce() {
@@ -229,6 +267,8 @@ class SumoSource : public TrafficSource {
   TargetTruth truth_;
   DriveEnd end_ = DriveEnd::Running;
   double depart_time_ = 0;
+  double insertion_time_ = 0;
+  double speed_factor_ = std::nan("");
   double odometer_m_ = 0;
   std::vector<std::string> driven_edges_;
   bool closed_ = false;

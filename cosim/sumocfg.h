@@ -1,5 +1,8 @@
 #pragma once
-// The files a user's .sumocfg names (net, routes, additionals), resolved against its folder.
+// A user's .sumocfg read as SUMO reads it: any root element, options grouped (<input><net-file
+// value=.../></input>) or directly under the root, SUMO's synonyms (net, n, routes, r, ...), file
+// lists split at commas or spaces and resolved against the configuration's folder.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -7,11 +10,17 @@ namespace standoff::cosim {
 
 struct SumoConfigFiles {
   std::string net;
-  std::vector<std::string> routes;
-  std::vector<std::string> additionals;
+  std::vector<std::string> routes;       // route-files, in order
+  std::vector<std::string> additionals;  // additional-files, in order (loaded before routes)
+  // The configuration's own time options, when it sets them.
+  std::optional<double> begin_s;
+  std::optional<double> end_s;
+  std::optional<double> step_length_s;
 };
 
-// Throws std::runtime_error naming the file when it is missing, not XML or not a SUMO config.
+// Throws std::runtime_error naming the file (and the option) when the configuration is missing,
+// not XML, names no network, sets an option twice, has a malformed time, or names a file that
+// does not exist.
 SumoConfigFiles readSumoConfig(const std::string& path);
 
 }  // namespace standoff::cosim

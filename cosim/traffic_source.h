@@ -2,6 +2,7 @@
 // Where the target's truth comes from: embedded libsumo, a SUMO server through TraCI, or a
 // recorded trajectory. The rest of the co-simulator sees only this interface, so SUMO's
 // conventions (front-bumper position, compass angle in degrees) are converted once, here.
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -30,6 +31,8 @@ struct TrafficRequest {
   std::string sumocfg_path;              // user's SUMO configuration, or empty
   std::vector<std::string> route_files;  // background traffic generated for this run
   std::string target_id;                 // follow this vehicle; empty = a new car on a random route
+  double target_depart_s = -1;           // its declared departure (SUMO time), -1 if unknown
+  double duration_s = 600;               // the run's --duration: bounds the wait for target_id
   uint64_t seed = 1;
   double step_s = 0.1;
   double traffic_warmup_s = 120;  // SUMO time before a random target departs
@@ -64,6 +67,10 @@ class TrafficSource {
   // The edges the target drove, in order (for the replayable route file); empty if unknown.
   virtual std::vector<std::string> drivenEdges() const { return {}; }
   virtual double targetDepartTime() const { return 0; }  // SUMO time the chase began
+  // How the target entered SUMO, so that a replay can insert it identically: the step in which
+  // it departed (SUMO's depart time), and the speed factor SUMO drew for it. NaN if unknown.
+  virtual double targetInsertionTime() const { return targetDepartTime(); }
+  virtual double targetSpeedFactor() const { return std::nan(""); }
   virtual void close() {}
 };
 

@@ -154,6 +154,24 @@ TEST(LoadRoadNetwork, NetWithoutPassengerEdgesLoadsWithNone) {
   EXPECT_TRUE(net.passengerEdges().empty());
 }
 
+TEST(LoadRoadNetwork, AnEdgeIsDrivableWhenAnyLaneAdmitsPassengerCars) {
+  // As SUMO's OSM import and netgenerate --sidewalks.guess write them: lane 0 a sidewalk, lane 1
+  // a bus lane, lane 2 open to all but pedestrians.
+  TempDir dir;
+  writeText(dir.file("city.net.xml"),
+            "<net><edge id=\"street\">"
+            "<lane id=\"street_0\" allow=\"pedestrian\" shape=\"0,0 10,0\"/>"
+            "<lane id=\"street_1\" allow=\"bus\" shape=\"0,3 10,3\"/>"
+            "<lane id=\"street_2\" disallow=\"pedestrian\" shape=\"0,6 10,6\"/></edge>"
+            "<edge id=\"busway\"><lane id=\"busway_0\" allow=\"pedestrian\" shape=\"0,0 0,10\"/>"
+            "<lane id=\"busway_1\" allow=\"bus\" shape=\"3,0 3,10\"/></edge></net>");
+  const RoadNetwork net = loadRoadNetwork(dir.file("city.net.xml"));
+  EXPECT_TRUE(findEdge(net, "street")->passenger_allowed);
+  EXPECT_FALSE(findEdge(net, "busway")->passenger_allowed);
+  ASSERT_EQ(net.passengerEdges().size(), 1u);
+  EXPECT_EQ(net.passengerEdges().front()->id, "street");
+}
+
 TEST(LoadRoadNetwork, MalformedShapeErrorNamesLine) {
   TempDir dir;
   writeText(dir.file("bad.net.xml"),
