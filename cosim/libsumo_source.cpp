@@ -12,6 +12,7 @@ struct LibsumoApi {
   using Route = libsumo::Route;
   using Edge = libsumo::Edge;
   using Lane = libsumo::Lane;
+  using VehicleType = libsumo::VehicleType;
 };
 
 class LibsumoSource : public detail::SumoSource<LibsumoApi> {

@@ -13,7 +13,7 @@ namespace {
 
 std::string number(double v) {
   char text[40];
-  std::snprintf(text, sizeof text, "%.17g", v);
+  std::snprintf(text, sizeof text, "%.15g", v);  // 0.1, not 0.10000000000000001
   return text;
 }
 
@@ -65,15 +65,19 @@ void writeReplayConfig(const fs::path& sumo_dir, const ReplaySpec& spec) {
 
 void writeTargetRoute(const fs::path& path, const TrafficSource& source) {
   std::string edges;
-  for (const auto& e : source.drivenEdges())
-    edges += (edges.empty() ? "" : " ") + sumo_net::xmlEscaped(e);
+  const std::vector<std::string> route =
+      source.targetRoute().empty() ? source.drivenEdges() : source.targetRoute();
+  for (const auto& e : route) edges += (edges.empty() ? "" : " ") + sumo_net::xmlEscaped(e);
   char depart[40];
   // SUMO keeps times in milliseconds.
   std::snprintf(depart, sizeof depart, "%.3f", source.targetInsertionTime());
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n"
-    << "  <!-- the target as it drove: its edges in order, inserted as standoff inserted it -->\n"
-    << "  <vehicle id=\"" << sumo_net::xmlEscaped(source.targetId()) << "\" depart=\"" << depart
+    << "  <!-- the target: its whole route (driven, then ahead), inserted as standoff inserted it "
+       "-->\n"
+    << "  <vType id=\"" << kTargetVehicleType << "\" speedDev=\"0\"/>\n"
+    << "  <vehicle id=\"" << sumo_net::xmlEscaped(source.targetId()) << "\" type=\""
+    << kTargetVehicleType << "\" depart=\"" << depart
     << "\" departLane=\"best\" departPos=\"base\" departSpeed=\"max\"";
   if (std::isfinite(source.targetSpeedFactor()))
     x << " speedFactor=\"" << number(source.targetSpeedFactor()) << "\"";

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -65,6 +66,7 @@ class SumoSource : public TrafficSource {
   std::string targetId() const override { return target_; }
   double routeLengthM() const override { return odometer_m_; }
   std::vector<std::string> drivenEdges() const override { return driven_edges_; }
+  std::vector<std::string> targetRoute() const override { return planned_route_; }
   double targetDepartTime() const override { return depart_time_; }
   double targetInsertionTime() const override { return insertion_time_; }
   double targetSpeedFactor() const override { return speed_factor_; }
@@ -134,12 +136,14 @@ class SumoSource : public TrafficSource {
     edges_ = passengerEdges();
     if (edges_.empty())
       throw TrafficInputError(networkName() + ": the network has no passenger-car roads");
-    const std::vector<std::string> route = randomRoute("", request_.target_min_route_m, 400);
+    std::vector<std::string> route = randomRoute("", request_.target_min_route_m, 400);
+    if (!route.empty()) route = extendedRoute(route);
     if (route.empty())
       throw TrafficInputError(networkName() + ": found no drivable passenger route of at least " +
                               std::to_string(static_cast<int>(request_.target_min_route_m)) +
                               " m (traffic.target_min_route_m) in 400 tries");
     addTargetCar(route);
+    planned_route_ = route;
     // The car exists only once SUMO has found room for it on its first lane.
     const double give_up = Api::Simulation::getTime() + 600;
     while (true) {
@@ -158,6 +162,8 @@ class SumoSource : public TrafficSource {
   // The car gets the first free id of standoff_target, standoff_target_2, ...: a server may
   // already know our default id (it replays an earlier run's routes, or another client added it).
   void addTargetCar(const std::vector<std::string>& route) {
+    defineTargetType();
+    const double speed_factor = drawSpeedFactor();
     std::string last_error;
     for (int attempt = 1; attempt <= 20; ++attempt) {
       const std::string suffix = attempt == 1 ? "" : "_" + std::to_string(attempt);
@@ -165,7 +171,8 @@ class SumoSource : public TrafficSource {
       const std::string route_id = "standoff_target_route" + suffix;
       try {
         Api::Route::add(route_id, route);
-        Api::Vehicle::add(vehicle, route_id, "DEFAULT_VEHTYPE", "now", "best", "base", "max");
+        Api::Vehicle::add(vehicle, route_id, kTargetVehicleType, "now", "best", "base", "max");
+        Api::Vehicle::setSpeedFactor(vehicle, speed_factor);
         target_ = vehicle;
         return;
       } catch (const std::exception& e) {
@@ -174,6 +181,31 @@ class SumoSource : public TrafficSource {
       }
     }
     throw SimulationError("SUMO refused the target car: " + last_error);
+  }
+
+  // kTargetVehicleType (see traffic_source.h); a server may know it already from an earlier run.
+  void defineTargetType() {
+    try {
+      Api::VehicleType::copy("DEFAULT_VEHTYPE", kTargetVehicleType);
+    } catch (const std::exception& e) {
+      if (std::string(e.what()).find("already exists") == std::string::npos)
+        throw SimulationError(std::string("SUMO refused the target's vehicle type: ") + e.what());
+    }
+    try {
+      Api::VehicleType::setSpeedDeviation(kTargetVehicleType, 0);
+    } catch (const std::exception& e) {
+      throw SimulationError(std::string("SUMO refused the target's vehicle type: ") + e.what());
+    }
+  }
+
+  // SUMO's default speed factor distribution for cars, normc(1, 0.1, 0.2, 2), from the run's seed.
+  double drawSpeedFactor() {
+    std::normal_distribution<double> normal(1.0, 0.1);
+    for (int i = 0; i < 100; ++i) {
+      const double f = normal(rng_);
+      if (f >= 0.2 && f <= 2) return f;
+    }
+    return 1.0;
   }
 
   void waitForUserTarget(double begin) {
@@ -241,18 +273,50 @@ class SumoSource : public TrafficSource {
       driven_edges_.push_back(truth_.edge);
   }
 
-  // A car on errands: near the end of its route it is given a new, reachable destination.
+  // A car on errands: its route is extended, leg by leg, so that it always reaches further ahead
+  // than SUMO looks when it chooses lanes (at least 4 edges and 3000 m past the current edge,
+  // MSVehicle::updateBestLanes). The edges ahead never change, only grow; so the car drives as it
+  // would on the whole route it ends up driving, which is what the replay's route file gives it.
   void keepDriving() {
     const std::vector<std::string> route = Api::Vehicle::getRoute(target_);
     const int index = Api::Vehicle::getRouteIndex(target_);
-    if (route.empty() || index < static_cast<int>(route.size()) - 2) return;
-    const std::vector<std::string> next = randomRoute(route.back(), 500, 100);
-    if (next.empty()) return;  // try again next control step
+    if (route.empty() || index < 0 || index >= static_cast<int>(route.size())) return;
+    const std::vector<std::string> ahead(route.begin() + index, route.end());
+    if (reachesFarEnough(ahead)) return;
+    const std::vector<std::string> longer = extendedRoute(ahead);
+    if (longer.size() == ahead.size()) return;  // no leg found: try again next control step
     try {
-      Api::Vehicle::changeTarget(target_, next.back());
+      Api::Vehicle::setRoute(target_, longer);
+      planned_route_.insert(planned_route_.end(), longer.begin() + ahead.size(), longer.end());
     } catch (const std::exception&) {
-      // No route from where the car is now: it keeps its old destination and we try again later.
+      // SUMO refused the extension (e.g. mid-junction): try again next control step.
     }
+  }
+
+  bool reachesFarEnough(const std::vector<std::string>& route) {
+    constexpr size_t kEdgesAhead = 8;      // SUMO looks at least 4 past the current edge
+    constexpr double kMetresAhead = 4000;  // and at least 3000 m
+    double length = 0;
+    for (size_t i = 1; i < route.size(); ++i) length += edgeLength(route[i]);
+    return route.size() > kEdgesAhead && length >= kMetresAhead;
+  }
+
+  // `route` followed by random legs until it reaches far enough (or no leg is found).
+  std::vector<std::string> extendedRoute(std::vector<std::string> route) {
+    for (int leg = 0; leg < 20 && !reachesFarEnough(route); ++leg) {
+      const std::vector<std::string> next = randomRoute(route.back(), 500, 100);
+      if (next.size() < 2) break;
+      route.insert(route.end(), next.begin() + 1, next.end());
+    }
+    return route;
+  }
+
+  double edgeLength(const std::string& edge) {
+    const auto known = edge_length_m_.find(edge);
+    if (known != edge_length_m_.end()) return known->second;
+    const double length = Api::Lane::getLength(edge + "_0");
+    edge_length_m_.emplace(edge, length);
+    return length;
   }
 
   std::string networkName() const {
@@ -264,6 +328,7 @@ class SumoSource : public TrafficSource {
   std::mt19937_64 rng_;
   std::string target_;
   std::vector<std::string> edges_;
+  std::map<std::string, double> edge_length_m_;
   TargetTruth truth_;
   DriveEnd end_ = DriveEnd::Running;
   double depart_time_ = 0;
@@ -271,6 +336,7 @@ class SumoSource : public TrafficSource {
   double speed_factor_ = std::nan("");
   double odometer_m_ = 0;
   std::vector<std::string> driven_edges_;
+  std::vector<std::string> planned_route_;  // a random target's whole route, as SUMO has it
   bool closed_ = false;
   bool connected_ = false;
 };

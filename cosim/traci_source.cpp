@@ -54,6 +54,7 @@ struct LibtraciApi {
   using Route = libtraci::Route;
   using Edge = libtraci::Edge;
   using Lane = libtraci::Lane;
+  using VehicleType = libtraci::VehicleType;
 };
 
 class TraciSource : public detail::SumoSource<LibtraciApi> {

@@ -42,6 +42,13 @@ struct TrafficRequest {
   std::string log_path;  // SUMO's message log
 };
 
+// The vehicle type of the random target: SUMO's default car, but with speedDev 0, so that SUMO
+// draws no speed factor for it (standoff draws one from the run's seed and sets it). A draw would
+// come from the random stream of its first lane at the moment the car is built, which differs
+// between a run (built when inserted by TraCI) and its replay (built when its route file is
+// read), and shift that stream for every vehicle after it: the replay's traffic would differ.
+inline constexpr const char* kTargetVehicleType = "standoff_target_type";
+
 // Raised for SUMO failures (exit 3) as opposed to bad input (exit 2).
 struct SimulationError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -66,6 +73,9 @@ class TrafficSource {
   virtual double routeLengthM() const = 0;  // distance driven, m
   // The edges the target drove, in order (for the replayable route file); empty if unknown.
   virtual std::vector<std::string> drivenEdges() const { return {}; }
+  // The random target's whole route as SUMO knew it at the end: the edges driven and those still
+  // ahead (so that a replay's car sees the same road ahead up to the end); empty if unknown.
+  virtual std::vector<std::string> targetRoute() const { return {}; }
   virtual double targetDepartTime() const { return 0; }  // SUMO time the chase began
   // How the target entered SUMO, so that a replay can insert it identically: the step in which
   // it departed (SUMO's depart time), and the speed factor SUMO drew for it. NaN if unknown.
