@@ -203,7 +203,8 @@ class SumoSource : public TrafficSource {
     std::normal_distribution<double> normal(1.0, 0.1);
     for (int i = 0; i < 100; ++i) {
       const double f = normal(rng_);
-      if (f >= 0.2 && f <= 2) return f;
+      // Four decimals, so that the replay's route file carries exactly this number.
+      if (f >= 0.2 && f <= 2) return std::round(f * 1e4) / 1e4;
     }
     return 1.0;
   }
