@@ -186,12 +186,9 @@ class SumoSource : public TrafficSource {
   // kTargetVehicleType (see traffic_source.h); a server may know it already from an earlier run.
   void defineTargetType() {
     try {
-      Api::VehicleType::copy("DEFAULT_VEHTYPE", kTargetVehicleType);
-    } catch (const std::exception& e) {
-      if (std::string(e.what()).find("already exists") == std::string::npos)
-        throw SimulationError(std::string("SUMO refused the target's vehicle type: ") + e.what());
-    }
-    try {
+      const std::vector<std::string> types = Api::VehicleType::getIDList();
+      if (std::find(types.begin(), types.end(), kTargetVehicleType) == types.end())
+        Api::VehicleType::copy("DEFAULT_VEHTYPE", kTargetVehicleType);
       Api::VehicleType::setSpeedDeviation(kTargetVehicleType, 0);
     } catch (const std::exception& e) {
       throw SimulationError(std::string("SUMO refused the target's vehicle type: ") + e.what());
