@@ -126,13 +126,17 @@ class SumoSource : public TrafficSource {
       const std::string a = from.empty() ? edges_[pick(rng_)] : from;
       const std::string b = edges_[pick(rng_)];
       if (a == b) continue;
-      const auto stage = Api::Simulation::findRoute(a, b, "DEFAULT_VEHTYPE");
+      // SUMO builds a temporary vehicle of this type for findRoute: with the default type it
+      // would draw a speed factor from the random stream of a's first lane, and a replay, which
+      // does not look for routes, would see that stream shifted.
+      const auto stage = Api::Simulation::findRoute(a, b, kTargetVehicleType);
       if (!stage.edges.empty() && stage.length >= min_length) return stage.edges;
     }
     return {};
   }
 
   void insertRandomTarget() {
+    defineTargetType();
     edges_ = passengerEdges();
     if (edges_.empty())
       throw TrafficInputError(networkName() + ": the network has no passenger-car roads");
@@ -162,7 +166,6 @@ class SumoSource : public TrafficSource {
   // The car gets the first free id of standoff_target, standoff_target_2, ...: a server may
   // already know our default id (it replays an earlier run's routes, or another client added it).
   void addTargetCar(const std::vector<std::string>& route) {
-    defineTargetType();
     const double speed_factor = drawSpeedFactor();
     std::string last_error;
     for (int attempt = 1; attempt <= 20; ++attempt) {
