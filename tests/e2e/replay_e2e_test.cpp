@@ -1,7 +1,7 @@
 // `sumo -c DIR/sumo/run.sumocfg` reproduces the run's traffic: plain SUMO, given only the folder
 // a run wrote, drives the target where the run's timeseries.csv says it was, at every control
-// step, within a car length; the folder can be moved; the user's own files (additionals with
-// vTypes) are kept.
+// step, within a car length (in fact within millimetres); the folder can be moved; the user's own
+// files (additionals with vTypes) are kept.
 #include <sys/wait.h>
 
 #include <cmath>
@@ -21,6 +21,10 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kCarLength = 5;  // SUMO's default passenger car, and the sedan below
+// The replay is exact; what remains is the centre derived from the front bumper on curves
+// (millimetres). A metre is far inside the car length the issue asks for, and still fails at once
+// when the replay's traffic drifts from the run's.
+constexpr double kTolerance = 1;
 
 struct FcdPoint {
   double x = 0, y = 0, angle_deg = 0;
@@ -86,7 +90,7 @@ TEST(Replay, BundledNetworkReplaysTheTargetWithinACarLengthForSeveralSeeds) {
     const CliResult r =
         runStandoff(std::string(kRun) + "--seed " + std::to_string(seed) + " --out " + out);
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_LT(worstReplayGap(out), kCarLength) << "seed " << seed;
+    EXPECT_LT(worstReplayGap(out), kTolerance) << "seed " << seed;
   }
 }
 
@@ -102,7 +106,7 @@ TEST(Replay, GeneratedNetworkReplaysTheTargetWithinACarLength) {
                                   " --out " +
                                   dir + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_LT(worstReplayGap(dir + "/out"), kCarLength);
+  EXPECT_LT(worstReplayGap(dir + "/out"), kTolerance);
 }
 
 TEST(Replay, RunFolderWithARelativeOutStillReplaysAfterBeingMoved) {
@@ -115,7 +119,7 @@ TEST(Replay, RunFolderWithARelativeOutStillReplaysAfterBeingMoved) {
   fs::rename(dir + "/runs", dir + "/moved");
   const std::string config = readFile(dir + "/moved/one/sumo/run.sumocfg");
   EXPECT_EQ(config.find(dir), std::string::npos) << "run-folder files must be relative\n" << config;
-  EXPECT_LT(worstReplayGap(dir + "/moved/one"), kCarLength);
+  EXPECT_LT(worstReplayGap(dir + "/moved/one"), kTolerance);
 }
 
 TEST(Replay, SumocfgRunKeepsTheUsersAdditionalFilesAndTheirVehicleTypes) {
@@ -142,7 +146,7 @@ TEST(Replay, SumocfgRunKeepsTheUsersAdditionalFilesAndTheirVehicleTypes) {
       "/user.sumocfg --target v5 --out " + dir + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(readFile(dir + "/out/sumo/run.sumocfg").find("types.add.xml"), std::string::npos);
-  EXPECT_LT(worstReplayGap(dir + "/out"), kCarLength);
+  EXPECT_LT(worstReplayGap(dir + "/out"), kTolerance);
 }
 
 }  // namespace
