@@ -138,6 +138,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
   try {
     source = makeTrafficSource(r, in, sumo_dir, generated_routes);
     source->start();
+    if (r.notice && !source->targetNote().empty()) r.notice(source->targetNote());
   } catch (const TrafficInputError& e) {
     throw InputError(e.what());
   }

@@ -64,6 +64,7 @@ class SumoSource : public TrafficSource {
   DriveEnd driveEnd() const override { return end_; }
   std::string sourceName() const override { return source_name_; }
   std::string targetId() const override { return target_; }
+  std::string targetNote() const override { return note_; }
   double routeLengthM() const override { return odometer_m_; }
   std::vector<std::string> drivenEdges() const override { return driven_edges_; }
   std::vector<std::string> targetRoute() const override { return planned_route_; }
@@ -214,9 +215,16 @@ class SumoSource : public TrafficSource {
     // traffic, nor longer than a run's duration past its declared departure (or the start, when
     // the departure is unknown): a flow runs all day, and a blocked vehicle may never get in.
     const double limit = std::max(begin, request_.target_depart_s) + request_.duration_s;
+    const std::string first_of_flow = target_ + ".0";
     while (true) {
       const double before = Api::Simulation::getTime();
       if (present()) break;
+      // Unread routes (a server's): a flow's id is known only by its vehicles, F.0 first.
+      if (request_.target_depart_s < 0 && isRunning(first_of_flow)) {
+        note_ = "--target " + target_ + " is a flow; following its first vehicle, " + first_of_flow;
+        target_ = first_of_flow;
+        break;
+      }
       if (Api::Simulation::getMinExpectedNumber() <= 0)
         throw TrafficInputError("--target " + target_ + ": no such vehicle ever departs (SUMO's " +
                                 "traffic ended at " + seconds(before) + " without it)");
@@ -242,9 +250,11 @@ class SumoSource : public TrafficSource {
     }
   }
 
-  bool present() {
+  bool present() { return isRunning(target_); }
+
+  bool isRunning(const std::string& id) {
     const std::vector<std::string> ids = Api::Vehicle::getIDList();
-    return std::find(ids.begin(), ids.end(), target_) != ids.end();
+    return std::find(ids.begin(), ids.end(), id) != ids.end();
   }
 
   void noteStepEvents() {
@@ -328,6 +338,7 @@ class SumoSource : public TrafficSource {
   std::string source_name_;
   std::mt19937_64 rng_;
   std::string target_;
+  std::string note_;
   std::vector<std::string> edges_;
   std::map<std::string, double> edge_length_m_;
   TargetTruth truth_;

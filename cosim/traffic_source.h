@@ -71,6 +71,9 @@ class TrafficSource {
   virtual std::string sourceName() const = 0;  // libsumo | traci | trajectory
   virtual std::string targetId() const = 0;
   virtual double routeLengthM() const = 0;  // distance driven, m
+  // What the user should be told about the target once started (e.g. a flow's id followed as
+  // its first vehicle), "" if nothing; the caller decides how to say it.
+  virtual std::string targetNote() const { return ""; }
   // The edges the target drove, in order (for the replayable route file); empty if unknown.
   virtual std::vector<std::string> drivenEdges() const { return {}; }
   // The random target's whole route as SUMO knew it at the end: the edges driven and those still

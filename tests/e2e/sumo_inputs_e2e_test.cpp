@@ -1,9 +1,15 @@
 // SUMO's own inputs as SUMO users have them (issue 14): networks whose lane 0 is a sidewalk,
 // .sumocfg files written the ways SUMO accepts, --target given a flow's id or a vehicle that
 // never departs. Every network and file is made here (netgenerate, small XML files).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -91,6 +97,47 @@ TEST(SumoInputs, FlowTargetFollowsTheFlowsFirstVehicleAndSaysSo) {
   EXPECT_EQ(readJson(u.file("out/summary.json"))["target"]["id"], "F.0");
   EXPECT_NE(r.err.find("--target F is a flow"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("F.0"), std::string::npos) << r.err;
+}
+
+// `standoff run --traci` against a SUMO server that runs the user's routes: standoff cannot read
+// them, so a flow's id is recognised by its first vehicle when that departs.
+CliResult runAgainstServer(const UserScenario& u, const std::string& args) {
+  const int port = freeLoopbackPort();
+  const pid_t server = ::fork();
+  if (server == 0) {
+    const std::string p = std::to_string(port);
+    const std::string net = u.file("side.net.xml");
+    const std::string routes = u.file("types.add.xml") + "," + u.file("cars.rou.xml");
+    ::execlp("sumo", "sumo", "-n", net.c_str(), "-r", routes.c_str(), "--remote-port", p.c_str(),
+             "--num-clients", "1", "--no-step-log", "true", "--no-warnings", "true",
+             static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const CliResult r = runStandoff(std::string(kQuick) + "--net " + u.file("side.net.xml") +
+                                  " --traci 127.0.0.1:" + std::to_string(port) + " " + args);
+  int status = 0;
+  ::kill(server, SIGTERM);
+  ::waitpid(server, &status, 0);
+  return r;
+}
+
+TEST(SumoInputs, FlowTargetOnATraciServerFollowsItsFirstVehicleAndSaysSo) {
+  const UserScenario u = userScenario("traci_flow");
+  const CliResult r = runAgainstServer(u, "--target F --out " + u.file("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(readJson(u.file("out/summary.json"))["target"]["id"], "F.0");
+  EXPECT_NE(r.err.find("--target F is a flow; following its first vehicle, F.0"), std::string::npos)
+      << r.err;
+}
+
+TEST(SumoInputs, UnknownTargetOnATraciServerIsRefusedWithinTheRunsDuration) {
+  // The server's flow runs all day: only the bound on the wait ends this.
+  const UserScenario u = userScenario("traci_nobody");
+  const CliResult r = runAgainstServer(u, "--target nobody --out " + u.file("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--target nobody: the vehicle had not departed by 20 s"), std::string::npos)
+      << r.err;
 }
 
 TEST(SumoInputs, TargetThatNeverDepartsIsRefusedWithinTheRunsDuration) {
