@@ -229,8 +229,10 @@ class SumoSource : public TrafficSource {
         throw TrafficInputError("--target " + target_ + ": no such vehicle ever departs (SUMO's " +
                                 "traffic ended at " + seconds(before) + " without it)");
       if (before > limit)
-        throw TrafficInputError("--target " + target_ + ": the vehicle had not departed by " +
-                                seconds(limit) + " (its departure + --duration)");
+        throw TrafficInputError(
+            "--target " + target_ + ": the vehicle had not departed by " + seconds(limit) +
+            (request_.target_depart_s >= 0 ? " (its declared departure + --duration)"
+                                           : " (the start + --duration)"));
       stepOnce();
       insertion_time_ = before;
     }

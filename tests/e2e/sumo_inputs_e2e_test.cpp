@@ -220,6 +220,22 @@ TEST(SumoInputs, ConfigStepLengthIsHonouredOrRefusedNamingBoth) {
   }
 }
 
+TEST(SumoInputs, ConfigEndBeforeTheRunsEndIsRefusedByCheckAndRun) {
+  const UserScenario u = userScenario("end");
+  writeFile(u.file("user.sumocfg"),
+            "<configuration><input><net-file value=\"side.net.xml\"/>"
+            "<route-files value=\"cars.rou.xml\"/><additional-files value=\"types.add.xml\"/>"
+            "</input><time><begin value=\"5\"/><end value=\"15\"/></time></configuration>\n");
+  for (const char* check : {"--check ", ""}) {
+    const CliResult r =
+        runStandoff(std::string(kQuick) + check + "--sumocfg " + u.file("user.sumocfg") +
+                    " --target car --out " + u.file("out"));
+    EXPECT_EQ(r.exit_code, 2) << check << r.err;
+    EXPECT_NE(r.err.find("its end 15 s comes before the run's end 25 s"), std::string::npos)
+        << r.err;
+  }
+}
+
 TEST(SumoInputs, ConfigBeginIsWhereTheTrafficStarts) {
   const UserScenario u = userScenario("begin");
   writeFile(u.file("user.sumocfg"),
