@@ -62,6 +62,9 @@ int execute(RunArgs& a) {
       throw cosim::InputError("--size '" + a.size + "': expected WIDTHxHEIGHT, e.g. 1280x720");
     if (a.video_option->count() && r.video.path.empty())
       r.video.path = (std::filesystem::path(r.out_dir) / "chase.mp4").string();
+    r.notice = [](const std::string& note) {
+      std::fprintf(stderr, "standoff: %s\n", note.c_str());
+    };
     if (a.check_only) {
       cosim::checkChaseRequest(r);
       return kExitOk;

@@ -18,6 +18,7 @@ add_library(cosim STATIC
   placement.cpp
   replay_files.cpp
   run_folder.cpp
+  route_vehicles.cpp
   run_inputs.cpp
   scenario.cpp
   summary_json.cpp

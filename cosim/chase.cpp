@@ -137,6 +137,7 @@ PreparedChase prepareChase(const ChaseRequest& r, const std::string& osm_cache_d
     p.video = ro;
   }
   p.inputs = resolveInputs(r, osm_cache_dir);
+  if (r.notice && !p.inputs.target_note.empty()) r.notice(p.inputs.target_note);
   if (p.video && !p.inputs.network)
     throw InputError("--video needs a road network (give --net with --trajectory)");
   return p;
@@ -375,6 +376,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
   try {
     source = makeTrafficSource(r, in, sumo_dir, generated_routes);
     source->start();
+    if (r.notice && !source->targetNote().empty()) r.notice(source->targetNote());
   } catch (const TrafficInputError& e) {
     throw InputError(e.what());
   }
@@ -415,13 +417,15 @@ nlohmann::json runChase(const ChaseRequest& r) {
   }
 
   if (source->sourceName() != "trajectory" && !in.net_path.empty()) {
-    std::vector<std::string> routes = in.user_routes;
-    for (const auto& g : generated_routes) routes.push_back(g);
+    ReplaySpec replay{
+        in.net_path, in.user_additionals,  in.user_routes, in.sumo_step_s, in.sumo_begin_s,
+        sumo_end,    s.time_to_teleport_s, r.seed};
+    for (const auto& g : generated_routes) replay.routes.push_back(g);
     if (r.target.empty()) {
       writeTargetRoute(sumo_dir / "target.rou.xml", *source);
-      routes.push_back((sumo_dir / "target.rou.xml").string());
+      replay.routes.push_back((sumo_dir / "target.rou.xml").string());
     }
-    writeReplayConfig(sumo_dir, in.net_path, routes, s, r.seed, sumo_end);
+    writeReplayConfig(sumo_dir, replay);
   }
 
   double estimation_s = 0;

@@ -14,6 +14,7 @@ struct LibsumoApi {
   using Route = libsumo::Route;
   using Edge = libsumo::Edge;
   using Lane = libsumo::Lane;
+  using VehicleType = libsumo::VehicleType;
 };
 
 // Loads the simulation; throws SimulationError("SUMO could not load: <SUMO's reason>").

@@ -138,6 +138,7 @@ void RunFolder::carryOver(const fs::path& from, const std::string& relative) {
 }
 
 std::string RunFolder::publishedPath(const std::string& path) const {
+  if (path.empty()) return path;
   const fs::path p = fs::absolute(path).lexically_normal();
   const fs::path rel = p.lexically_relative(staging_);
   if (rel.empty() || *rel.begin() == "..") return path;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -24,13 +25,21 @@ class SumoSource : public TrafficSource {
   void start() override {
     connected_ = true;
     target_ = request_.target_id.empty() ? "standoff_target" : request_.target_id;
+    // The warm-up counts from where the traffic starts: a configuration's <begin>, or a server's
+    // current time.
+    const double begin = Api::Simulation::getTime();
     if (request_.target_id.empty()) {
-      stepUntil(request_.traffic_warmup_s);
+      stepUntil(begin + request_.traffic_warmup_s);
       insertRandomTarget();
     } else {
-      waitForUserTarget();
+      waitForUserTarget(begin);
     }
     depart_time_ = Api::Simulation::getTime();
+    try {
+      speed_factor_ = Api::Vehicle::getSpeedFactor(target_);
+    } catch (const std::exception& e) {
+      throw SimulationError(std::string("SUMO failed: ") + e.what());
+    }
     readTruth();
   }
 
@@ -55,9 +64,13 @@ class SumoSource : public TrafficSource {
   DriveEnd driveEnd() const override { return end_; }
   std::string sourceName() const override { return source_name_; }
   std::string targetId() const override { return target_; }
+  std::string targetNote() const override { return note_; }
   double routeLengthM() const override { return odometer_m_; }
   std::vector<std::string> drivenEdges() const override { return driven_edges_; }
+  std::vector<std::string> targetRoute() const override { return planned_route_; }
   double targetDepartTime() const override { return depart_time_; }
+  double targetInsertionTime() const override { return insertion_time_; }
+  double targetSpeedFactor() const override { return speed_factor_; }
 
   void close() override {
     if (closed_) return;
@@ -84,16 +97,23 @@ class SumoSource : public TrafficSource {
     }
   }
 
-  // Non-internal edges whose first lane admits passenger cars.
+  // Non-internal edges with a lane that admits passenger cars: the same rule as
+  // sumo_net::Edge::passenger_allowed. Lane 0 alone would not do: SUMO's imports with sidewalks
+  // or bus lanes make lane 0 a sidewalk or a bus lane, and most of a city would not count.
   std::vector<std::string> passengerEdges() {
     std::vector<std::string> edges;
     for (const std::string& id : Api::Edge::getIDList()) {
       if (id.empty() || id[0] == ':') continue;
-      const std::string lane = id + "_0";
-      const std::vector<std::string> allowed = Api::Lane::getAllowed(lane);
-      const bool ok = allowed.empty() ||
-                      std::find(allowed.begin(), allowed.end(), "passenger") != allowed.end();
-      if (ok) edges.push_back(id);
+      const int lanes = Api::Edge::getLaneNumber(id);
+      for (int i = 0; i < lanes; ++i) {
+        const std::vector<std::string> allowed =
+            Api::Lane::getAllowed(id + "_" + std::to_string(i));
+        if (allowed.empty() ||
+            std::find(allowed.begin(), allowed.end(), "passenger") != allowed.end()) {
+          edges.push_back(id);
+          break;
+        }
+      }
     }
     std::sort(edges.begin(), edges.end());  // a stable order, so the seed alone picks the route
     return edges;
@@ -107,34 +127,47 @@ class SumoSource : public TrafficSource {
       const std::string a = from.empty() ? edges_[pick(rng_)] : from;
       const std::string b = edges_[pick(rng_)];
       if (a == b) continue;
-      const auto stage = Api::Simulation::findRoute(a, b, "DEFAULT_VEHTYPE");
+      // SUMO builds a temporary vehicle of this type for findRoute: with the default type it
+      // would draw a speed factor from the random stream of a's first lane, and a replay, which
+      // does not look for routes, would see that stream shifted.
+      const auto stage = Api::Simulation::findRoute(a, b, kTargetVehicleType);
       if (!stage.edges.empty() && stage.length >= min_length) return stage.edges;
     }
     return {};
   }
 
   void insertRandomTarget() {
+    defineTargetType();
     edges_ = passengerEdges();
     if (edges_.empty())
       throw TrafficInputError(networkName() + ": the network has no passenger-car roads");
-    const std::vector<std::string> route = randomRoute("", request_.target_min_route_m, 400);
+    std::vector<std::string> route = randomRoute("", request_.target_min_route_m, 400);
+    if (!route.empty()) route = extendedRoute(route);
     if (route.empty())
       throw TrafficInputError(networkName() + ": found no drivable passenger route of at least " +
                               std::to_string(static_cast<int>(request_.target_min_route_m)) +
                               " m (traffic.target_min_route_m) in 400 tries");
     addTargetCar(route);
+    planned_route_ = route;
     // The car exists only once SUMO has found room for it on its first lane.
     const double give_up = Api::Simulation::getTime() + 600;
-    while (!present()) {
-      if (Api::Simulation::getTime() > give_up)
+    while (true) {
+      const double before = Api::Simulation::getTime();
+      if (before > give_up)
         throw SimulationError("SUMO could not insert the target car within 600 s (blocked lane)");
       stepOnce();
+      // SUMO's depart time is the time of the step that inserted it.
+      if (present()) {
+        insertion_time_ = before;
+        break;
+      }
     }
   }
 
   // The car gets the first free id of standoff_target, standoff_target_2, ...: a server may
   // already know our default id (it replays an earlier run's routes, or another client added it).
   void addTargetCar(const std::vector<std::string>& route) {
+    const double speed_factor = drawSpeedFactor();
     std::string last_error;
     for (int attempt = 1; attempt <= 20; ++attempt) {
       const std::string suffix = attempt == 1 ? "" : "_" + std::to_string(attempt);
@@ -142,7 +175,8 @@ class SumoSource : public TrafficSource {
       const std::string route_id = "standoff_target_route" + suffix;
       try {
         Api::Route::add(route_id, route);
-        Api::Vehicle::add(vehicle, route_id, "DEFAULT_VEHTYPE", "now", "best", "base", "max");
+        Api::Vehicle::add(vehicle, route_id, kTargetVehicleType, "now", "best", "base", "max");
+        Api::Vehicle::setSpeedFactor(vehicle, speed_factor);
         target_ = vehicle;
         return;
       } catch (const std::exception& e) {
@@ -153,14 +187,61 @@ class SumoSource : public TrafficSource {
     throw SimulationError("SUMO refused the target car: " + last_error);
   }
 
-  void waitForUserTarget() {
-    // A followed vehicle departs when its routes say; wait for it, but not past the end of traffic.
-    while (!present()) {
-      if (Api::Simulation::getMinExpectedNumber() <= 0 || Api::Simulation::getTime() > 86400)
-        throw TrafficInputError("--target " + target_ +
-                                ": no such vehicle ever departs in the routes");
-      stepOnce();
+  // kTargetVehicleType (see traffic_source.h); a server may know it already from an earlier run.
+  void defineTargetType() {
+    try {
+      const std::vector<std::string> types = Api::VehicleType::getIDList();
+      if (std::find(types.begin(), types.end(), kTargetVehicleType) == types.end())
+        Api::VehicleType::copy("DEFAULT_VEHTYPE", kTargetVehicleType);
+      Api::VehicleType::setSpeedDeviation(kTargetVehicleType, 0);
+    } catch (const std::exception& e) {
+      throw SimulationError(std::string("SUMO refused the target's vehicle type: ") + e.what());
     }
+  }
+
+  // SUMO's default speed factor distribution for cars, normc(1, 0.1, 0.2, 2), from the run's seed.
+  double drawSpeedFactor() {
+    std::normal_distribution<double> normal(1.0, 0.1);
+    for (int i = 0; i < 100; ++i) {
+      const double f = normal(rng_);
+      // Four decimals, so that the replay's route file carries exactly this number.
+      if (f >= 0.2 && f <= 2) return std::round(f * 1e4) / 1e4;
+    }
+    return 1.0;
+  }
+
+  void waitForUserTarget(double begin) {
+    // A followed vehicle departs when its routes say; wait for it, but not past the end of the
+    // traffic, nor longer than a run's duration past its declared departure (or the start, when
+    // the departure is unknown): a flow runs all day, and a blocked vehicle may never get in.
+    const double limit = std::max(begin, request_.target_depart_s) + request_.duration_s;
+    const std::string first_of_flow = target_ + ".0";
+    while (true) {
+      const double before = Api::Simulation::getTime();
+      if (present()) break;
+      // Unread routes (a server's): a flow's id is known only by its vehicles, F.0 first.
+      if (request_.target_depart_s < 0 && isRunning(first_of_flow)) {
+        note_ = "--target " + target_ + " is a flow; following its first vehicle, " + first_of_flow;
+        target_ = first_of_flow;
+        break;
+      }
+      if (Api::Simulation::getMinExpectedNumber() <= 0)
+        throw TrafficInputError("--target " + target_ + ": no such vehicle ever departs (SUMO's " +
+                                "traffic ended at " + seconds(before) + " without it)");
+      if (before > limit)
+        throw TrafficInputError(
+            "--target " + target_ + ": the vehicle had not departed by " + seconds(limit) +
+            (request_.target_depart_s >= 0 ? " (its declared departure + --duration)"
+                                           : " (the start + --duration)"));
+      stepOnce();
+      insertion_time_ = before;
+    }
+  }
+
+  static std::string seconds(double t) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g s", t);
+    return text;
   }
 
   void stepOnce() {
@@ -171,9 +252,11 @@ class SumoSource : public TrafficSource {
     }
   }
 
-  bool present() {
+  bool present() { return isRunning(target_); }
+
+  bool isRunning(const std::string& id) {
     const std::vector<std::string> ids = Api::Vehicle::getIDList();
-    return std::find(ids.begin(), ids.end(), target_) != ids.end();
+    return std::find(ids.begin(), ids.end(), id) != ids.end();
   }
 
   void noteStepEvents() {
@@ -203,18 +286,50 @@ class SumoSource : public TrafficSource {
       driven_edges_.push_back(truth_.edge);
   }
 
-  // A car on errands: near the end of its route it is given a new, reachable destination.
+  // A car on errands: its route is extended, leg by leg, so that it always reaches further ahead
+  // than SUMO looks when it chooses lanes (at least 4 edges and 3000 m past the current edge,
+  // MSVehicle::updateBestLanes). The edges ahead never change, only grow; so the car drives as it
+  // would on the whole route it ends up driving, which is what the replay's route file gives it.
   void keepDriving() {
     const std::vector<std::string> route = Api::Vehicle::getRoute(target_);
     const int index = Api::Vehicle::getRouteIndex(target_);
-    if (route.empty() || index < static_cast<int>(route.size()) - 2) return;
-    const std::vector<std::string> next = randomRoute(route.back(), 500, 100);
-    if (next.empty()) return;  // try again next control step
+    if (route.empty() || index < 0 || index >= static_cast<int>(route.size())) return;
+    const std::vector<std::string> ahead(route.begin() + index, route.end());
+    if (reachesFarEnough(ahead)) return;
+    const std::vector<std::string> longer = extendedRoute(ahead);
+    if (longer.size() == ahead.size()) return;  // no leg found: try again next control step
     try {
-      Api::Vehicle::changeTarget(target_, next.back());
+      Api::Vehicle::setRoute(target_, longer);
+      planned_route_.insert(planned_route_.end(), longer.begin() + ahead.size(), longer.end());
     } catch (const std::exception&) {
-      // No route from where the car is now: it keeps its old destination and we try again later.
+      // SUMO refused the extension (e.g. mid-junction): try again next control step.
     }
+  }
+
+  bool reachesFarEnough(const std::vector<std::string>& route) {
+    constexpr size_t kEdgesAhead = 8;      // SUMO looks at least 4 past the current edge
+    constexpr double kMetresAhead = 4000;  // and at least 3000 m
+    double length = 0;
+    for (size_t i = 1; i < route.size(); ++i) length += edgeLength(route[i]);
+    return route.size() > kEdgesAhead && length >= kMetresAhead;
+  }
+
+  // `route` followed by random legs until it reaches far enough (or no leg is found).
+  std::vector<std::string> extendedRoute(std::vector<std::string> route) {
+    for (int leg = 0; leg < 20 && !reachesFarEnough(route); ++leg) {
+      const std::vector<std::string> next = randomRoute(route.back(), 500, 100);
+      if (next.size() < 2) break;
+      route.insert(route.end(), next.begin() + 1, next.end());
+    }
+    return route;
+  }
+
+  double edgeLength(const std::string& edge) {
+    const auto known = edge_length_m_.find(edge);
+    if (known != edge_length_m_.end()) return known->second;
+    const double length = Api::Lane::getLength(edge + "_0");
+    edge_length_m_.emplace(edge, length);
+    return length;
   }
 
   std::string networkName() const {
@@ -225,12 +340,17 @@ class SumoSource : public TrafficSource {
   std::string source_name_;
   std::mt19937_64 rng_;
   std::string target_;
+  std::string note_;
   std::vector<std::string> edges_;
+  std::map<std::string, double> edge_length_m_;
   TargetTruth truth_;
   DriveEnd end_ = DriveEnd::Running;
   double depart_time_ = 0;
+  double insertion_time_ = 0;
+  double speed_factor_ = std::nan("");
   double odometer_m_ = 0;
   std::vector<std::string> driven_edges_;
+  std::vector<std::string> planned_route_;  // a random target's whole route, as SUMO has it
   bool closed_ = false;
   bool connected_ = false;
 };

@@ -2,6 +2,7 @@
 // Where the target's truth comes from: embedded libsumo, a SUMO server through TraCI, or a
 // recorded trajectory. The rest of the co-simulator sees only this interface, so SUMO's
 // conventions (front-bumper position, compass angle in degrees) are converted once, here.
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -30,6 +31,8 @@ struct TrafficRequest {
   std::string sumocfg_path;              // user's SUMO configuration, or empty
   std::vector<std::string> route_files;  // background traffic generated for this run
   std::string target_id;                 // follow this vehicle; empty = a new car on a random route
+  double target_depart_s = -1;           // its declared departure (SUMO time), -1 if unknown
+  double duration_s = 600;               // the run's --duration: bounds the wait for target_id
   uint64_t seed = 1;
   double step_s = 0.1;
   double traffic_warmup_s = 120;  // SUMO time before a random target departs
@@ -38,6 +41,13 @@ struct TrafficRequest {
   double time_to_teleport_s = 300;
   std::string log_path;  // SUMO's message log
 };
+
+// The vehicle type of the random target: SUMO's default car, but with speedDev 0, so that SUMO
+// draws no speed factor for it (standoff draws one from the run's seed and sets it). A draw would
+// come from the random stream of its first lane at the moment the car is built, which differs
+// between a run (built when inserted by TraCI) and its replay (built when its route file is
+// read), and shift that stream for every vehicle after it: the replay's traffic would differ.
+inline constexpr const char* kTargetVehicleType = "standoff_target_type";
 
 // Raised for SUMO failures (exit 3) as opposed to bad input (exit 2).
 struct SimulationError : std::runtime_error {
@@ -61,9 +71,19 @@ class TrafficSource {
   virtual std::string sourceName() const = 0;  // libsumo | traci | trajectory
   virtual std::string targetId() const = 0;
   virtual double routeLengthM() const = 0;  // distance driven, m
+  // What the user should be told about the target once started (e.g. a flow's id followed as
+  // its first vehicle), "" if nothing; the caller decides how to say it.
+  virtual std::string targetNote() const { return ""; }
   // The edges the target drove, in order (for the replayable route file); empty if unknown.
   virtual std::vector<std::string> drivenEdges() const { return {}; }
+  // The random target's whole route as SUMO knew it at the end: the edges driven and those still
+  // ahead (so that a replay's car sees the same road ahead up to the end); empty if unknown.
+  virtual std::vector<std::string> targetRoute() const { return {}; }
   virtual double targetDepartTime() const { return 0; }  // SUMO time the chase began
+  // How the target entered SUMO, so that a replay can insert it identically: the step in which
+  // it departed (SUMO's depart time), and the speed factor SUMO drew for it. NaN if unknown.
+  virtual double targetInsertionTime() const { return targetDepartTime(); }
+  virtual double targetSpeedFactor() const { return std::nan(""); }
   virtual void close() {}
 };
 
