@@ -22,6 +22,8 @@ add_library(cosim STATIC
   sumocfg.cpp
   team.cpp
   team_view.cpp
+  traci_relay.cpp
+  traci_server_check.cpp
   traci_source.cpp
   trajectory_source.cpp
   uav_agent.cpp

@@ -279,7 +279,9 @@ nlohmann::json runChase(const ChaseRequest& r) {
       writeTargetRoute(sumo_dir / "target.rou.xml", *source);
       routes.push_back((sumo_dir / "target.rou.xml").string());
     }
-    writeReplayConfig(sumo_dir, in.net_path, routes, s, r.seed, sumo_end);
+    Scenario replayed = s;  // a TraCI server ran at its own step, not control.sumo_step_s
+    if (in.server_step_s > 0) replayed.sumo_step_s = in.server_step_s;
+    writeReplayConfig(sumo_dir, in.net_path, routes, replayed, r.seed, sumo_end);
   }
 
   double estimation_s = 0;

@@ -6,6 +6,7 @@
 
 #include "cosim/seeds.h"
 #include "cosim/sumocfg.h"
+#include "cosim/traci_server_check.h"
 #include "sumo_net/osm_import.h"
 #include "sumo_net/random_trips.h"
 
@@ -71,7 +72,9 @@ ResolvedInputs resolveInputs(const ChaseRequest& r) {
       throw InputError(std::string("--osm ") + e.what());
     }
   } else {
-    in.net_path = r.net.empty() ? defaultNetworkPath() : r.net;
+    // A server runs its own network: with --traci and no --net we learn it after connecting,
+    // never assume the bundled one.
+    in.net_path = !r.net.empty() ? r.net : r.traci.empty() ? defaultNetworkPath() : "";
     if (!r.net.empty()) checkFileExists(r.net, "--net");
   }
   if (!in.net_path.empty()) {
@@ -86,7 +89,7 @@ ResolvedInputs resolveInputs(const ChaseRequest& r) {
   return in;
 }
 
-std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, const ResolvedInputs& in,
+std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, ResolvedInputs& in,
                                                  const fs::path& sumo_dir,
                                                  std::vector<std::string>& generated_routes) {
   if (!r.trajectory.empty()) return makeTrajectorySource(r.trajectory);
@@ -113,7 +116,10 @@ std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, const Re
     t.route_files.push_back(path);
     generated_routes.push_back(path);
   }
-  if (!r.traci.empty()) return makeTraciSource(t, in.traci_host, in.traci_port);
+  if (!r.traci.empty()) {
+    t.accept_server = [&r, &in](const ServerFacts& f) { acceptTraciServer(r, f, in); };
+    return makeTraciSource(t, in.traci_host, in.traci_port);
+  }
   return makeLibsumoSource(t);
 }
 

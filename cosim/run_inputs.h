@@ -20,14 +20,18 @@ struct ResolvedInputs {
   std::optional<sumo_net::RoadNetwork> network;
   std::string traci_host;
   int traci_port = 0;
+  // With --traci: the server's step length, known once connected (0 before, and without --traci).
+  // The network of a --traci run without --net is filled in then too (net_path, network).
+  double server_step_s = 0;
 };
 
 // Checks the combination of inputs and reads the network; throws InputError naming the culprit.
 ResolvedInputs resolveInputs(const ChaseRequest& r);
 
 // The traffic source of the run; background trips it generates are written to sumo_dir and
-// their paths appended to generated_routes.
-std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, const ResolvedInputs& in,
+// their paths appended to generated_routes. A TraCI source, once connected, checks the server's
+// step and network against r and completes `in` with them (so `in` must outlive its start()).
+std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, ResolvedInputs& in,
                                                  const std::filesystem::path& sumo_dir,
                                                  std::vector<std::string>& generated_routes);
 

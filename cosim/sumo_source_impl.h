@@ -35,7 +35,7 @@ class SumoSource : public TrafficSource {
   }
 
   const TargetTruth& advance(double dt) override {
-    const int steps = static_cast<int>(std::lround(dt / request_.step_s));
+    const int steps = static_cast<int>(std::lround(dt / step_s_));
     for (int i = 0; i < steps && end_ == DriveEnd::Running; ++i) {
       try {
         Api::Simulation::step();
@@ -74,6 +74,8 @@ class SumoSource : public TrafficSource {
 
  protected:
   const TrafficRequest& request() const { return request_; }
+  // A server runs at its own step length, not the one we asked for (request.step_s).
+  void setStepLength(double step_s) { step_s_ = step_s; }
 
  private:
   void stepUntil(double sumo_time) {
@@ -224,6 +226,7 @@ class SumoSource : public TrafficSource {
   TrafficRequest request_;
   std::string source_name_;
   std::mt19937_64 rng_;
+  double step_s_ = request_.step_s;  // SUMO's step length, s
   std::string target_;
   std::vector<std::string> edges_;
   TargetTruth truth_;

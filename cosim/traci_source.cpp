@@ -1,52 +1,15 @@
 // A SUMO server reached through TraCI (libtraci). The server owns the traffic; we may be one of
-// several clients, so we take our place in the step order (setOrder).
+// several clients, so we take our place in the step order (setOrder). libtraci talks to the
+// server through a TraciRelay, which keeps a hostile or silent peer from aborting or hanging us.
 #include <libsumo/libtraci.h>
 
-#include <chrono>
-#include <condition_variable>
-#include <cstdio>
-#include <cstdlib>
-#include <mutex>
-#include <thread>
+#include <memory>
 
 #include "cosim/sumo_source_impl.h"
+#include "cosim/traci_relay.h"
 
 namespace standoff::cosim {
 namespace {
-
-// libtraci blocks forever on a port that accepts the connection but never answers (not a SUMO
-// server, or a stuck one), and offers no timeout. A silent server must not hang the run, so a
-// watchdog ends the process with the contract's bad-input status if the handshake takes too long.
-class HandshakeWatchdog {
- public:
-  HandshakeWatchdog(std::string where, double seconds) : where_(std::move(where)) {
-    thread_ = std::thread([this, seconds] {
-      std::unique_lock<std::mutex> lock(mutex_);
-      if (!done_cv_.wait_for(lock, std::chrono::duration<double>(seconds),
-                             [this] { return done_; })) {
-        std::fprintf(stderr, "standoff: %s: no answer from a SUMO server within %.0f s\n",
-                     where_.c_str(), seconds);
-        std::fflush(stderr);
-        std::_Exit(2);
-      }
-    });
-  }
-  ~HandshakeWatchdog() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      done_ = true;
-    }
-    done_cv_.notify_all();
-    thread_.join();
-  }
-
- private:
-  std::string where_;
-  std::mutex mutex_;
-  std::condition_variable done_cv_;
-  bool done_ = false;
-  std::thread thread_;
-};
 
 struct LibtraciApi {
   using Simulation = libtraci::Simulation;
@@ -56,37 +19,117 @@ struct LibtraciApi {
   using Lane = libtraci::Lane;
 };
 
+// The oldest TraCI API level whose commands we use (SUMO 1.0 answers 18; 1.15 answers 20).
+constexpr int kOldestApiLevel = 18;
+
 class TraciSource : public detail::SumoSource<LibtraciApi> {
  public:
   TraciSource(const TrafficRequest& request, std::string host, int port, int order)
       : detail::SumoSource<LibtraciApi>(request, "traci"),
         host_(std::move(host)),
         port_(port),
-        order_(order) {}
+        order_(order),
+        where_("--traci " + host_ + ":" + std::to_string(port_)) {}
+  ~TraciSource() override { close(); }
 
   void start() override {
-    const std::string where = "--traci " + host_ + ":" + std::to_string(port_);
-    {
-      const HandshakeWatchdog watchdog(where, 15);
-      try {
-        // Three attempts a second apart: a closed port fails within seconds, never hangs.
-        libtraci::Simulation::init(port_, 3, host_);
-      } catch (const std::exception& e) {
-        throw TrafficInputError(where + ": cannot connect to a SUMO server (" + e.what() + ")");
-      }
-    }
     try {
-      libtraci::Simulation::setOrder(order_);
+      relay_ = std::make_unique<TraciRelay>(host_, port_);
     } catch (const std::exception& e) {
-      throw SimulationError(where + ": the server refused setOrder: " + e.what());
+      throw TrafficInputError(where_ + ": cannot connect to a SUMO server (" + e.what() + ")");
     }
-    detail::SumoSource<LibtraciApi>::start();
+    std::pair<int, std::string> version;
+    try {
+      // libtraci reaches the relay on loopback at once; one attempt is enough.
+      libtraci_open_ = true;
+      version = libtraci::Simulation::init(relay_->localPort(), 1, "127.0.0.1");
+    } catch (const std::exception& e) {
+      throw handshakeFailure(e.what(), false);
+    }
+    if (version.first < kOldestApiLevel || version.second.rfind("SUMO", 0) != 0)
+      throw TrafficInputError(
+          where_ + ": not a SUMO server (it answered the version request with " + "API level " +
+          std::to_string(version.first) + ", '" + version.second + "')");
+    const ServerFacts facts = askServer();
+    if (request().accept_server) request().accept_server(facts);
+    setStepLength(facts.step_s);
+    base_started_ = true;  // from here on the base class closes the connection
+    try {
+      detail::SumoSource<LibtraciApi>::start();
+    } catch (const SimulationError& e) {
+      throw midRunFailure(e.what());
+    } catch (const TrafficInputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw midRunFailure(e.what());
+    }
+  }
+
+  const TargetTruth& advance(double dt) override {
+    try {
+      return detail::SumoSource<LibtraciApi>::advance(dt);
+    } catch (const std::exception& e) {
+      throw midRunFailure(e.what());
+    }
+  }
+
+  void close() override {
+    if (libtraci_open_ && !base_started_) {
+      // The handshake failed after libtraci registered its connection: release it.
+      try {
+        libtraci::Simulation::close();
+      } catch (const std::exception&) {
+      }
+      libtraci_open_ = false;
+    }
+    detail::SumoSource<LibtraciApi>::close();
+    relay_.reset();
   }
 
  private:
+  ServerFacts askServer() {
+    ServerFacts f;
+    f.address = where_;
+    try {
+      libtraci::Simulation::setOrder(order_);
+      f.step_s = libtraci::Simulation::getDeltaT();
+      f.net_file = libtraci::Simulation::getOption("net-file");
+      const libsumo::TraCIPositionVector b = libtraci::Simulation::getNetBoundary();
+      if (b.value.size() == 2)
+        f.boundary_m = {b.value[0].x, b.value[0].y, b.value[1].x, b.value[1].y};
+      for (const std::string& id : libtraci::Edge::getIDList())
+        if (!id.empty() && id[0] != ':') ++f.non_internal_edges;
+    } catch (const std::exception& e) {
+      throw handshakeFailure(e.what(), true);
+    }
+    return f;
+  }
+
+  // Before the peer has answered like SUMO, a broken exchange means bad input (exit 2).
+  TrafficInputError handshakeFailure(const std::string& what, bool version_known) const {
+    const std::string reason = relay_->failure();
+    if (relay_->peerMisbehaved())
+      return TrafficInputError(where_ + ": not a SUMO server (" + reason + ")");
+    if (!version_known && reason.empty())
+      return TrafficInputError(where_ + ": not a SUMO server (its answer is not TraCI: " + what +
+                               ")");
+    return TrafficInputError(where_ + ": cannot talk to a SUMO server (" +
+                             (reason.empty() ? what : reason) + ")");
+  }
+
+  // Once it has, a broken exchange is a SUMO failure (exit 3).
+  SimulationError midRunFailure(const std::string& what) const {
+    const std::string reason = relay_ ? relay_->failure() : "";
+    return SimulationError(where_ + ": " + (reason.empty() ? what : reason + " (" + what + ")"));
+  }
+
   std::string host_;
   int port_;
   int order_;
+  std::string where_;
+  std::unique_ptr<TraciRelay> relay_;
+  bool libtraci_open_ = false;
+  bool base_started_ = false;
 };
 
 }  // namespace

@@ -2,6 +2,8 @@
 // Where the target's truth comes from: embedded libsumo, a SUMO server through TraCI, or a
 // recorded trajectory. The rest of the co-simulator sees only this interface, so SUMO's
 // conventions (front-bumper position, compass angle in degrees) are converted once, here.
+#include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -24,6 +26,15 @@ struct TargetTruth {
 
 enum class DriveEnd { Running, Arrived, Teleported };
 
+// What a SUMO server says about itself once we are connected (a TraCI source only).
+struct ServerFacts {
+  std::string address;   // "--traci HOST:PORT", for messages
+  double step_s = 0;     // the server's step length (Simulation::getDeltaT)
+  std::string net_file;  // its net-file option as the server was given it (may be relative)
+  std::array<double, 4> boundary_m{0, 0, 0, 0};  // its network's convBoundary
+  int non_internal_edges = 0;
+};
+
 // What a run's traffic needs to start.
 struct TrafficRequest {
   std::string net_path;                  // .net.xml(.gz); may be empty with a sumocfg
@@ -37,6 +48,9 @@ struct TrafficRequest {
   bool target_continuous = true;
   double time_to_teleport_s = 300;
   std::string log_path;  // SUMO's message log
+  // A TraCI source calls this after the handshake and before it touches the simulation; it throws
+  // (InputError or TrafficInputError) to refuse a server whose step or network does not fit.
+  std::function<void(const ServerFacts&)> accept_server;
 };
 
 // Raised for SUMO failures (exit 3) as opposed to bad input (exit 2).

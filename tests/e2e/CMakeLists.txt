@@ -1,6 +1,6 @@
 # End-to-end tests of the `standoff` command line, on real SUMO.
 standoff_test(e2e_test
-  SOURCES cli_harness.cpp run_e2e_test.cpp bad_input_e2e_test.cpp
+  SOURCES cli_harness.cpp run_e2e_test.cpp bad_input_e2e_test.cpp traci_e2e_test.cpp
   LIBS cosim)
 add_dependencies(e2e_test standoff)
 target_compile_definitions(e2e_test PRIVATE STANDOFF_BINARY="$<TARGET_FILE:standoff>")
