@@ -123,7 +123,7 @@ TraciRelay::~TraciRelay() {
   const char stop = 1;
   [[maybe_unused]] const ssize_t n = ::write(wake_fds_[1], &stop, 1);
   thread_.join();
-  for (int fd : {server_fd_, listen_fd_, client_fd_, wake_fds_[0], wake_fds_[1]})
+  for (int fd : {server_fd_, listen_fd_, client_fd_.load(), wake_fds_[0], wake_fds_[1]})
     if (fd >= 0) ::close(fd);
 }
 
@@ -140,7 +140,7 @@ void TraciRelay::fail(const std::string& reason, bool misbehaved) {
   if (misbehaved) misbehaved_ = true;
   // FIN to libtraci: its pending read returns end-of-file and it throws. Our descriptor stays
   // open until the relay is destroyed, so libtraci's farewell writes are not answered with a reset.
-  if (client_fd_ >= 0) ::shutdown(client_fd_, SHUT_WR);
+  if (const int client = client_fd_; client >= 0) ::shutdown(client, SHUT_WR);
   ::shutdown(server_fd_, SHUT_RDWR);
 }
 
@@ -158,6 +158,8 @@ void TraciRelay::run() {
   }
   client_fd_ = ::accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
   if (client_fd_ < 0) return;
+  // disconnect() may have come before the connection.
+  if (!failure().empty()) ::shutdown(client_fd_, SHUT_WR);
   setNoDelay(client_fd_);
   forward();
 }

@@ -38,6 +38,9 @@ class TraciRelay {
   // True once the relay has ended the connection because the server broke the protocol or went
   // silent during the handshake (as opposed to the server closing the connection).
   bool peerMisbehaved() const { return misbehaved_; }
+  // Ends the connection now (after a failure): libtraci's next read sees end-of-file, so its
+  // farewell to a peer that no longer answers cannot block.
+  void disconnect(const std::string& reason) { fail(reason, false); }
 
  private:
   void run();
@@ -47,8 +50,8 @@ class TraciRelay {
   TraciRelayLimits limits_;
   int server_fd_ = -1;
   int listen_fd_ = -1;
-  int client_fd_ = -1;
-  int wake_fds_[2] = {-1, -1};  // a pipe that stops the thread
+  std::atomic<int> client_fd_{-1};  // set by the relay thread, read by disconnect()
+  int wake_fds_[2] = {-1, -1};      // a pipe that stops the thread
   int local_port_ = 0;
   mutable std::mutex mutex_;
   std::string failure_;

@@ -34,6 +34,42 @@ class TraciSource : public detail::SumoSource<LibtraciApi> {
 
   void start() override {
     try {
+      connect();
+    } catch (...) {
+      failed_ = true;
+      throw;
+    }
+  }
+
+  const TargetTruth& advance(double dt) override {
+    try {
+      return detail::SumoSource<LibtraciApi>::advance(dt);
+    } catch (const std::exception& e) {
+      failed_ = true;
+      throw midRunFailure(e.what());
+    }
+  }
+
+  void close() override {
+    // A peer that is not SUMO may never answer libtraci's close command: end the connection
+    // first. A SUMO server gets a proper close, so that it does not fail its other clients.
+    if (failed_ && relay_ && (!answered_as_sumo_ || relay_->peerMisbehaved()))
+      relay_->disconnect("closed after a failure");
+    if (libtraci_open_ && !base_started_) {
+      // The handshake failed after libtraci registered its connection: release it.
+      try {
+        libtraci::Simulation::close();
+      } catch (const std::exception&) {
+      }
+      libtraci_open_ = false;
+    }
+    detail::SumoSource<LibtraciApi>::close();
+    relay_.reset();
+  }
+
+ private:
+  void connect() {
+    try {
       relay_ = std::make_unique<TraciRelay>(host_, port_);
     } catch (const std::exception& e) {
       throw TrafficInputError(where_ + ": cannot connect to a SUMO server (" + e.what() + ")");
@@ -48,8 +84,9 @@ class TraciSource : public detail::SumoSource<LibtraciApi> {
     }
     if (version.first < kOldestApiLevel || version.second.rfind("SUMO", 0) != 0)
       throw TrafficInputError(
-          where_ + ": not a SUMO server (it answered the version request with " + "API level " +
+          where_ + ": not a SUMO server (it answered the version request with API level " +
           std::to_string(version.first) + ", '" + version.second + "')");
+    answered_as_sumo_ = true;
     const ServerFacts facts = askServer();
     if (request().accept_server) request().accept_server(facts);
     setStepLength(facts.step_s);
@@ -65,28 +102,6 @@ class TraciSource : public detail::SumoSource<LibtraciApi> {
     }
   }
 
-  const TargetTruth& advance(double dt) override {
-    try {
-      return detail::SumoSource<LibtraciApi>::advance(dt);
-    } catch (const std::exception& e) {
-      throw midRunFailure(e.what());
-    }
-  }
-
-  void close() override {
-    if (libtraci_open_ && !base_started_) {
-      // The handshake failed after libtraci registered its connection: release it.
-      try {
-        libtraci::Simulation::close();
-      } catch (const std::exception&) {
-      }
-      libtraci_open_ = false;
-    }
-    detail::SumoSource<LibtraciApi>::close();
-    relay_.reset();
-  }
-
- private:
   ServerFacts askServer() {
     ServerFacts f;
     f.address = where_;
@@ -130,6 +145,8 @@ class TraciSource : public detail::SumoSource<LibtraciApi> {
   std::unique_ptr<TraciRelay> relay_;
   bool libtraci_open_ = false;
   bool base_started_ = false;
+  bool failed_ = false;            // start() or advance() threw
+  bool answered_as_sumo_ = false;  // the version answer was SUMO's
 };
 
 }  // namespace

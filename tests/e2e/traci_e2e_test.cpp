@@ -4,6 +4,7 @@
 // hostile peer never crashes, hangs or bloats the process.
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -78,6 +79,7 @@ class SumoServer {
     ::waitpid(pid_, &status, 0);
   }
   std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+  int port() const { return port_; }
 
  private:
   int port_;
@@ -142,9 +144,10 @@ CliResult runBounded(const std::string& args) {
 
 // Short chases on the small grid: the target needs only a short route, the metrics a short
 // warm-up.
-const std::string kShort =
-    " --no-progress --guidance lvfg --duration 20 --set control.warmup_s=5"
+const std::string kSettings =
+    " --no-progress --guidance lvfg --set control.warmup_s=5"
     " --set traffic.warmup_s=5 --set traffic.target_min_route_m=300";
+const std::string kShort = kSettings + " --duration 20";
 
 void expectRefused(const CliResult& r, int code, const std::vector<std::string>& mentions) {
   EXPECT_FALSE(r.signalled) << r.err;
@@ -278,6 +281,20 @@ TEST_F(Traci, PeerSendingRandomBytesIsRefused) {
   expectRefused(r, 2, {peer.address()});
 }
 
+TEST_F(Traci, PeerSendingRandomBytesInAPlausibleFrameIsRefused) {
+  // The length prefix passes the relay's check; libtraci must reject the content, not crash.
+  for (const unsigned seed : {1u, 2u, 3u}) {
+    const FakePeer peer([seed](int c) {
+      std::mt19937 rng(seed);
+      std::string frame("\0\0\0\x64", 4);
+      for (int i = 0; i < 96; ++i) frame += static_cast<char>(rng());
+      sendBytes(c, frame);
+    });
+    const CliResult r = runBounded("run --traci " + peer.address() + kShort + " --out " + out());
+    expectRefused(r, 2, {"not a SUMO server"});
+  }
+}
+
 TEST_F(Traci, PeerAnsweringWithAnotherProgramsVersionIsRefused) {
   // A well-formed TraCI answer to getVersion, from something that is not SUMO.
   const FakePeer peer([](int c) {
@@ -304,6 +321,54 @@ TEST_F(Traci, PeerThatAcceptsAndNeverAnswersIsRefusedAfterTheTimeout) {
   const FakePeer peer([](int) {});
   const CliResult r = runBounded("run --traci " + peer.address() + kShort + " --out " + out());
   expectRefused(r, 2, {"no answer"});
+}
+
+// A SUMO server that dies mid-run, played by a proxy in front of a real server that cuts the
+// connection once it has passed on `cut_after` bytes of the server's answers.
+class DyingServer {
+ public:
+  DyingServer(int real_port, size_t cut_after)
+      : peer_([real_port, cut_after](int c) {
+          const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+          sockaddr_in addr{};
+          addr.sin_family = AF_INET;
+          addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+          addr.sin_port = htons(static_cast<uint16_t>(real_port));
+          if (::connect(s, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) return;
+          // FakePeer has consumed the version request; ask it again on the client's behalf.
+          sendBytes(s, std::string("\0\0\0\x06\x02\0", 6));
+          size_t passed = 0;
+          char buffer[4096];
+          pollfd p[2] = {{c, POLLIN, 0}, {s, POLLIN, 0}};
+          while (passed<cut_after&& ::poll(p, 2, -1)> 0) {
+            if (p[0].revents) {
+              const ssize_t n = ::recv(c, buffer, sizeof buffer, 0);
+              if (n <= 0) break;
+              sendBytes(s, std::string(buffer, static_cast<size_t>(n)));
+            }
+            if (p[1].revents) {
+              const ssize_t n = ::recv(s, buffer, sizeof buffer, 0);
+              if (n <= 0) break;
+              sendBytes(c, std::string(buffer, static_cast<size_t>(n)));
+              passed += static_cast<size_t>(n);
+            }
+          }
+          ::shutdown(c, SHUT_RDWR);
+          ::close(s);
+        }) {}
+  std::string address() const { return peer_.address(); }
+
+ private:
+  FakePeer peer_;
+};
+
+TEST_F(Traci, ServerThatDiesMidRunIsASimulationFailure) {
+  const SumoServer server(net_, "0.1");
+  const DyingServer dying(server.port(), 200000);
+  const CliResult r =
+      runBounded("run --traci " + dying.address() + kSettings + " --duration 600 --out " + out());
+  expectRefused(r, 3, {dying.address(), "closed the connection"});
+  EXPECT_FALSE(fs::exists(out() + "/summary.json"));
 }
 
 }  // namespace
