@@ -208,6 +208,10 @@ void TraciRelay::forward() {
                              : "the peer closed the connection without answering the handshake",
                     !answered);
       answered = true;
+      // What passed the checks goes to libtraci in one write: a header sent apart from its body
+      // would wake libtraci twice per message.
+      std::string out;
+      out.reserve(static_cast<size_t>(got) + 4);
       size_t at = 0;
       const size_t n = static_cast<size_t>(got);
       while (at < n) {
@@ -217,24 +221,29 @@ void TraciRelay::forward() {
           header_bytes = 0;
           uint32_t length = 0;
           for (char c : header) length = (length << 8) | static_cast<unsigned char>(c);
-          if (length == 0) return fail("received a zero-length TraCI message", true);
-          if (length < kSmallestAnswerBytes)
-            return fail("received a TraCI message of " + bytesText(length) +
-                            ", shorter than any valid answer",
-                        true);
-          if (length > limits_.max_message_bytes)
-            return fail("announced a TraCI message of " + bytesText(length) + " (more than the " +
-                            std::to_string(limits_.max_message_bytes >> 20) + " MiB limit",
-                        true);
-          if (!sendAll(client_fd_, header, 4)) return;
+          std::string bad;
+          if (length == 0)
+            bad = "received a zero-length TraCI message";
+          else if (length < kSmallestAnswerBytes)
+            bad = "received a TraCI message of " + bytesText(length) +
+                  ", shorter than any valid answer";
+          else if (length > limits_.max_message_bytes)
+            bad = "announced a TraCI message of " + bytesText(length) + ", more than the " +
+                  std::to_string(limits_.max_message_bytes >> 20) + " MiB limit";
+          if (!bad.empty()) {
+            sendAll(client_fd_, out.data(), out.size());
+            return fail(bad, true);
+          }
+          out.append(header, 4);
           body_remaining = length - 4;
           continue;
         }
         const size_t chunk = static_cast<size_t>(std::min<uint64_t>(body_remaining, n - at));
-        if (!sendAll(client_fd_, buffer.data() + at, chunk)) return;
+        out.append(buffer.data() + at, chunk);
         at += chunk;
         body_remaining -= chunk;
       }
+      if (!sendAll(client_fd_, out.data(), out.size())) return;
     }
   }
 }
