@@ -159,16 +159,18 @@ void expectRefused(const CliResult& r, int code, const std::vector<std::string>&
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
 }
 
-// The target's speed from its recorded positions, m/s, row to row (the fastest step).
-double fastestTargetSpeed(const std::string& timeseries) {
+// The target's fastest speed as the UAVs saw it, m/s: its displacement from one control step's
+// rows to the next, over control.Ts. The rows' own times must be control.Ts apart too (a server
+// stepped too far per control step shows in either).
+double fastestTargetSpeed(const std::string& timeseries, double ts) {
   const auto rows = render::readTimeseries(timeseries);
   double fastest = 0;
   for (size_t i = 1; i < rows.size(); ++i) {
-    const double dt = rows[i].t - rows[i - 1].t;
-    if (dt <= 0) continue;
+    if (rows[i].t == rows[i - 1].t) continue;  // another UAV's row of the same step
+    EXPECT_NEAR(rows[i].t - rows[i - 1].t, ts, 1e-6) << "row " << i;
     const double d = std::hypot(rows[i].target_x - rows[i - 1].target_x,
                                 rows[i].target_y - rows[i - 1].target_y);
-    fastest = std::max(fastest, d / dt);
+    fastest = std::max(fastest, d / ts);
   }
   return fastest;
 }
@@ -203,7 +205,7 @@ TEST_F(Traci, ServerAtOneSecondWithTsOfOneChasesAtTheServersPace) {
       runBounded("run --traci " + server.address() + kShort + " --set control.Ts=1 --out " + out());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The grid's roads allow 13.9 m/s; ten server steps per control step would show ~140 m/s.
-  EXPECT_LT(fastestTargetSpeed(out() + "/timeseries.csv"), 20);
+  EXPECT_LT(fastestTargetSpeed(out() + "/timeseries.csv", 1), 20);
   const auto summary = readJson(out() + "/summary.json");
   EXPECT_LT(summary["target"]["mean_speed_mps"].get<double>(), 20);
   EXPECT_GT(summary["target"]["route_length_m"].get<double>(), 0);
@@ -220,7 +222,7 @@ TEST_F(Traci, ServerAtAQuarterSecondNamesTheServersNetwork) {
   const auto summary = readJson(out() + "/summary.json");
   EXPECT_EQ(summary["network"]["path"], net);
   EXPECT_GT(summary["network"]["edges"].get<int>(), 0);
-  EXPECT_LT(fastestTargetSpeed(out() + "/timeseries.csv"), 20);
+  EXPECT_LT(fastestTargetSpeed(out() + "/timeseries.csv", 0.5), 20);
   const std::string cfg = readFile(out() + "/sumo/run.sumocfg");
   EXPECT_NE(cfg.find("<net-file value=\"" + net + "\"/>"), std::string::npos) << cfg;
   EXPECT_NE(cfg.find("<step-length value=\"0.25\"/>"), std::string::npos) << cfg;
