@@ -27,6 +27,8 @@ add_library(cosim STATIC
   scratch_dir.cpp
   team.cpp
   team_view.cpp
+  traci_relay.cpp
+  traci_server_check.cpp
   traci_source.cpp
   trajectory_source.cpp
   uav_agent.cpp

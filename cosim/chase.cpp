@@ -138,7 +138,8 @@ PreparedChase prepareChase(const ChaseRequest& r, const std::string& osm_cache_d
   }
   p.inputs = resolveInputs(r, osm_cache_dir);
   if (r.notice && !p.inputs.target_note.empty()) r.notice(p.inputs.target_note);
-  if (p.video && !p.inputs.network)
+  // A TraCI server's network is known only after the handshake (runChase checks it then).
+  if (p.video && !p.inputs.network && r.traci.empty())
     throw InputError("--video needs a road network (give --net with --trajectory)");
   return p;
 }
@@ -396,6 +397,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
     runs.push_back(
         {Team(s, law, placement, r.seed), MetricsAccumulator(s.uavs, mo), FaultAccumulator(fo)});
 
+  if (p.video && !in.network) throw InputError("--video needs a road network (give --net)");
   std::unique_ptr<render::ChaseVideo> video = startVideo(p, r, folder);
   std::ofstream ts(folder.staged("timeseries.csv"), std::ios::trunc);
   if (!ts) throw OutputError("--out " + r.out_dir + ": cannot write timeseries.csv");
@@ -417,9 +419,10 @@ nlohmann::json runChase(const ChaseRequest& r) {
   }
 
   if (source->sourceName() != "trajectory" && !in.net_path.empty()) {
-    ReplaySpec replay{
-        in.net_path, in.user_additionals,  in.user_routes, in.sumo_step_s, in.sumo_begin_s,
-        sumo_end,    s.time_to_teleport_s, r.seed};
+    // A TraCI server ran at its own step, not the configuration's or control.sumo_step_s.
+    const double step_s = in.server_step_s > 0 ? in.server_step_s : in.sumo_step_s;
+    ReplaySpec replay{in.net_path, in.user_additionals,  in.user_routes, step_s, in.sumo_begin_s,
+                      sumo_end,    s.time_to_teleport_s, r.seed};
     for (const auto& g : generated_routes) replay.routes.push_back(g);
     if (r.target.empty()) {
       writeTargetRoute(sumo_dir / "target.rou.xml", *source);

@@ -8,6 +8,7 @@
 #include "cosim/route_vehicles.h"
 #include "cosim/seeds.h"
 #include "cosim/sumocfg.h"
+#include "cosim/traci_server_check.h"
 #include "cosim/traffic_start_check.h"
 #include "sumo_net/osm_import.h"
 #include "sumo_net/random_trips.h"
@@ -215,7 +216,9 @@ ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache
       throw InputError(std::string("--osm ") + e.what());
     }
   } else {
-    in.net_path = r.net.empty() ? defaultNetworkPath() : r.net;
+    // A server runs its own network: with --traci and no --net we learn it after connecting,
+    // never assume the bundled one.
+    in.net_path = !r.net.empty() ? r.net : r.traci.empty() ? defaultNetworkPath() : "";
     if (!r.net.empty()) checkFileExists(r.net, "--net");
   }
   if (!in.net_path.empty()) {
@@ -278,12 +281,16 @@ TrafficRequest makeTrafficRequest(const ChaseRequest& r, const ResolvedInputs& i
   return t;
 }
 
-std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, const ResolvedInputs& in,
+std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, ResolvedInputs& in,
                                                  const fs::path& sumo_dir,
                                                  std::vector<std::string>& generated_routes) {
   if (!r.trajectory.empty()) return makeTrajectorySource(r.trajectory);
-  const TrafficRequest t = makeTrafficRequest(r, in, sumo_dir, generated_routes);
-  if (!r.traci.empty()) return makeTraciSource(t, in.traci_host, in.traci_port);
+  TrafficRequest t = makeTrafficRequest(r, in, sumo_dir, generated_routes);
+  if (!r.traci.empty()) {
+    // The server's step and network are checked after the handshake, before anything steps.
+    t.accept_server = [&r, &in](const ServerFacts& f) { acceptTraciServer(r, f, in); };
+    return makeTraciSource(t, in.traci_host, in.traci_port);
+  }
   return makeLibsumoSource(t);
 }
 
