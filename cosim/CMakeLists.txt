@@ -10,6 +10,7 @@ find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 add_library(cosim STATIC
   atomic_file.cpp
   chase.cpp
+  chase_loop.cpp
   fault_metrics.cpp
   interrupt.cpp
   libsumo_source.cpp

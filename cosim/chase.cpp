@@ -14,6 +14,7 @@
 
 #include "common/resources.h"
 #include "cosim/atomic_file.h"
+#include "cosim/chase_loop.h"
 #include "cosim/drive_stats.h"
 #include "cosim/fault_metrics.h"
 #include "cosim/interrupt.h"
@@ -144,79 +145,105 @@ PreparedChase prepareChase(const ChaseRequest& r, const std::string& osm_cache_d
   return p;
 }
 
-// One guidance law's team and what is measured of it.
-struct LawRun {
-  Team team;
-  MetricsAccumulator metrics;
-  FaultAccumulator faults;
+// The contract's metrics of every law (cosim/metrics.h, cosim/fault_metrics.h).
+class MetricsObserver : public ChaseObserver {
+ public:
+  MetricsObserver(const Scenario& s, size_t laws) {
+    const MetricsOptions mo{s.warmup_s, s.Ts, s.rd, s.v0, s.vmax, s.wmax};
+    fault_options_.uav = s.fault_uav;
+    fault_options_.warmup_s = s.warmup_s;
+    fault_options_.rd = s.rd;
+    for (size_t l = 0; l < laws; ++l) {
+      metrics_.emplace_back(s.uavs, mo);
+      faults_.emplace_back(fault_options_);
+    }
+  }
+  void onStep(const ChaseStep& step) override {
+    for (size_t l = 0; l < step.laws.size(); ++l) {
+      metrics_[l].add(step.truth.t, step.truth.position, step.laws[l].samples);
+      faults_[l].add(step.truth.t, step.truth.position, step.laws[l].samples);
+    }
+  }
+  const MetricsAccumulator& metrics(size_t l) const { return metrics_[l]; }
+  const FaultAccumulator& faults(size_t l) const { return faults_[l]; }
+  const FaultOptions& faultOptions() const { return fault_options_; }
+
+ private:
+  FaultOptions fault_options_;
+  std::vector<MetricsAccumulator> metrics_;
+  std::vector<FaultAccumulator> faults_;
 };
 
-// A diverged integration or estimate must fail the run, not be averaged into its metrics.
-void checkFinite(const LawRun& run, const TargetTruth& truth) {
-  const char* what = nullptr;
-  int uav = -1;
-  if (!truth.position.allFinite() || !truth.velocity.allFinite()) what = "the target's truth";
-  for (int i = 0; i < run.team.size() && !what; ++i) {
-    if (run.team.lost(i)) continue;
-    const UavAgent& a = run.team.agent(i);
-    if (!a.state().allFinite()) what = "the aircraft state";
-    if (a.ekf().initialised() && !a.ekf().state().allFinite()) what = "the target estimate";
-    uav = i;
+// The run's record: timeseries.csv rows, and the live video drawn from the same rows.
+class RecordObserver : public ChaseObserver {
+ public:
+  RecordObserver(const ChaseRequest& r, std::ostream& ts, render::ChaseVideo* video)
+      : request_(r), ts_(ts), video_(video) {}
+  void onStep(const ChaseStep& step) override {
+    rows_.clear();
+    for (const LawStep& law : step.laws) {
+      const Team& team = law.team;
+      for (int i = 0; i < team.size(); ++i) {
+        // phase_deg: the gap to the next slot still flying (0 for a lone survivor).
+        int next = (i + 1) % team.size();
+        while (next != i && law.samples[next].lost) next = (next + 1) % team.size();
+        const double gap =
+            slotGap(step.truth.position, law.samples[i].position, law.samples[next].position);
+        rows_.push_back(makeRow(team.law(), step.truth.t, team.agent(i), law.decisions[i],
+                                step.truth, request_.scenario, gap, law.samples[i].lost));
+      }
+    }
+    for (const auto& row : rows_) render::writeTimeseriesRow(ts_, row);
+    if (!ts_) throw OutputError("timeseries.csv: write failed (disk full?)");
+    if (!video_) return;
+    const auto tv = Clock::now();
+    try {
+      video_->addStep(render::roundTripThroughText(rows_));
+    } catch (const std::exception& e) {
+      // The encoder died (a full disk, a killed ffmpeg): the outputs cannot be written.
+      throw OutputError("--video " + request_.video.path + ": " + e.what());
+    }
+    render_s_ += secondsSince(tv);
   }
-  if (what)
-    throw SimulationError(
-        std::string(what) +
-        (uav >= 0 ? " of " + std::string(lawName(run.team.law())) + " UAV " + std::to_string(uav)
-                  : std::string()) +
-        " became NaN or infinite at t = " + std::to_string(truth.t) +
-        " s (the integration diverged: check uav.tau_v, uav.tau_w, "
-        "uav.truth_substeps and the coordinates)");
-}
+  double renderSeconds() const { return render_s_; }
 
-// The samples the metrics see and the rows the record gets, for one law at one step.
-void observeStep(LawRun& run, const TargetTruth& truth, const Scenario& s,
-                 const std::vector<AgentDecision>& decisions, std::vector<UavSample>& samples,
-                 std::vector<render::TimeseriesRow>& rows, double& guidance_s) {
-  const Team& team = run.team;
-  samples.assign(team.size(), UavSample{});
-  for (int i = 0; i < team.size(); ++i) {
-    const UavAgent& a = team.agent(i);
-    const AgentDecision& d = decisions[i];
-    UavSample& u = samples[i];
-    u.position = a.state().head<2>();
-    u.command = d.command;
-    u.flown = d.flown;
-    u.fused_estimate = tracking::positionOf(d.fused.x);
-    u.own_estimate = tracking::positionOf(a.ekf().state());
-    u.has_estimate = d.has_estimate && a.ekf().initialised();
-    u.solve_us = d.solve_us;
-    u.lost = team.lost(i);
-    u.team_size = u.lost ? 0 : a.teamView().size();
-    if (!u.lost) guidance_s += d.solve_us * 1e-6;
-  }
-  run.metrics.add(truth.t, truth.position, samples);
-  run.faults.add(truth.t, truth.position, samples);
-  for (int i = 0; i < team.size(); ++i) {
-    // phase_deg: the gap to the next slot still flying (0 for a lone survivor).
-    int next = (i + 1) % team.size();
-    while (next != i && samples[next].lost) next = (next + 1) % team.size();
-    const double gap = slotGap(truth.position, samples[i].position, samples[next].position);
-    rows.push_back(
-        makeRow(team.law(), truth.t, team.agent(i), decisions[i], truth, s, gap, samples[i].lost));
-  }
-}
+ private:
+  const ChaseRequest& request_;
+  std::ostream& ts_;
+  render::ChaseVideo* video_;
+  std::vector<render::TimeseriesRow> rows_;
+  double render_s_ = 0;
+};
 
 // What the drive was like, for the summary's "target" object.
-struct DriveStats {
-  StopCounter stops;
-  double speed_sum = 0;
-  int speed_n = 0;
-  std::string end_reason = "duration";
-  void add(double speed) {
-    stops.add(speed);
-    speed_sum += speed;
-    ++speed_n;
+class DriveObserver : public ChaseObserver {
+ public:
+  void onStep(const ChaseStep& step) override {
+    stops_.add(step.truth.speed_mps);
+    speed_sum_ += step.truth.speed_mps;
+    ++speed_n_;
   }
+  int stops() const { return stops_.stops(); }
+  std::optional<double> meanSpeed() const {
+    return speed_n_ ? std::optional<double>(speed_sum_ / speed_n_) : std::nullopt;
+  }
+
+ private:
+  StopCounter stops_;
+  double speed_sum_ = 0;
+  int speed_n_ = 0;
+};
+
+// Progress on stderr (cosim/run_progress.h); ends its line however the run ends.
+class ProgressObserver : public ChaseObserver {
+ public:
+  ProgressObserver(bool enabled, double duration_s) : progress_(enabled), duration_s_(duration_s) {}
+  ~ProgressObserver() override { progress_.done(); }
+  void onStep(const ChaseStep& step) override { progress_.update(step.truth.t, duration_s_); }
+
+ private:
+  Progress progress_;
+  double duration_s_;
 };
 
 // Wall time per part of the run, for summary.json's timing_s.
@@ -224,55 +251,6 @@ struct Timing {
   Clock::time_point start = Clock::now();
   double traffic = 0, guidance = 0, render = 0;
 };
-
-// The control loop: traffic -> radars -> agents -> link -> aircraft for every law on the same
-// drive, each step recorded. Returns the truth of the last recorded step.
-TargetTruth runLoop(const ChaseRequest& r, TrafficSource& source, std::vector<LawRun>& runs,
-                    std::ostream& ts, render::ChaseVideo* video, DriveStats& drive,
-                    Timing& timing) {
-  const Scenario& s = r.scenario;
-  Progress progress(r.progress);
-  std::vector<render::TimeseriesRow> rows;
-  std::vector<UavSample> samples;
-  TargetTruth truth = source.current();
-  struct ProgressDone {
-    Progress& p;
-    ~ProgressDone() { p.done(); }
-  } progress_done{progress};
-  for (int step = 0;; ++step) {
-    if (runInterrupted()) throw Interrupted("interrupted");
-    rows.clear();
-    drive.add(truth.speed_mps);
-    for (LawRun& run : runs) {
-      const auto& decisions = run.team.decide(step, truth.position);
-      checkFinite(run, truth);
-      observeStep(run, truth, s, decisions, samples, rows, timing.guidance);
-    }
-    for (const auto& row : rows) render::writeTimeseriesRow(ts, row);
-    if (!ts) throw OutputError("timeseries.csv: write failed (disk full?)");
-    if (video) {
-      const auto tv = Clock::now();
-      try {
-        video->addStep(render::roundTripThroughText(rows));
-      } catch (const std::exception& e) {
-        // The encoder died (a full disk, a killed ffmpeg): the outputs cannot be written.
-        throw OutputError("--video " + r.video.path + ": " + e.what());
-      }
-      timing.render += secondsSince(tv);
-    }
-    progress.update(truth.t, r.duration_s);
-    if (truth.t + s.Ts > r.duration_s + 1e-9) break;
-    for (LawRun& run : runs) run.team.fly();
-    const auto t0 = Clock::now();
-    truth = source.advance(s.Ts);
-    timing.traffic += secondsSince(t0);
-    if (source.driveEnd() != DriveEnd::Running) {
-      drive.end_reason = source.driveEnd() == DriveEnd::Arrived ? "arrived" : "teleported";
-      break;
-    }
-  }
-  return truth;
-}
 
 }  // namespace
 
@@ -296,9 +274,9 @@ void checkChaseRequest(const ChaseRequest& r) {
 namespace {
 
 nlohmann::json summaryJson(const ChaseRequest& r, const ResolvedInputs& in,
-                           const TrafficSource& source, const TargetTruth& last,
-                           const DriveStats& drive, const std::vector<LawRun>& runs,
-                           const FaultOptions& fo) {
+                           const TrafficSource& source, const ChaseLoopResult& loop,
+                           const DriveObserver& drive, const std::vector<Team>& teams,
+                           const MetricsObserver& measured) {
   const Scenario& s = r.scenario;
   nlohmann::json summary;
   summary["schema"] = "standoff.summary.v1";
@@ -317,17 +295,17 @@ nlohmann::json summaryJson(const ChaseRequest& r, const ResolvedInputs& in,
       {"id", source.targetId()},
       {"source", source.sourceName()},
       {"route_length_m", source.routeLengthM()},
-      {"duration_s", last.t},
-      {"mean_speed_mps",
-       drive.speed_n ? nlohmann::json(drive.speed_sum / drive.speed_n) : nlohmann::json()},
-      {"stops", drive.stops.stops()},
-      {"end", drive.end_reason}};
+      {"duration_s", loop.last.t},
+      {"mean_speed_mps", drive.meanSpeed() ? nlohmann::json(*drive.meanSpeed()) : nlohmann::json()},
+      {"stops", drive.stops()},
+      {"end", loop.end_reason}};
   summary["warmup_s"] = s.warmup_s;
   nlohmann::json laws = nlohmann::json::object();
-  for (const LawRun& run : runs) {
-    nlohmann::json law = lawJson(run.metrics.result());
-    if (const auto fault = run.faults.result()) law["fault"] = faultJson(*fault, fo);
-    laws[lawName(run.team.law())] = law;
+  for (size_t l = 0; l < teams.size(); ++l) {
+    nlohmann::json law = lawJson(measured.metrics(l).result());
+    if (const auto fault = measured.faults(l).result())
+      law["fault"] = faultJson(*fault, measured.faultOptions());
+    laws[lawName(teams[l].law())] = law;
   }
   summary["guidance"] = laws;
   return summary;
@@ -387,24 +365,27 @@ nlohmann::json runChase(const ChaseRequest& r) {
   const TargetTruth first = source->current();
   const auto placement =
       initialPlacement(first.position, s, deriveSeed(r.seed, SeedStream::Placement));
-  const MetricsOptions mo{s.warmup_s, s.Ts, s.rd, s.v0, s.vmax, s.wmax};
-  FaultOptions fo;
-  fo.uav = s.fault_uav;
-  fo.warmup_s = s.warmup_s;
-  fo.rd = s.rd;
-  std::vector<LawRun> runs;
-  for (Law law : r.laws)
-    runs.push_back(
-        {Team(s, law, placement, r.seed), MetricsAccumulator(s.uavs, mo), FaultAccumulator(fo)});
+  std::vector<Team> teams;
+  for (Law law : r.laws) teams.emplace_back(s, law, placement, r.seed);
 
   if (p.video && !in.network) throw InputError("--video needs a road network (give --net)");
   std::unique_ptr<render::ChaseVideo> video = startVideo(p, r, folder);
   std::ofstream ts(folder.staged("timeseries.csv"), std::ios::trunc);
   if (!ts) throw OutputError("--out " + r.out_dir + ": cannot write timeseries.csv");
   render::writeTimeseriesHeader(ts);
-  DriveStats drive;
-  const TargetTruth last = runLoop(r, *source, runs, ts, video.get(), drive, timing);
-  const double sumo_end = source->targetDepartTime() + last.t + s.Ts;
+  MetricsObserver measured(s, teams.size());
+  RecordObserver record(r, ts, video.get());
+  DriveObserver drive;
+  ChaseLoopResult loop;
+  {
+    ProgressObserver progress(r.progress, r.duration_s);
+    const ChaseLoopOptions options{s.Ts, r.duration_s, runInterrupted};
+    loop = runChaseLoop(*source, teams, options, {&measured, &record, &drive, &progress});
+  }
+  timing.traffic += loop.traffic_s;
+  timing.guidance += loop.guidance_s;
+  timing.render += record.renderSeconds();
+  const double sumo_end = source->targetDepartTime() + loop.last.t + s.Ts;
   source->close();
   ts.close();
   if (!ts) throw OutputError("timeseries.csv: write failed (disk full?)");
@@ -432,8 +413,8 @@ nlohmann::json runChase(const ChaseRequest& r) {
   }
 
   double estimation_s = 0;
-  for (const LawRun& run : runs) estimation_s += run.team.estimationSeconds();
-  nlohmann::json summary = summaryJson(r, in, *source, last, drive, runs, fo);
+  for (const Team& team : teams) estimation_s += team.estimationSeconds();
+  nlohmann::json summary = summaryJson(r, in, *source, loop, drive, teams, measured);
   summary["network"]["path"] = folder.publishedPath(in.net_path);
   if (r.figures) {
     const auto tf = Clock::now();

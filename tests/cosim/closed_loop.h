@@ -1,10 +1,11 @@
 #pragma once
-// The decentralised loop without SUMO, as the team tests fly it: radar -> EKF -> link -> fusion
-// -> guidance -> aircraft, on a car that drives a known path, with the run's metrics.
+// The team tests fly the shipped control loop (cosim/chase_loop.h) without SUMO: a scripted car
+// that drives a known path is the traffic source, and the metrics are observers, as in a run.
 #include <functional>
 #include <optional>
 #include <vector>
 
+#include "cosim/chase_loop.h"
 #include "cosim/fault_metrics.h"
 #include "cosim/metrics.h"
 #include "cosim/placement.h"
@@ -19,6 +20,37 @@ inline Eigen::Vector2d carAt(double t) {
   return {1000, 10 * (t - 120)};
 }
 
+// carAt as a traffic source; time advances as an exact step count, like the loop's.
+class ScriptedCar : public TrafficSource {
+ public:
+  explicit ScriptedCar(double Ts) : Ts_(Ts) {}
+  void start() override { evaluate(); }
+  const TargetTruth& advance(double) override {
+    ++step_;
+    evaluate();
+    return truth_;
+  }
+  const TargetTruth& current() const override { return truth_; }
+  DriveEnd driveEnd() const override { return DriveEnd::Running; }
+  std::string sourceName() const override { return "scripted"; }
+  std::string targetId() const override { return "car"; }
+  double routeLengthM() const override { return 0; }
+
+ private:
+  void evaluate() {
+    const double t = step_ * Ts_;
+    truth_.t = t;
+    truth_.position = carAt(t);
+    truth_.velocity = (carAt(t + 1e-3) - carAt(t)) / 1e-3;
+    truth_.speed_mps = truth_.velocity.norm();
+    if (truth_.speed_mps > 1e-6)
+      truth_.heading_rad = std::atan2(truth_.velocity.y(), truth_.velocity.x());
+  }
+  double Ts_;
+  long step_ = 0;
+  TargetTruth truth_;
+};
+
 struct Outcome {
   LawMetrics metrics;                // the contract's metrics, warm-up 120 s
   LawMetrics late;                   // the same over t >= late_from_s only
@@ -29,48 +61,53 @@ struct Outcome {
 // Called after every control step's decisions, before the team flies.
 using StepObserver = std::function<void(int step, double t, const Team& team)>;
 
+// The metrics a run reports, plus what the tests look at, as one observer of the loop.
+class OutcomeObserver : public ChaseObserver {
+ public:
+  OutcomeObserver(const Scenario& s, double late_from_s, StepObserver observe)
+      : metrics_(s.uavs, options(s, s.warmup_s)),
+        late_(s.uavs, options(s, late_from_s)),
+        fault_(faultOptions(s)),
+        limits_{s.v0, s.vmax, s.wmax, true},
+        observe_(std::move(observe)) {}
+  void onStep(const ChaseStep& step) override {
+    const LawStep& law = step.laws.front();
+    for (const AgentDecision& d : law.decisions) within_ = within_ && limits_.within(d.flown);
+    metrics_.add(step.truth.t, step.truth.position, law.samples);
+    late_.add(step.truth.t, step.truth.position, law.samples);
+    fault_.add(step.truth.t, step.truth.position, law.samples);
+    if (observe_) observe_(step.step, step.truth.t, law.team);
+  }
+  Outcome outcome() const { return {metrics_.result(), late_.result(), fault_.result(), within_}; }
+
+ private:
+  static MetricsOptions options(const Scenario& s, double warmup_s) {
+    return {warmup_s, s.Ts, s.rd, s.v0, s.vmax, s.wmax};
+  }
+  static FaultOptions faultOptions(const Scenario& s) {
+    FaultOptions fo;
+    fo.uav = s.fault_uav;
+    fo.warmup_s = s.warmup_s;
+    fo.rd = s.rd;
+    return fo;
+  }
+  MetricsAccumulator metrics_, late_;
+  FaultAccumulator fault_;
+  guidance::AircraftLimits limits_;
+  StepObserver observe_;
+  bool within_ = true;
+};
+
 inline Outcome fly(Law law, Scenario s, double duration, uint64_t seed = 3,
                    double late_from_s = 1e9, const StepObserver& observe = {}) {
   s.warmup_s = 120;
-  const auto placement = initialPlacement(carAt(0), s, seed);
-  Team team(s, law, placement, seed);
-  const MetricsOptions mo{s.warmup_s, s.Ts, s.rd, s.v0, s.vmax, s.wmax};
-  MetricsAccumulator metrics(s.uavs, mo);
-  MetricsOptions late_options = mo;
-  late_options.warmup_s = late_from_s;
-  MetricsAccumulator late(s.uavs, late_options);
-  FaultOptions fo;
-  fo.uav = s.fault_uav;
-  fo.warmup_s = s.warmup_s;
-  fo.rd = s.rd;
-  FaultAccumulator fault(fo);
-  Outcome out;
-  const guidance::AircraftLimits limits{s.v0, s.vmax, s.wmax, true};
-  for (int k = 0; k * s.Ts <= duration; ++k) {
-    const double t = k * s.Ts;
-    const auto& d = team.decide(k, carAt(t));
-    std::vector<UavSample> samples(team.size());
-    for (int i = 0; i < team.size(); ++i) {
-      samples[i].position = team.agent(i).state().head<2>();
-      samples[i].command = d[i].command;
-      samples[i].flown = d[i].flown;
-      samples[i].fused_estimate = tracking::positionOf(d[i].fused.x);
-      samples[i].own_estimate = tracking::positionOf(team.agent(i).ekf().state());
-      samples[i].has_estimate = d[i].has_estimate;
-      samples[i].lost = team.lost(i);
-      samples[i].team_size = team.lost(i) ? 0 : team.agent(i).teamView().size();
-      out.commands_within_limits = out.commands_within_limits && limits.within(d[i].flown);
-    }
-    metrics.add(t, carAt(t), samples);
-    late.add(t, carAt(t), samples);
-    fault.add(t, carAt(t), samples);
-    if (observe) observe(k, t, team);
-    team.fly();
-  }
-  out.metrics = metrics.result();
-  out.late = late.result();
-  out.fault = fault.result();
-  return out;
+  ScriptedCar car(s.Ts);
+  car.start();
+  std::vector<Team> teams;
+  teams.emplace_back(s, law, initialPlacement(carAt(0), s, seed), seed);
+  OutcomeObserver outcome(s, late_from_s, observe);
+  runChaseLoop(car, teams, ChaseLoopOptions{s.Ts, duration, {}}, {&outcome});
+  return outcome.outcome();
 }
 
 }  // namespace standoff::cosim::test

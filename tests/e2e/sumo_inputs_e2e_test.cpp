@@ -109,8 +109,8 @@ CliResult runAgainstServer(const UserScenario& u, const std::string& args) {
     const std::string net = u.file("side.net.xml");
     const std::string routes = u.file("types.add.xml") + "," + u.file("cars.rou.xml");
     ::execlp("sumo", "sumo", "-n", net.c_str(), "-r", routes.c_str(), "--remote-port", p.c_str(),
-             "--num-clients", "1", "--no-step-log", "true", "--no-warnings", "true",
-             static_cast<char*>(nullptr));
+             "--num-clients", "1", "--step-length", "0.1", "--no-step-log", "true", "--no-warnings",
+             "true", static_cast<char*>(nullptr));
     ::_exit(127);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
