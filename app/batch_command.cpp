@@ -190,6 +190,7 @@ Action addBatchCommand(CLI::App& app) {
                   "SUMO configuration; its routes are the background traffic");
   cmd->add_option("--runs", o.runs, "number of runs of the whole batch (all shards)")->required();
   cmd->add_option("--seed", args->seed, "batch seed; run i's seed is derived from (seed, i)")
+      ->type_name("UINT64")
       ->capture_default_str();
   cmd->add_option("--jobs", o.jobs, "concurrent worker processes")->capture_default_str();
   cmd->add_option("--shard", args->shard, "run only the runs i with i % K == I (I/K)")

@@ -130,6 +130,7 @@ Action addRunCommand(CLI::App& app) {
                   "follow this existing vehicle (default: a new car on a random route)");
   run->add_option("--seed", args->seed,
                   "seeds everything: SUMO, the route, sensor noise, placement")
+      ->type_name("UINT64")
       ->capture_default_str();
   run->add_option("--duration", r.duration_s, "simulated seconds")->capture_default_str();
   run->add_option("--guidance", args->guidance, "nmpc, lvfg or both")->capture_default_str();

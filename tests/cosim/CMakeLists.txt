@@ -1,5 +1,5 @@
 standoff_test(cosim_test
   SOURCES scenario_test.cpp link_test.cpp metrics_test.cpp trajectory_source_test.cpp
           placement_test.cpp team_test.cpp fault_test.cpp team_view_test.cpp
-          fault_metrics_test.cpp
+          fault_metrics_test.cpp seed_text_test.cpp
   LIBS cosim)
