@@ -32,6 +32,7 @@ endforeach()
 
 # Modules: dependencies point one way (tracking, guidance <- cosim -> render; sumo_net used by both).
 add_subdirectory(common)
+add_subdirectory(record)
 add_subdirectory(tracking)
 add_subdirectory(guidance)
 add_subdirectory(sumo_net)

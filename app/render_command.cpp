@@ -11,9 +11,9 @@
 #include "cosim/errors.h"
 #include "cosim/run_folder.h"
 #include "cosim/scenario.h"
+#include "record/timeseries.h"
 #include "render/chase_video.h"
 #include "render/figures.h"
-#include "render/timeseries.h"
 #include "sumo_net/road_network.h"
 
 namespace standoff::app {
@@ -103,7 +103,7 @@ int execute(const RenderArgs& a) {
     const cosim::Scenario scenario = cosim::loadScenario(runFile(dir, "scenario.yaml").string());
     if (run.net_path.empty()) throw BadInput(a.run_dir + ": the run has no road network to draw");
     const sumo_net::RoadNetwork network = sumo_net::loadRoadNetwork(run.net_path);
-    const auto rows = render::readTimeseries(runFile(dir, "timeseries.csv").string());
+    const auto rows = record::readTimeseries(runFile(dir, "timeseries.csv").string());
 
     render::RenderOptions o;
     o.output_path = a.out.empty() ? (dir / "chase.mp4").string() : a.out;

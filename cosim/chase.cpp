@@ -29,9 +29,9 @@
 #include "cosim/summary_json.h"
 #include "cosim/team.h"
 #include "cosim/traffic_source.h"
+#include "record/timeseries.h"
 #include "render/chase_video.h"
 #include "render/figures.h"
-#include "render/timeseries.h"
 #include "sumo_net/road_network.h"
 
 namespace standoff::cosim {
@@ -54,10 +54,10 @@ std::string partnerAges(const UavAgent& agent, int team_size) {
   return out;
 }
 
-render::TimeseriesRow makeRow(Law law, double t, const UavAgent& agent, const AgentDecision& d,
+record::TimeseriesRow makeRow(Law law, double t, const UavAgent& agent, const AgentDecision& d,
                               const TargetTruth& truth, const Scenario& s, double gap_rad,
                               bool lost) {
-  render::TimeseriesRow row;
+  record::TimeseriesRow row;
   const auto& x = agent.state();
   row.guidance = lawName(law);
   row.t = t;
@@ -193,12 +193,12 @@ class RecordObserver : public ChaseObserver {
                                 step.truth, request_.scenario, gap, law.samples[i].lost));
       }
     }
-    for (const auto& row : rows_) render::writeTimeseriesRow(ts_, row);
+    for (const auto& row : rows_) record::writeTimeseriesRow(ts_, row);
     if (!ts_) throw OutputError("timeseries.csv: write failed (disk full?)");
     if (!video_) return;
     const auto tv = Clock::now();
     try {
-      video_->addStep(render::roundTripThroughText(rows_));
+      video_->addStep(record::roundTripThroughText(rows_));
     } catch (const std::exception& e) {
       // The encoder died (a full disk, a killed ffmpeg): the outputs cannot be written.
       throw OutputError("--video " + request_.video.path + ": " + e.what());
@@ -211,7 +211,7 @@ class RecordObserver : public ChaseObserver {
   const ChaseRequest& request_;
   std::ostream& ts_;
   render::ChaseVideo* video_;
-  std::vector<render::TimeseriesRow> rows_;
+  std::vector<record::TimeseriesRow> rows_;
   double render_s_ = 0;
 };
 
@@ -372,7 +372,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
   std::unique_ptr<render::ChaseVideo> video = startVideo(p, r, folder);
   std::ofstream ts(folder.staged("timeseries.csv"), std::ios::trunc);
   if (!ts) throw OutputError("--out " + r.out_dir + ": cannot write timeseries.csv");
-  render::writeTimeseriesHeader(ts);
+  record::writeTimeseriesHeader(ts);
   MetricsObserver measured(s, teams.size());
   RecordObserver record(r, ts, video.get());
   DriveObserver drive;

@@ -88,7 +88,7 @@ double ChaseVideo::frameTime(int index) const {
   return t0_ + index * options_.frameInterval_s();  // not accumulated: no drift
 }
 
-void ChaseVideo::addStep(const std::vector<TimeseriesRow>& rows) {
+void ChaseVideo::addStep(const std::vector<record::TimeseriesRow>& rows) {
   if (finished_) throw std::logic_error("ChaseVideo::addStep after finish");
   if (rows.empty()) return;
   Step step;
@@ -96,7 +96,9 @@ void ChaseVideo::addStep(const std::vector<TimeseriesRow>& rows) {
   for (const auto& row : rows) step.by_law[row.guidance].push_back(row);
   for (auto& [law, law_rows] : step.by_law) {
     std::stable_sort(law_rows.begin(), law_rows.end(),
-                     [](const TimeseriesRow& a, const TimeseriesRow& b) { return a.uav < b.uav; });
+                     [](const record::TimeseriesRow& a, const record::TimeseriesRow& b) {
+                       return a.uav < b.uav;
+                     });
     for (const auto& row : law_rows) {
       auto& trail = trails_[law][row.uav];
       trail.emplace_back(row.t, Eigen::Vector2d(row.x, row.y));
@@ -139,11 +141,11 @@ PanelScene ChaseVideo::buildScene(const std::string& law, const Step& a, const S
   const auto ia = a.by_law.find(law);
   if (ia == a.by_law.end() || ia->second.empty()) return scene;
   const auto ib = b.by_law.find(law);
-  const std::vector<TimeseriesRow>& rows_a = ia->second;
-  const std::vector<TimeseriesRow>* rows_b = ib != b.by_law.end() ? &ib->second : nullptr;
+  const std::vector<record::TimeseriesRow>& rows_a = ia->second;
+  const std::vector<record::TimeseriesRow>* rows_b = ib != b.by_law.end() ? &ib->second : nullptr;
   const double w = b.t > a.t ? std::clamp((t - a.t) / (b.t - a.t), 0.0, 1.0) : 0.0;
 
-  auto partner = [&](const TimeseriesRow& ra) -> const TimeseriesRow& {
+  auto partner = [&](const record::TimeseriesRow& ra) -> const record::TimeseriesRow& {
     if (rows_b) {
       for (const auto& rb : *rows_b) {
         if (rb.uav == ra.uav) return rb;
@@ -153,15 +155,15 @@ PanelScene ChaseVideo::buildScene(const std::string& law, const Step& a, const S
   };
 
   // Target truth and the estimate (from the first UAV still flying: its fused track).
-  const TimeseriesRow* reference = &rows_a.front();
+  const record::TimeseriesRow* reference = &rows_a.front();
   for (const auto& r : rows_a) {
     if (!r.lost) {
       reference = &r;
       break;
     }
   }
-  const TimeseriesRow& ra = *reference;
-  const TimeseriesRow& rb = partner(ra);
+  const record::TimeseriesRow& ra = *reference;
+  const record::TimeseriesRow& rb = partner(ra);
   scene.target_position = lerp({ra.target_x, ra.target_y}, {rb.target_x, rb.target_y}, w);
   scene.target_velocity = lerp({ra.target_vx, ra.target_vy}, {rb.target_vx, rb.target_vy}, w);
   scene.target_heading = scene.target_velocity.norm() > 0.5
@@ -177,7 +179,7 @@ PanelScene ChaseVideo::buildScene(const std::string& law, const Step& a, const S
 
   const auto law_trails = trails_.find(law);
   for (const auto& row : rows_a) {
-    const TimeseriesRow& next = partner(row);
+    const record::TimeseriesRow& next = partner(row);
     UavScene uav;
     uav.index = row.uav;
     uav.position = lerp({row.x, row.y}, {next.x, next.y}, row.lost ? 0.0 : w);
@@ -213,16 +215,17 @@ void ChaseVideo::renderFrame(const Step& a, const Step& b, double t) {
   ++frames_;
 }
 
-std::vector<std::vector<TimeseriesRow>> groupByControlStep(const std::vector<TimeseriesRow>& rows) {
-  std::map<double, std::vector<TimeseriesRow>> by_time;
+std::vector<std::vector<record::TimeseriesRow>> groupByControlStep(
+    const std::vector<record::TimeseriesRow>& rows) {
+  std::map<double, std::vector<record::TimeseriesRow>> by_time;
   for (const auto& row : rows) by_time[row.t].push_back(row);
-  std::vector<std::vector<TimeseriesRow>> steps;
+  std::vector<std::vector<record::TimeseriesRow>> steps;
   steps.reserve(by_time.size());
   for (auto& [t, step] : by_time) steps.push_back(std::move(step));
   return steps;
 }
 
-std::vector<std::string> lawsInRecording(const std::vector<TimeseriesRow>& rows) {
+std::vector<std::string> lawsInRecording(const std::vector<record::TimeseriesRow>& rows) {
   std::vector<std::string> laws;
   for (const auto& row : rows) {
     if (std::find(laws.begin(), laws.end(), row.guidance) == laws.end())
@@ -238,9 +241,9 @@ int expectedFrameCount(double t_first, double t_last, const RenderOptions& optio
          1;
 }
 
-void renderRecording(const sumo_net::RoadNetwork& network, const std::vector<TimeseriesRow>& rows,
-                     const RenderOptions& options, double rd_m, std::vector<std::string> laws,
-                     std::unique_ptr<FrameSink> sink) {
+void renderRecording(const sumo_net::RoadNetwork& network,
+                     const std::vector<record::TimeseriesRow>& rows, const RenderOptions& options,
+                     double rd_m, std::vector<std::string> laws, std::unique_ptr<FrameSink> sink) {
   if (laws.empty()) laws = lawsInRecording(rows);
   if (rows.empty()) throw std::invalid_argument("render: the recording has no rows");
   ChaseVideo video(network, options, laws, rd_m, std::move(sink));

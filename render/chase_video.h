@@ -11,10 +11,10 @@
 
 #include <opencv2/core.hpp>
 
+#include "record/timeseries.h"
 #include "render/chase_renderer.h"
 #include "render/panel_scene.h"
 #include "render/render_options.h"
-#include "render/timeseries.h"
 #include "render/video_sink.h"
 #include "sumo_net/road_network.h"
 
@@ -33,7 +33,7 @@ class ChaseVideo {
   ChaseVideo& operator=(const ChaseVideo&) = delete;
 
   // All rows of one control step (every law, every UAV; one time). Steps must come in time order.
-  void addStep(const std::vector<TimeseriesRow>& rows);
+  void addStep(const std::vector<record::TimeseriesRow>& rows);
   // Renders the frame at the last step's time (when on the grid) and publishes the video.
   void finish();
 
@@ -43,7 +43,7 @@ class ChaseVideo {
  private:
   struct Step {
     double t = 0;
-    std::map<std::string, std::vector<TimeseriesRow>> by_law;  // rows sorted by UAV index
+    std::map<std::string, std::vector<record::TimeseriesRow>> by_law;  // rows sorted by UAV index
   };
   double frameTime(int index) const;
   void renderFrame(const Step& a, const Step& b, double t);
@@ -66,18 +66,20 @@ class ChaseVideo {
 };
 
 // Rows grouped by control step (time), in time order.
-std::vector<std::vector<TimeseriesRow>> groupByControlStep(const std::vector<TimeseriesRow>& rows);
+std::vector<std::vector<record::TimeseriesRow>> groupByControlStep(
+    const std::vector<record::TimeseriesRow>& rows);
 
 // The guidance laws of a recording, in order of first appearance.
-std::vector<std::string> lawsInRecording(const std::vector<TimeseriesRow>& rows);
+std::vector<std::string> lawsInRecording(const std::vector<record::TimeseriesRow>& rows);
 
 // Number of frames a recording spanning [t_first, t_last] gives.
 int expectedFrameCount(double t_first, double t_last, const RenderOptions& options);
 
 // Offline rendering of a recording: groups the rows into steps and feeds a ChaseVideo. laws empty:
 // every law in the recording, side by side.
-void renderRecording(const sumo_net::RoadNetwork& network, const std::vector<TimeseriesRow>& rows,
-                     const RenderOptions& options, double rd_m, std::vector<std::string> laws = {},
+void renderRecording(const sumo_net::RoadNetwork& network,
+                     const std::vector<record::TimeseriesRow>& rows, const RenderOptions& options,
+                     double rd_m, std::vector<std::string> laws = {},
                      std::unique_ptr<FrameSink> sink = nullptr);
 
 }  // namespace standoff::render

@@ -17,6 +17,7 @@
 namespace {
 
 using namespace standoff::render;
+using standoff::record::TimeseriesRow;
 
 // The bundled city when it can be read (set STANDOFF_BENCH_NET), else a synthetic grid.
 const standoff::sumo_net::RoadNetwork& network() {

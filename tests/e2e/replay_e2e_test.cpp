@@ -14,7 +14,7 @@
 #include <tinyxml2.h>
 
 #include "e2e/cli_harness.h"
-#include "render/timeseries.h"
+#include "record/timeseries.h"
 
 namespace standoff::test {
 namespace {
@@ -65,7 +65,7 @@ double worstReplayGap(const std::string& run_dir) {
   const long first_ms = fcd.begin()->first;
   double worst = 0;
   int compared = 0;
-  for (const auto& row : render::readTimeseries(run_dir + "/timeseries.csv")) {
+  for (const auto& row : record::readTimeseries(run_dir + "/timeseries.csv")) {
     if (row.uav != 0 || row.guidance != summary["guidance"].begin().key()) continue;
     const auto at = fcd.find(first_ms + std::lround(row.t * 1000));
     if (at == fcd.end()) return INFINITY;

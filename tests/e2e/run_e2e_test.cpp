@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "e2e/cli_harness.h"
-#include "render/timeseries.h"
+#include "record/timeseries.h"
 
 namespace standoff::test {
 namespace {
@@ -59,18 +59,18 @@ TEST(RunE2E, BothLawsOnTheBundledNetworkWriteTheContractOutputs) {
   for (const char* key : {"traffic", "estimation", "guidance", "render", "total"})
     EXPECT_TRUE(s["timing_s"].contains(key)) << key;
 
-  const auto rows = render::readTimeseries(dir + "/timeseries.csv");
+  const auto rows = record::readTimeseries(dir + "/timeseries.csv");
   EXPECT_EQ(rows.size(),
             2u * 2u * static_cast<size_t>(s["guidance"]["nmpc"]["steps"].get<int>() + 60));
-  EXPECT_EQ(readFile(dir + "/timeseries.csv").substr(0, render::timeseriesHeader().size()),
-            render::timeseriesHeader());
+  EXPECT_EQ(readFile(dir + "/timeseries.csv").substr(0, record::timeseriesHeader().size()),
+            record::timeseriesHeader());
   EXPECT_TRUE(fs::exists(dir + "/scenario.yaml"));
   EXPECT_TRUE(fs::exists(dir + "/sumo/run.sumocfg"));
   EXPECT_TRUE(fs::exists(dir + "/sumo/background.rou.xml"));
 }
 
 TEST(RunE2E, FlownCommandsStayInsideTheHardLimits) {
-  const auto rows = render::readTimeseries(bundledRun() + "/timeseries.csv");
+  const auto rows = record::readTimeseries(bundledRun() + "/timeseries.csv");
   for (const auto& r : rows) {
     ASSERT_LE(std::fabs(r.u_v - 40.0), 10.0 + 1e-9) << r.guidance << " t=" << r.t;
     ASSERT_LE(std::fabs(r.u_omega), 0.2 + 1e-9) << r.guidance << " t=" << r.t;
@@ -131,12 +131,12 @@ TEST(RunE2E, DifferentSeedGivesADifferentDrive) {
 
 TEST(RunE2E, TrajectoryReplayTracksTheRecordedTarget) {
   // Replay the target truth recorded by the SUMO run.
-  const auto rows = render::readTimeseries(bundledRun() + "/timeseries.csv");
+  const auto rows = record::readTimeseries(bundledRun() + "/timeseries.csv");
   std::string csv = "t,x,y\n";
   for (const auto& r : rows)
     if (r.guidance == "nmpc" && r.uav == 0)
-      csv += render::formatShortest(r.t) + "," + render::formatShortest(r.target_x) + "," +
-             render::formatShortest(r.target_y) + "\n";
+      csv += record::formatShortest(r.t) + "," + record::formatShortest(r.target_x) + "," +
+             record::formatShortest(r.target_y) + "\n";
   const std::string d = freshDir("trajectory");
   writeFile(d + "/drive.csv", csv);
   const CliResult r =
@@ -189,8 +189,8 @@ TEST(RunE2E, LossOfAUavIsReportedAndRecorded) {
     EXPECT_TRUE(f.contains("respace_time_s"));
   }
   // The lost UAV's rows stay in the recording, flagged and frozen where it was lost.
-  const auto rows = render::readTimeseries(d + "/timeseries.csv");
-  std::optional<render::TimeseriesRow> at_loss;
+  const auto rows = record::readTimeseries(d + "/timeseries.csv");
+  std::optional<record::TimeseriesRow> at_loss;
   for (const auto& row : rows) {
     if (row.guidance != "nmpc" || row.uav != 1) continue;
     EXPECT_EQ(row.lost, row.t >= 45 - 1e-6) << row.t;

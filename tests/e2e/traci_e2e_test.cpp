@@ -24,7 +24,7 @@
 #include <gtest/gtest.h>
 
 #include "e2e/cli_harness.h"
-#include "render/timeseries.h"
+#include "record/timeseries.h"
 
 namespace standoff::test {
 namespace {
@@ -163,7 +163,7 @@ void expectRefused(const CliResult& r, int code, const std::vector<std::string>&
 // rows to the next, over control.Ts. The rows' own times must be control.Ts apart too (a server
 // stepped too far per control step shows in either).
 double fastestTargetSpeed(const std::string& timeseries, double ts) {
-  const auto rows = render::readTimeseries(timeseries);
+  const auto rows = record::readTimeseries(timeseries);
   double fastest = 0;
   for (size_t i = 1; i < rows.size(); ++i) {
     if (rows[i].t == rows[i - 1].t) continue;  // another UAV's row of the same step

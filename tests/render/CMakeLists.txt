@@ -1,4 +1,3 @@
-standoff_test(render_timeseries_test SOURCES timeseries_test.cpp LIBS render)
 standoff_test(render_camera_test SOURCES camera_test.cpp LIBS render)
 standoff_test(render_chase_renderer_test SOURCES chase_renderer_test.cpp LIBS render)
 standoff_test(render_chase_video_test SOURCES chase_video_test.cpp LIBS render)

@@ -44,18 +44,19 @@ TEST(ChaseVideo, FramesFromTheCsvEqualFramesFromLiveSteps) {
   std::vector<cv::Mat> live;
   {
     ChaseVideo video(net, options, {"nmpc", "lvfg"}, 500, std::make_unique<CaptureSink>(&live));
-    for (const auto& step : groupByControlStep(rows)) video.addStep(roundTripThroughText(step));
+    for (const auto& step : groupByControlStep(rows))
+      video.addStep(record::roundTripThroughText(step));
     video.finish();
   }
 
   const std::string path = ::testing::TempDir() + "/render_chase_video_rows.csv";
   {
     std::ofstream out(path);
-    writeTimeseriesHeader(out);
-    for (const auto& row : rows) writeTimeseriesRow(out, row);
+    record::writeTimeseriesHeader(out);
+    for (const auto& row : rows) record::writeTimeseriesRow(out, row);
   }
   std::vector<cv::Mat> offline;
-  renderRecording(net, readTimeseries(path), options, 500, {},
+  renderRecording(net, record::readTimeseries(path), options, 500, {},
                   std::make_unique<CaptureSink>(&offline));
   std::remove(path.c_str());
 

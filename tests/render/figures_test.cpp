@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "record/timeseries.h"
 #include "render/synthetic_chase.h"
-#include "render/timeseries.h"
 
 namespace standoff::render {
 namespace {
@@ -24,9 +24,9 @@ TEST(Figures, ScriptWritesEveryExpectedPng) {
   ::mkdir(run_dir.c_str(), 0755);
   {
     std::ofstream out(run_dir + "/timeseries.csv");
-    writeTimeseriesHeader(out);
+    record::writeTimeseriesHeader(out);
     for (const auto& row : test::circlingRecording({"nmpc", "lvfg"}, 30))
-      writeTimeseriesRow(out, row);
+      record::writeTimeseriesRow(out, row);
   }
   writeFigures(run_dir, out_dir);
   for (const auto& name : figureFileNames()) {

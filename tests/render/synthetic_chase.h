@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "render/timeseries.h"
+#include "record/timeseries.h"
 #include "sumo_net/road_network.h"
 
 namespace standoff::render::test {
@@ -55,10 +55,10 @@ inline sumo_net::RoadNetwork gridNetwork(int blocks = 8, double spacing_m = 250)
 }
 
 // A target driving east along the avenue and two UAVs circling it at r_d with opposite phase.
-inline std::vector<TimeseriesRow> circlingRecording(const std::vector<std::string>& laws,
-                                                    double duration_s, double rd_m = 500,
-                                                    int uavs = 2) {
-  std::vector<TimeseriesRow> rows;
+inline std::vector<record::TimeseriesRow> circlingRecording(const std::vector<std::string>& laws,
+                                                            double duration_s, double rd_m = 500,
+                                                            int uavs = 2) {
+  std::vector<record::TimeseriesRow> rows;
   const double ts = 0.5, speed = 12, y = 1000;
   for (const auto& law : laws) {
     const double phase_offset = law == "lvfg" ? 0.4 : 0.0;
@@ -66,7 +66,7 @@ inline std::vector<TimeseriesRow> circlingRecording(const std::vector<std::strin
       const double t = ts * k;
       const double tx = 300 + speed * t;
       for (int u = 0; u < uavs; ++u) {
-        TimeseriesRow r;
+        record::TimeseriesRow r;
         r.guidance = law;
         r.t = t;
         r.uav = u;

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace standoff::render {
+namespace standoff::record {
 
 struct TimeseriesRow {
   // --- contract columns, in contract order ---
@@ -63,4 +63,4 @@ std::vector<TimeseriesRow> readTimeseries(std::istream& in, const std::string& s
 TimeseriesRow roundTripThroughText(const TimeseriesRow& row);
 std::vector<TimeseriesRow> roundTripThroughText(const std::vector<TimeseriesRow>& rows);
 
-}  // namespace standoff::render
+}  // namespace standoff::record

@@ -1,4 +1,4 @@
-#include "render/timeseries.h"
+#include "record/timeseries.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace standoff::render {
+namespace standoff::record {
 namespace {
 
 TimeseriesRow awkwardRow() {
@@ -188,4 +188,4 @@ TEST(Timeseries, MissingFileNamesThePath) {
 }
 
 }  // namespace
-}  // namespace standoff::render
+}  // namespace standoff::record

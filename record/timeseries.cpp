@@ -1,4 +1,4 @@
-#include "render/timeseries.h"
+#include "record/timeseries.h"
 
 #include <array>
 #include <charconv>
@@ -11,7 +11,7 @@
 #include <string_view>
 #include <system_error>
 
-namespace standoff::render {
+namespace standoff::record {
 namespace {
 
 enum class Kind { kText, kReal, kInteger, kFlag };
@@ -300,4 +300,4 @@ std::vector<TimeseriesRow> roundTripThroughText(const std::vector<TimeseriesRow>
   return readTimeseries(in, "<round trip>");
 }
 
-}  // namespace standoff::render
+}  // namespace standoff::record

@@ -1,0 +1,1 @@
+standoff_test(record_timeseries_test SOURCES timeseries_test.cpp LIBS record)
