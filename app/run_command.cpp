@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/video_renderer.h"
 #include "cosim/chase.h"
 #include "cosim/interrupt.h"
 #include "cosim/seed_text.h"
@@ -65,6 +66,7 @@ int execute(RunArgs& a) {
     r.notice = [](const std::string& note) {
       std::fprintf(stderr, "standoff: %s\n", note.c_str());
     };
+    r.renderer = chaseRenderer();
     if (a.check_only) {
       cosim::checkChaseRequest(r);
       return kExitOk;

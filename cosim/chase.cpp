@@ -30,8 +30,6 @@
 #include "cosim/team.h"
 #include "cosim/traffic_source.h"
 #include "record/timeseries.h"
-#include "render/chase_video.h"
-#include "render/figures.h"
 #include "sumo_net/road_network.h"
 
 namespace standoff::cosim {
@@ -105,7 +103,7 @@ const std::vector<std::string> kVideoExtensions = {".mp4", ".mkv", ".mov", ".avi
 // What runChase knows once every input is checked, before it touches the disk.
 struct PreparedChase {
   ResolvedInputs inputs;
-  std::optional<render::RenderOptions> video;
+  bool video = false;
 };
 
 // The one validation layer: `standoff run --check`, the batch preflight and the run all go
@@ -123,19 +121,11 @@ PreparedChase prepareChase(const ChaseRequest& r, const std::string& osm_cache_d
   if (!r.video.path.empty()) {
     checkOutputFile(r.video.path, "--video", kVideoExtensions, r.out_dir);
     if (!r.video.frames_dir.empty()) checkOutputDirectory(r.video.frames_dir, "--frames");
-    render::RenderOptions ro;
-    ro.output_path = r.video.path;
-    ro.width = r.video.width;
-    ro.height = r.video.height;
-    ro.fps = r.video.fps;
-    ro.speed = r.video.speed;
-    ro.frames_dir = r.video.frames_dir;
-    if (r.video.whole_network) ro.camera = render::CameraMode::kWholeNetwork;
-    std::string bad = ro.validate();
-    // The frame count is known before the run: refuse millions of frames (or none) now.
-    if (bad.empty()) bad = ro.validateFrameCount(r.duration_s);
-    if (!bad.empty()) throw InputError("--video: " + bad);
-    p.video = ro;
+    if (!r.renderer.check_video || !r.renderer.start_video)
+      throw InputError("--video: this program has no video renderer");
+    if (const std::string bad = r.renderer.check_video(r.video, r.duration_s); !bad.empty())
+      throw InputError("--video: " + bad);
+    p.video = true;
   }
   p.inputs = resolveInputs(r, osm_cache_dir);
   if (r.notice && !p.inputs.target_note.empty()) r.notice(p.inputs.target_note);
@@ -177,7 +167,7 @@ class MetricsObserver : public ChaseObserver {
 // The run's record: timeseries.csv rows, and the live video drawn from the same rows.
 class RecordObserver : public ChaseObserver {
  public:
-  RecordObserver(const ChaseRequest& r, std::ostream& ts, render::ChaseVideo* video)
+  RecordObserver(const ChaseRequest& r, std::ostream& ts, LiveVideo* video)
       : request_(r), ts_(ts), video_(video) {}
   void onStep(const ChaseStep& step) override {
     rows_.clear();
@@ -198,7 +188,7 @@ class RecordObserver : public ChaseObserver {
     if (!video_) return;
     const auto tv = Clock::now();
     try {
-      video_->addStep(record::roundTripThroughText(rows_));
+      video_->addStep(rows_);
     } catch (const std::exception& e) {
       // The encoder died (a full disk, a killed ffmpeg): the outputs cannot be written.
       throw OutputError("--video " + request_.video.path + ": " + e.what());
@@ -210,7 +200,7 @@ class RecordObserver : public ChaseObserver {
  private:
   const ChaseRequest& request_;
   std::ostream& ts_;
-  render::ChaseVideo* video_;
+  LiveVideo* video_;
   std::vector<record::TimeseriesRow> rows_;
   double render_s_ = 0;
 };
@@ -311,18 +301,17 @@ nlohmann::json summaryJson(const ChaseRequest& r, const ResolvedInputs& in,
   return summary;
 }
 
-std::unique_ptr<render::ChaseVideo> startVideo(const PreparedChase& p, const ChaseRequest& r,
-                                               RunFolder& folder) {
+std::unique_ptr<LiveVideo> startVideo(const PreparedChase& p, const ChaseRequest& r,
+                                      RunFolder& folder) {
   if (!p.video) return nullptr;
   // The video is encoded into the staging folder and published with the other outputs.
-  render::RenderOptions ro = *p.video;
-  ro.output_path = folder.staged("chase.mp4").string();
   const fs::path wanted = fs::absolute(r.video.path).lexically_normal();
   if (wanted != folder.dir() / "chase.mp4") folder.publishElsewhere("chase.mp4", wanted);
   std::vector<std::string> names;
   for (Law law : r.laws) names.push_back(lawName(law));
   try {
-    return std::make_unique<render::ChaseVideo>(*p.inputs.network, ro, names, r.scenario.rd);
+    return r.renderer.start_video(*p.inputs.network, r.video, folder.staged("chase.mp4").string(),
+                                  names, r.scenario.rd);
   } catch (const std::exception& e) {
     throw OutputError(std::string("--video: ") + e.what());
   }
@@ -369,7 +358,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
   for (Law law : r.laws) teams.emplace_back(s, law, placement, r.seed);
 
   if (p.video && !in.network) throw InputError("--video needs a road network (give --net)");
-  std::unique_ptr<render::ChaseVideo> video = startVideo(p, r, folder);
+  std::unique_ptr<LiveVideo> video = startVideo(p, r, folder);
   std::ofstream ts(folder.staged("timeseries.csv"), std::ios::trunc);
   if (!ts) throw OutputError("--out " + r.out_dir + ": cannot write timeseries.csv");
   record::writeTimeseriesHeader(ts);
@@ -419,7 +408,8 @@ nlohmann::json runChase(const ChaseRequest& r) {
   if (r.figures) {
     const auto tf = Clock::now();
     try {
-      render::writeFigures(folder.staging().string(), folder.staged("figures").string());
+      if (!r.renderer.write_figures) throw std::runtime_error("this program draws no figures");
+      r.renderer.write_figures(folder.staging().string(), folder.staged("figures").string());
     } catch (const std::exception& e) {
       summary["figures_error"] = e.what();
     }

@@ -12,17 +12,9 @@
 #include "cosim/errors.h"
 #include "cosim/scenario.h"
 #include "cosim/uav_agent.h"
+#include "cosim/video_seam.h"
 
 namespace standoff::cosim {
-
-struct VideoRequest {
-  std::string path;  // empty: no video
-  int width = 1280, height = 720;
-  double fps = 30;
-  double speed = 4;  // simulated seconds per video second
-  std::string frames_dir;
-  bool whole_network = false;
-};
 
 // Longest --duration (11.6 days of simulated time): beyond it the step counters, the background
 // trips and the recorded timeseries would grow without a useful bound.
@@ -40,6 +32,9 @@ struct ChaseRequest {
   std::string out_dir;
   VideoRequest video;
   bool figures = false;
+  // Draws the video and the figures (the app plugs in render/); needed only when they are asked
+  // for.
+  Renderer renderer;
   bool progress = true;  // progress on stderr
   // Told what the user should know about how their inputs were read (e.g. "--target F is a
   // flow; following its first vehicle, F.0"); the library itself never prints.
