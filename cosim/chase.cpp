@@ -319,13 +319,10 @@ std::unique_ptr<LiveVideo> startVideo(const PreparedChase& p, const ChaseRequest
 
 }  // namespace
 
-nlohmann::json runChase(const ChaseRequest& r) {
-  Timing timing;
-  const Scenario& s = r.scenario;
-  PreparedChase p = prepareChase(r, "");
-  ResolvedInputs& in = p.inputs;
+namespace {
 
-  RunFolder folder(r.out_dir);
+// DIR/sumo as the run starts: the staged folder, holding a cached --osm conversion.
+fs::path startSumoFolder(const ChaseRequest& r, ResolvedInputs& in, RunFolder& folder) {
   const fs::path sumo_dir = folder.staged("sumo");
   std::error_code ec;
   fs::create_directories(sumo_dir, ec);
@@ -336,11 +333,13 @@ nlohmann::json runChase(const ChaseRequest& r) {
     folder.carryOver(in.net_path, "sumo/" + name);
     in.net_path = (sumo_dir / name).string();
   }
-  writeFileAtomically(folder.staged("scenario.yaml").string(), scenarioToYaml(s));
+  return sumo_dir;
+}
 
-  std::vector<std::string> generated_routes;
+std::unique_ptr<TrafficSource> startTraffic(const ChaseRequest& r, ResolvedInputs& in,
+                                            const fs::path& sumo_dir,
+                                            std::vector<std::string>& generated_routes) {
   std::unique_ptr<TrafficSource> source;
-  auto t0 = Clock::now();
   try {
     source = makeTrafficSource(r, in, sumo_dir, generated_routes);
     source->start();
@@ -348,12 +347,70 @@ nlohmann::json runChase(const ChaseRequest& r) {
   } catch (const TrafficInputError& e) {
     throw InputError(e.what());
   }
-  timing.traffic += secondsSince(t0);
+  return source;
+}
 
+// DIR/sumo/run.sumocfg and the target's route: plain `sumo -c` replays the traffic.
+void writeReplay(const ChaseRequest& r, const ResolvedInputs& in, const TrafficSource& source,
+                 const fs::path& sumo_dir, const std::vector<std::string>& generated_routes,
+                 double sumo_end) {
+  if (source.sourceName() == "trajectory" || in.net_path.empty()) return;
+  // A TraCI server ran at its own step, not the configuration's or control.sumo_step_s.
+  const double step_s = in.server_step_s > 0 ? in.server_step_s : in.sumo_step_s;
+  ReplaySpec replay{
+      in.net_path, in.user_additionals,           in.user_routes, step_s, in.sumo_begin_s,
+      sumo_end,    r.scenario.time_to_teleport_s, r.seed};
+  for (const auto& g : generated_routes) replay.routes.push_back(g);
+  if (r.target.empty()) {
+    writeTargetRoute(sumo_dir / "target.rou.xml", source);
+    replay.routes.push_back((sumo_dir / "target.rou.xml").string());
+  }
+  writeReplayConfig(sumo_dir, replay);
+}
+
+void finishVideo(const ChaseRequest& r, LiveVideo* video, Timing& timing) {
+  if (!video) return;
+  const auto tv = Clock::now();
+  try {
+    video->finish();
+  } catch (const std::exception& e) {
+    throw OutputError("--video " + r.video.path + ": " + e.what());
+  }
+  timing.render += secondsSince(tv);
+}
+
+// The figures are an extra: when they cannot be drawn the run still succeeds, and says why.
+void drawFigures(const ChaseRequest& r, const RunFolder& folder, nlohmann::json& summary,
+                 Timing& timing) {
+  if (!r.figures) return;
+  const auto tf = Clock::now();
+  try {
+    if (!r.renderer.write_figures) throw std::runtime_error("this program draws no figures");
+    r.renderer.write_figures(folder.staging().string(), folder.staged("figures").string());
+  } catch (const std::exception& e) {
+    summary["figures_error"] = e.what();
+  }
+  timing.render += secondsSince(tf);
+}
+
+}  // namespace
+
+nlohmann::json runChase(const ChaseRequest& r) {
+  Timing timing;
+  const Scenario& s = r.scenario;
+  PreparedChase p = prepareChase(r, "");
+  ResolvedInputs& in = p.inputs;
+  RunFolder folder(r.out_dir);
+  const fs::path sumo_dir = startSumoFolder(r, in, folder);
+  writeFileAtomically(folder.staged("scenario.yaml").string(), scenarioToYaml(s));
+
+  std::vector<std::string> generated_routes;
+  auto t0 = Clock::now();
+  const std::unique_ptr<TrafficSource> source = startTraffic(r, in, sumo_dir, generated_routes);
+  timing.traffic += secondsSince(t0);
   // Every law starts from the same placement around the target's first position.
-  const TargetTruth first = source->current();
   const auto placement =
-      initialPlacement(first.position, s, deriveSeed(r.seed, SeedStream::Placement));
+      initialPlacement(source->current().position, s, deriveSeed(r.seed, SeedStream::Placement));
   std::vector<Team> teams;
   for (Law law : r.laws) teams.emplace_back(s, law, placement, r.seed);
 
@@ -378,43 +435,14 @@ nlohmann::json runChase(const ChaseRequest& r) {
   source->close();
   ts.close();
   if (!ts) throw OutputError("timeseries.csv: write failed (disk full?)");
-  if (video) {
-    const auto tv = Clock::now();
-    try {
-      video->finish();
-    } catch (const std::exception& e) {
-      throw OutputError("--video " + r.video.path + ": " + e.what());
-    }
-    timing.render += secondsSince(tv);
-  }
-
-  if (source->sourceName() != "trajectory" && !in.net_path.empty()) {
-    // A TraCI server ran at its own step, not the configuration's or control.sumo_step_s.
-    const double step_s = in.server_step_s > 0 ? in.server_step_s : in.sumo_step_s;
-    ReplaySpec replay{in.net_path, in.user_additionals,  in.user_routes, step_s, in.sumo_begin_s,
-                      sumo_end,    s.time_to_teleport_s, r.seed};
-    for (const auto& g : generated_routes) replay.routes.push_back(g);
-    if (r.target.empty()) {
-      writeTargetRoute(sumo_dir / "target.rou.xml", *source);
-      replay.routes.push_back((sumo_dir / "target.rou.xml").string());
-    }
-    writeReplayConfig(sumo_dir, replay);
-  }
+  finishVideo(r, video.get(), timing);
+  writeReplay(r, in, *source, sumo_dir, generated_routes, sumo_end);
 
   double estimation_s = 0;
   for (const Team& team : teams) estimation_s += team.estimationSeconds();
   nlohmann::json summary = summaryJson(r, in, *source, loop, drive, teams, measured);
   summary["network"]["path"] = folder.publishedPath(in.net_path);
-  if (r.figures) {
-    const auto tf = Clock::now();
-    try {
-      if (!r.renderer.write_figures) throw std::runtime_error("this program draws no figures");
-      r.renderer.write_figures(folder.staging().string(), folder.staged("figures").string());
-    } catch (const std::exception& e) {
-      summary["figures_error"] = e.what();
-    }
-    timing.render += secondsSince(tf);
-  }
+  drawFigures(r, folder, summary, timing);
   summary["timing_s"] = {{"traffic", timing.traffic},
                          {"estimation", estimation_s},
                          {"guidance", timing.guidance},
