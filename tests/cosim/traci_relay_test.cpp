@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/loopback.h"
+
 namespace standoff::cosim {
 namespace {
 
@@ -23,15 +25,8 @@ namespace {
 class FakeServer {
  public:
   explicit FakeServer(std::function<void(int)> serve) {
-    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
-    EXPECT_EQ(::listen(fd_, 1), 0);
-    socklen_t len = sizeof addr;
-    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len);
-    port_ = ntohs(addr.sin_port);
+    fd_ = test::listenOnLoopback(1, port_);
+    EXPECT_GE(fd_, 0);
     thread_ = std::thread([this, serve] {
       const int c = ::accept(fd_, nullptr, nullptr);
       if (c < 0) return;

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "e2e/cli_harness.h"
+#include "support/loopback.h"
 
 namespace standoff::test {
 namespace {
@@ -81,16 +82,10 @@ TEST_F(BadInput, ClosedTraciPortGivesUpWithinSeconds) {
 
 TEST_F(BadInput, SilentTraciServerGivesUpWithinSeconds) {
   // A port that accepts connections (the kernel completes them from the backlog) but never speaks.
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
-  ASSERT_EQ(::listen(fd, 4), 0);
-  socklen_t len = sizeof addr;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
-  expectRejected("run --traci 127.0.0.1:" + std::to_string(ntohs(addr.sin_port)), {2, "no answer"},
-                 out());
+  int port = 0;
+  const int fd = listenOnLoopback(4, port);
+  ASSERT_GE(fd, 0);
+  expectRejected("run --traci 127.0.0.1:" + std::to_string(port), {2, "no answer"}, out());
   ::close(fd);
 }
 

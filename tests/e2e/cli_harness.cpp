@@ -33,10 +33,10 @@ std::string freshDir(const std::string& name) {
   return dir;
 }
 
-CliResult runStandoff(const std::string& args) {
+CliResult runStandoff(const std::string& args, const std::string& shell_prefix) {
   const std::string err_path = freshDir("stderr") + "/stderr.txt";
-  const std::string cmd =
-      std::string(STANDOFF_BINARY) + " " + args + " </dev/null >/dev/null 2>" + err_path;
+  const std::string cmd = shell_prefix + std::string(STANDOFF_BINARY) + " " + args +
+                          " </dev/null >/dev/null 2>" + err_path;
   const int status = std::system(cmd.c_str());
   CliResult r;
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);

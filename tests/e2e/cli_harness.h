@@ -12,8 +12,9 @@ struct CliResult {
   std::string err;  // stderr
 };
 
-// `args` is appended to the binary's path and run through the shell.
-CliResult runStandoff(const std::string& args);
+// `args` is appended to the binary's path and run through the shell, after `shell_prefix`
+// (e.g. "ulimit -v 4000000; ").
+CliResult runStandoff(const std::string& args, const std::string& shell_prefix = "");
 // A fresh, empty directory under the test temp dir.
 std::string freshDir(const std::string& name);
 std::string readFile(const std::string& path);

@@ -25,6 +25,7 @@
 
 #include "e2e/cli_harness.h"
 #include "record/timeseries.h"
+#include "support/loopback.h"
 
 namespace standoff::test {
 namespace {
@@ -90,15 +91,8 @@ class SumoServer {
 class FakePeer {
  public:
   explicit FakePeer(std::function<void(int)> behave) {
-    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
-    EXPECT_EQ(::listen(fd_, 4), 0);
-    socklen_t len = sizeof addr;
-    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len);
-    port_ = ntohs(addr.sin_port);
+    fd_ = listenOnLoopback(4, port_);
+    EXPECT_GE(fd_, 0);
     thread_ = std::thread([this, behave] {
       const int c = ::accept(fd_, nullptr, nullptr);
       if (c < 0) return;
@@ -130,17 +124,7 @@ void sendBytes(int fd, const std::string& bytes) {
 }
 
 // Runs standoff under a 4 GB address-space limit, so that a gigabyte allocation fails loudly.
-CliResult runBounded(const std::string& args) {
-  const std::string err_path = freshDir("stderr") + "/stderr.txt";
-  const std::string cmd = "ulimit -v 4000000; " + std::string(STANDOFF_BINARY) + " " + args +
-                          " </dev/null >/dev/null 2>" + err_path;
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-  r.signalled = WIFSIGNALED(status) || r.exit_code > 128;
-  r.err = readFile(err_path);
-  return r;
-}
+CliResult runBounded(const std::string& args) { return runStandoff(args, "ulimit -v 4000000; "); }
 
 // Short chases on the small grid: the target needs only a short route, the metrics a short
 // warm-up.
