@@ -53,6 +53,15 @@ class NmpcController {
                       PositionSequence& out) const {
     predictPositions(partner_state, partner_shifted, options_.horizon, model(), out);
   }
+  // The same from a message as it arrived: the partner's plan as sent (not yet shifted) and the
+  // message's age in control steps, which the partner is rolled past (predictPartnerPositions;
+  // with age 0 and plan of N columns, exactly the overload above on the shifted plan). A
+  // partner without a plan flies (v0, 0).
+  void predictPartner(const UavState& partner_state, const ControlSequence& partner_plan,
+                      int age_steps, PositionSequence& out) const {
+    predictPartnerPositions(partner_state, partner_plan, age_steps, options_.horizon, model(),
+                            Control(options_.v0, 0.0), out);
+  }
 
   // Access for tests and diagnostics (cost, gradient, predicted trajectory).
   NmpcObjective& objective() { return objective_; }

@@ -31,6 +31,21 @@ void predictPositions(const UavState& x0, const ControlSequence& controls, int h
   }
 }
 
+void predictPartnerPositions(const UavState& state, const ControlSequence& plan, int age_steps,
+                             int horizon, const PredictionModel& model, const Control& no_plan,
+                             PositionSequence& out) {
+  out.resize(2, horizon + 1);
+  const int age = std::max(0, age_steps);
+  const int last = static_cast<int>(plan.cols()) - 1;
+  UavState x = state;
+  for (int k = 0;; ++k) {
+    if (k >= age) out.col(k - age) = x.head<2>();
+    if (k == age + horizon) break;
+    const Control u = last < 0 ? no_plan : Control(plan.col(std::min(k + 1, last)));
+    x = model.step(x, u);
+  }
+}
+
 void shiftControls(ControlSequence& controls) {
   const int n = static_cast<int>(controls.cols());
   for (int k = 0; k + 1 < n; ++k) controls.col(k) = controls.col(k + 1);

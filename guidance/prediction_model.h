@@ -40,6 +40,16 @@ struct PredictionModel {
 void predictPositions(const UavState& x0, const ControlSequence& controls, int horizon,
                       const PredictionModel& model, PositionSequence& out);
 
+// Positions k = 0..horizon from now of a partner that sent `state` and `plan` (its controls, u0
+// first) age_steps ago (a negative age counts as 0). The plan was computed one step before it
+// was sent, so it is shifted by one (eq. 58); the partner is rolled forward past the age, the
+// plan's last control held; a partner without a plan flies `no_plan`. With age 0 this is
+// predictPositions over the shifted plan. `out` is resized to 2 x (horizon + 1); it does not
+// allocate when already that size.
+void predictPartnerPositions(const UavState& state, const ControlSequence& plan, int age_steps,
+                             int horizon, const PredictionModel& model, const Control& no_plan,
+                             PositionSequence& out);
+
 // The warm start of eq. 58: {u1, ..., u_{N-1}, u_{N-1}}. In place, no allocation.
 void shiftControls(ControlSequence& controls);
 
