@@ -12,9 +12,12 @@ add_library(cosim STATIC
   chase.cpp
   fault_metrics.cpp
   interrupt.cpp
+  law_registry.cpp
   libsumo_source.cpp
   link.cpp
+  lvfg_law.cpp
   metrics.cpp
+  nmpc_law.cpp
   placement.cpp
   replay_files.cpp
   run_folder.cpp

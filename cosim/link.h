@@ -2,12 +2,18 @@
 // The communication link between UAV agents. An agent knows of its partners only what the link
 // delivered: the paper's decentralised structure made explicit, so that delay and loss can be
 // simulated. The ideal link (no delay, no loss) is the paper's assumption.
+//
+// Messages in flight live in slots that are reused once delivered, made up front for as many
+// messages as a team whose agents collect every step can have in flight ((delay_steps + 1) n
+// (n - 1)), and a delivery is copied into buffers sized for the team: send() and deliver() do not
+// touch the heap.
 #include <cstdint>
 #include <random>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "guidance/prediction_model.h"
 #include "tracking/types.h"
 
 namespace standoff::cosim {
@@ -17,7 +23,7 @@ struct AgentMessage {
   int sender = -1;
   int sent_step = -1;                 // control step at which it was sent
   Eigen::Matrix<double, 5, 1> state;  // sender's UAV state (x, y, psi, v, omega)
-  std::vector<Eigen::Vector2d> plan;  // sender's last optimal control sequence (u0 first)
+  guidance::ControlSequence plan;     // sender's last optimal control sequence (column 0 = u0)
   bool has_track = false;             // false until the sender's EKF has a track
   tracking::Track track;              // sender's local (unfused) target track
 };
@@ -33,30 +39,40 @@ struct LinkOptions {
 
 class Link {
  public:
-  Link(int agents, const LinkOptions& options, uint64_t seed);
+  // plan_steps: the length of the plans the messages carry (the horizon), so that the link's
+  // buffers are sized for them up front.
+  Link(int agents, const LinkOptions& options, uint64_t seed, int plan_steps = 0);
 
   // Hands a message to the link at `step`.
   void send(const AgentMessage& message, int step);
-  // The messages that arrive at `receiver` at `step` (at most one per sender, the newest).
-  std::vector<AgentMessage> deliver(int receiver, int step);
+  // The messages that arrive at `receiver` at `step`: at most one per sender, the newest, in
+  // sender order. The pointers stay valid until the next deliver().
+  const std::vector<const AgentMessage*>& deliver(int receiver, int step);
   // Stop carrying anything to or from this agent (a lost UAV).
   void silence(int agent);
 
  private:
   bool drawLoss(int sender, int receiver);
+  AgentMessage& freeSlot(int receiver, int arrival_step);
 
   struct InFlight {
     AgentMessage message;
-    int receiver;
-    int arrival_step;
+    int receiver = -1;
+    int arrival_step = 0;
+    bool busy = false;
   };
   int agents_;
   LinkOptions options_;
+  int plan_steps_;
   std::mt19937_64 rng_;
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
-  std::vector<InFlight> in_flight_;
+  std::vector<InFlight> slots_;
   std::vector<bool> silenced_;
   std::vector<char> bad_;  // burst state of each (sender, receiver) channel
+  // deliver()'s buffers: the newest arrived slot of each sender, its copy, and the answer.
+  std::vector<int> newest_;
+  std::vector<AgentMessage> delivered_;
+  std::vector<const AgentMessage*> delivery_;
 };
 
 }  // namespace standoff::cosim

@@ -89,7 +89,7 @@ Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& in
            uint64_t seed)
     : law_(law),
       link_(s.uavs, LinkOptions{s.link_delay_steps, s.link_loss_probability, s.link_burst_length},
-            deriveSeed(seed, SeedStream::Link)),
+            deriveSeed(seed, SeedStream::Link), s.nmpc_horizon),
       lost_(s.uavs, false),
       fault_uav_(s.fault_uav),
       fault_step_(faultStep(s.fault_at_s, s.Ts)) {
@@ -98,6 +98,7 @@ Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& in
     agents_.emplace_back(agentConfig(s, law, i), initial[i],
                          deriveSeed(seed, SeedStream::Radar, i));
   decisions_.resize(s.uavs);
+  outbox_.plan.setZero(2, s.nmpc_horizon);
 }
 
 const std::vector<AgentDecision>& Team::decide(int step, const Eigen::Vector2d& target_true) {
@@ -108,8 +109,11 @@ const std::vector<AgentDecision>& Team::decide(int step, const Eigen::Vector2d& 
   }
   for (UavAgent& a : agents_)
     if (!lost_[a.id()]) a.sense(target_true);
-  for (const UavAgent& a : agents_)
-    if (!lost_[a.id()]) link_.send(a.message(step), step);
+  for (const UavAgent& a : agents_) {
+    if (lost_[a.id()]) continue;
+    a.writeMessage(step, outbox_);
+    link_.send(outbox_, step);
+  }
   double guidance_s = 0;
   for (UavAgent& a : agents_) {
     if (lost_[a.id()]) continue;  // its last decision stays, for the record

@@ -1,6 +1,8 @@
 #pragma once
 // A team of UAV agents flying one guidance law, and the link between them. One control step:
 // every agent senses, all send, each receives what the link delivers, decides, then all fly.
+// A control step does not touch the heap: every buffer is sized for the team and the horizon
+// when the team is made.
 // The scenario's fault removes one UAV at a control step: from then on it neither senses,
 // transmits, decides nor flies (it stays where it was lost); the others only notice its silence.
 #include <cstdint>
@@ -39,6 +41,7 @@ class Team {
   Law law_;
   std::vector<UavAgent> agents_;
   Link link_;
+  AgentMessage outbox_;  // the message being sent, sized for the horizon once
   std::vector<AgentDecision> decisions_;
   std::vector<bool> lost_;
   int fault_uav_ = -1;

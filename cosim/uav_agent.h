@@ -1,38 +1,21 @@
 #pragma once
 // One UAV of the team: its own radar, EKF, fusion and guidance. It knows its partners only
 // through the messages the link delivered (the paper's decentralised structure, Fig. 2).
+// Everything decide() works in is sized at construction for the team and the horizon: a control
+// step does not touch the heap.
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "cosim/agent_config.h"
+#include "cosim/guidance_law.h"
 #include "cosim/link.h"
 #include "cosim/team_view.h"
-#include "guidance/lvfg.h"
-#include "guidance/nmpc_controller.h"
 #include "guidance/uav_model.h"
 #include "tracking/ekf.h"
 #include "tracking/radar.h"
 
 namespace standoff::cosim {
-
-enum class Law { Nmpc, Lvfg };
-const char* lawName(Law law);
-
-struct AgentConfig {
-  Law law = Law::Nmpc;
-  int id = 0;  // slot number; slots are numbered counter-clockwise round the circle
-  int team_size = 2;
-  int timeout_steps = 6;  // a partner silent for more control steps is taken as lost
-  double Ts = 0.5;
-  tracking::EkfOptions ekf;
-  tracking::RadarOptions radar;
-  bool fusion = true;
-  guidance::NmpcOptions nmpc;
-  guidance::LvfgOptions lvfg;
-  guidance::AircraftLimits limits;
-  guidance::UavDynamics dynamics;
-  int truth_substeps = 10;
-};
 
 // What the agent decided this step, for the recorder and the metrics.
 struct AgentDecision {
@@ -40,8 +23,13 @@ struct AgentDecision {
   guidance::Control flown{0, 0};    // what the aircraft flies over the next Ts
   double solve_us = 0;              // wall time of the guidance computation
   int iterations = 0;
+  // The guidance solver's verdict this step. LVFG, and the nominal orbit flown before any
+  // estimate exists, have no solver to fail: Converged.
+  guidance::SolveStatus status = guidance::SolveStatus::Converged;
   bool has_estimate = false;
   tracking::Track fused;  // the track the guidance used
+
+  bool converged() const { return status == guidance::SolveStatus::Converged; }
 };
 
 class UavAgent {
@@ -52,8 +40,10 @@ class UavAgent {
   void sense(const Eigen::Vector2d& target_true);
   // What this agent sends at `step`: its state, its last plan, its local track.
   AgentMessage message(int step) const;
+  // The same into `out`; no allocation once out's plan has the horizon's size.
+  void writeMessage(int step, AgentMessage& out) const;
   // Keeps the newest message of each partner (and so learns who is still alive).
-  void receive(const std::vector<AgentMessage>& messages);
+  void receive(const std::vector<const AgentMessage*>& messages);
   // Fusion, prediction over the horizon and the guidance law.
   AgentDecision decide(int step);
   // Flies the decided command over one control period.
@@ -71,22 +61,21 @@ class UavAgent {
   // A partner this agent has a message of and still takes as alive.
   bool heard(int slot) const;
   tracking::Track partnerTrackNow(const AgentMessage& m, int step) const;
-  void predictPartnerPositions(const AgentMessage& m, int step,
-                               guidance::PositionSequence& out) const;
-  AgentDecision decideNmpc(const tracking::Track& fused);
-  AgentDecision decideLvfg(const tracking::Track& fused, int step);
 
   AgentConfig config_;
   guidance::UavState state_;
   tracking::Radar radar_;
   tracking::Ekf ekf_;
-  std::unique_ptr<guidance::NmpcController> nmpc_;
-  guidance::ControlSequence plan_;
-  std::vector<std::optional<AgentMessage>> latest_;  // by sender
+  std::unique_ptr<GuidanceLaw> law_;
+  std::vector<AgentMessage> latest_;  // by sender, the newest message; valid where has_latest_
+  std::vector<char> has_latest_;
   TeamView view_;
   bool measured_ = false;
   std::optional<double> last_range_;
-  int step_ = 0;
+  // Workspace of decide(), sized once.
+  std::vector<const AgentMessage*> heard_;  // by slot: latest_ of a heard partner, else nullptr
+  std::vector<tracking::Track> partner_tracks_;
+  guidance::PositionSequence target_positions_;
 };
 
 }  // namespace standoff::cosim

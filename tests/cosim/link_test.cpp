@@ -31,7 +31,7 @@ TEST(Link, DelayHoldsMessagesForThatManySteps) {
   EXPECT_TRUE(link.deliver(1, 1).empty());
   const auto got = link.deliver(1, 2);
   ASSERT_EQ(got.size(), 1u);
-  EXPECT_EQ(got[0].sent_step, 0);
+  EXPECT_EQ(got[0]->sent_step, 0);
 }
 
 TEST(Link, OnlyTheNewestMessageOfASenderIsDelivered) {
@@ -40,7 +40,7 @@ TEST(Link, OnlyTheNewestMessageOfASenderIsDelivered) {
   link.send(from(0, 1), 1);
   const auto got = link.deliver(1, 3);
   ASSERT_EQ(got.size(), 1u);
-  EXPECT_EQ(got[0].sent_step, 1);
+  EXPECT_EQ(got[0]->sent_step, 1);
 }
 
 TEST(Link, LossRateMatchesTheProbabilityAndIsSeeded) {
@@ -108,7 +108,37 @@ TEST(Link, SilencedAgentNeitherSendsNorReceives) {
   EXPECT_TRUE(link.deliver(2, 0).empty());
   const auto got = link.deliver(1, 0);
   ASSERT_EQ(got.size(), 1u);
-  EXPECT_EQ(got[0].sender, 0);
+  EXPECT_EQ(got[0]->sender, 0);
+}
+
+TEST(Link, DeliversOnePerSenderInSenderOrderWithTheWholeMessage) {
+  Link link(4, LinkOptions{1, 0.0}, 1, 3);
+  for (int sender : {3, 0, 2}) {
+    AgentMessage m = from(sender, 4);
+    m.plan = guidance::ControlSequence::Constant(2, 3, sender + 0.5);
+    m.has_track = true;
+    m.track.x.setConstant(sender);
+    link.send(m, 4);
+  }
+  const auto got = link.deliver(1, 5);
+  ASSERT_EQ(got.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    const int sender = std::vector<int>{0, 2, 3}[i];
+    EXPECT_EQ(got[i]->sender, sender);
+    EXPECT_EQ(got[i]->plan, guidance::ControlSequence::Constant(2, 3, sender + 0.5));
+    EXPECT_TRUE(got[i]->has_track);
+    EXPECT_EQ(got[i]->track.x, tracking::TargetVector::Constant(sender));
+  }
+}
+
+TEST(Link, AReceiverThatDoesNotCollectEveryStepStillGetsTheNewest) {
+  // More messages pile up than a team that collects every step ever has in flight.
+  Link link(2, LinkOptions{}, 1, 2);
+  for (int k = 0; k < 10; ++k) link.send(from(0, k), k);
+  const auto got = link.deliver(1, 9);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0]->sent_step, 9);
+  EXPECT_TRUE(link.deliver(1, 10).empty());  // the older ones left the link with it
 }
 
 }  // namespace

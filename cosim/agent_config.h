@@ -1,0 +1,31 @@
+#pragma once
+// The options of one UAV agent: its slot, its team, and the options of each module it runs.
+#include "guidance/lvfg.h"
+#include "guidance/nmpc_options.h"
+#include "guidance/uav_model.h"
+#include "tracking/ekf.h"
+#include "tracking/radar.h"
+
+namespace standoff::cosim {
+
+// The guidance laws the registry (cosim/law_registry.h) knows; the key of a law's registration.
+enum class Law { Nmpc, Lvfg };
+const char* lawName(Law law);
+
+struct AgentConfig {
+  Law law = Law::Nmpc;
+  int id = 0;  // slot number; slots are numbered counter-clockwise round the circle
+  int team_size = 2;
+  int timeout_steps = 6;  // a partner silent for more control steps is taken as lost
+  double Ts = 0.5;
+  tracking::EkfOptions ekf;
+  tracking::RadarOptions radar;
+  bool fusion = true;
+  guidance::NmpcOptions nmpc;
+  guidance::LvfgOptions lvfg;
+  guidance::AircraftLimits limits;
+  guidance::UavDynamics dynamics;
+  int truth_substeps = 10;
+};
+
+}  // namespace standoff::cosim

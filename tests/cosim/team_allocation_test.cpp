@@ -1,0 +1,77 @@
+// A control step of the team (sense, send, deliver, fuse, predict, guide, fly) must not touch
+// the heap once the team has flown its first steps: counted at the malloc level for the whole
+// executable, so this is a test program of its own.
+#include <gtest/gtest.h>
+
+#include "cosim/placement.h"
+#include "cosim/team.h"
+#include "support/malloc_counter.h"
+
+namespace standoff::cosim {
+namespace {
+
+using test::allocationCount;
+
+struct TeamCase {
+  Law law;
+  int uavs;
+};
+
+class TeamAllocationTest : public ::testing::TestWithParam<TeamCase> {};
+
+Eigen::Vector2d targetAt(int step) { return {5.0 * step, 2.0 * step}; }
+
+TEST_P(TeamAllocationTest, ControlStepsAllocateNothing) {
+  Scenario s;
+  s.uavs = GetParam().uavs;
+  s.link_delay_steps = 2;
+  s.link_loss_probability = 0.2;
+  s.link_burst_length = 0;
+  const std::vector<guidance::UavState> placement = initialPlacement(targetAt(0), s, 5);
+  Team team(s, GetParam().law, placement, 7);
+  // Warm-up: the first steps make the EKF tracks and fill the link's delay line.
+  constexpr int kWarmup = 5;
+  for (int step = 0; step < kWarmup; ++step) {
+    team.decide(step, targetAt(step));
+    team.fly();
+  }
+  int estimating = 0, iterations = 0, unconverged = 0;
+  const long before = allocationCount();
+  for (int step = kWarmup; step < kWarmup + 50; ++step) {
+    const std::vector<AgentDecision>& d = team.decide(step, targetAt(step));
+    for (const AgentDecision& a : d) {
+      estimating += a.has_estimate;
+      iterations += a.iterations;
+      unconverged += !a.converged();
+    }
+    team.fly();
+  }
+  const long allocations = allocationCount() - before;
+  EXPECT_EQ(allocations, 0) << lawName(GetParam().law) << " team of " << s.uavs;
+  // The loop did run the law on an estimate (else zero would prove nothing).
+  EXPECT_EQ(estimating, 50 * s.uavs);
+  if (GetParam().law == Law::Nmpc) {
+    EXPECT_GT(iterations, 0);
+  } else {
+    EXPECT_EQ(unconverged, 0);  // LVFG has no solver to fail
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(LawsAndTeams, TeamAllocationTest,
+                         ::testing::Values(TeamCase{Law::Nmpc, 2}, TeamCase{Law::Nmpc, 3},
+                                           TeamCase{Law::Lvfg, 2}, TeamCase{Law::Lvfg, 3}),
+                         [](const auto& info) {
+                           return std::string(lawName(info.param.law)) +
+                                  std::to_string(info.param.uavs);
+                         });
+
+TEST(TeamAllocationCounter, SeesAnEigenAllocation) {
+  // Guards the test itself: if malloc were not interposed, zero would be vacuous.
+  const long before = allocationCount();
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(20, 20);
+  EXPECT_GT(allocationCount() - before, 0);
+  EXPECT_EQ(m.sum(), 0.0);
+}
+
+}  // namespace
+}  // namespace standoff::cosim
