@@ -4,8 +4,6 @@
 #include <cmath>
 
 #include "cosim/law_registry.h"
-#include "tracking/target_prediction.h"
-#include "tracking/track_fusion.h"
 
 namespace standoff::cosim {
 namespace {
@@ -32,28 +30,20 @@ UavAgent::UavAgent(const AgentConfig& config, const guidance::UavState& initial,
     : config_(config),
       state_(initial),
       radar_(config.radar, radar_seed),
-      ekf_(config.ekf),
+      tracker_(config.ekf, config.team_size - 1),
       law_(makeGuidanceLaw(config)),
       latest_(config.team_size, presizedMessage(config.nmpc.horizon)),
       has_latest_(config.team_size, 0),
       view_(config.id, config.team_size, config.timeout_steps),
       heard_(config.team_size, nullptr),
-      target_positions_(2, config.nmpc.horizon + 1) {
-  partner_tracks_.reserve(config.team_size);
-}
+      target_positions_(2, config.nmpc.horizon + 1) {}
 
 void UavAgent::sense(const Eigen::Vector2d& target_true) {
   const Eigen::Vector2d own(state_(guidance::kX), state_(guidance::kY));
-  ekf_.predict();
   const std::optional<tracking::Measurement> z = radar_.sample(target_true, own);
-  measured_ = false;
+  measured_ = tracker_.step(z, own, radar_.noiseCovariance());
   last_range_.reset();
-  if (z) {
-    const tracking::UpdateStatus status = ekf_.update(*z, own, radar_.noiseCovariance());
-    measured_ =
-        status == tracking::UpdateStatus::Accepted || status == tracking::UpdateStatus::Initialised;
-    last_range_ = z->range_m;
-  }
+  if (z) last_range_ = z->range_m;
 }
 
 AgentMessage UavAgent::message(int step) const {
@@ -67,8 +57,8 @@ void UavAgent::writeMessage(int step, AgentMessage& out) const {
   out.sent_step = step;
   out.state = state_;
   out.plan = law_->plan();
-  out.has_track = ekf_.initialised();
-  if (out.has_track) out.track = ekf_.track();
+  out.has_track = tracker_.hasTrack();
+  if (out.has_track) out.track = tracker_.localTrack();
 }
 
 void UavAgent::receive(const std::vector<const AgentMessage*>& messages) {
@@ -82,18 +72,6 @@ void UavAgent::receive(const std::vector<const AgentMessage*>& messages) {
   }
 }
 
-tracking::Track UavAgent::partnerTrackNow(const AgentMessage& m, int step) const {
-  // A delayed track is brought to the present with the target model before it is fused.
-  tracking::Track t = m.track;
-  const auto& F = ekf_.transition();
-  const auto& Q = ekf_.processNoise();
-  for (int age = step - m.sent_step; age > 0; --age) {
-    t.x = F * t.x;
-    t.P = F * t.P * F.transpose() + Q;
-  }
-  return t;
-}
-
 bool UavAgent::heard(int slot) const {
   return slot != config_.id && has_latest_[slot] && view_.alive(slot);
 }
@@ -102,32 +80,20 @@ AgentDecision UavAgent::decide(int step) {
   view_.update(step);
   for (int j = 0; j < config_.team_size; ++j) heard_[j] = heard(j) ? &latest_[j] : nullptr;
   // Fusion: own track with what the partners still heard last said about theirs.
-  partner_tracks_.clear();
+  tracker_.clearPartners();
   if (config_.fusion)
     for (const AgentMessage* m : heard_)
-      if (m && m->has_track) partner_tracks_.push_back(partnerTrackNow(*m, step));
+      if (m && m->has_track) tracker_.addPartner(m->track, step - m->sent_step);
 
   AgentDecision d;
-  if (ekf_.initialised()) {
-    d.has_estimate = true;
-    const tracking::Track own = ekf_.track();
-    if (partner_tracks_.empty())
-      d.fused = own;
-    else if (partner_tracks_.size() == 1)
-      d.fused = tracking::fuseTwoTracks(own, partner_tracks_.front());
-    else
-      d.fused = tracking::fuseTracks(own, partner_tracks_);
-  } else if (!partner_tracks_.empty()) {
-    d.has_estimate = true;
-    d.fused = partner_tracks_.front();
-  }
+  d.has_estimate = tracker_.fuse(d.fused);
 
   if (!d.has_estimate) {
     // Nothing known of the target yet: hold a nominal orbit until a detection arrives.
     d.command = Control(config_.limits.v0, config_.limits.v0 / config_.nmpc.rd);
   } else {
     const auto start = std::chrono::steady_clock::now();
-    tracking::predictTargetPositions(d.fused.x, ekf_.transition(), target_positions_);
+    tracker_.predictPositions(d.fused.x, target_positions_);
     const LawOutput out = law_->decide({step, state_, d.fused, target_positions_, view_, heard_});
     d.command = out.command;
     d.iterations = out.iterations;

@@ -13,6 +13,7 @@
 #include "cosim/team_view.h"
 #include "guidance/uav_model.h"
 #include "tracking/ekf.h"
+#include "tracking/ekf_tracker.h"
 #include "tracking/radar.h"
 
 namespace standoff::cosim {
@@ -50,7 +51,9 @@ class UavAgent {
   void fly(const guidance::Control& flown);
 
   const guidance::UavState& state() const { return state_; }
-  const tracking::Ekf& ekf() const { return ekf_; }
+  const tracking::Ekf& ekf() const { return tracker_.ekf(); }
+  // The target estimator (EKF, fusion, prediction) as decide() uses it.
+  const tracking::TargetTracker& tracker() const { return tracker_; }
   bool measuredThisStep() const { return measured_; }
   std::optional<double> lastRange() const { return last_range_; }
   int id() const { return config_.id; }
@@ -60,12 +63,13 @@ class UavAgent {
  private:
   // A partner this agent has a message of and still takes as alive.
   bool heard(int slot) const;
-  tracking::Track partnerTrackNow(const AgentMessage& m, int step) const;
 
   AgentConfig config_;
   guidance::UavState state_;
   tracking::Radar radar_;
-  tracking::Ekf ekf_;
+  // Used only through the TargetTracker interface; a concrete EkfTracker because ekf() (read by
+  // the chase loop) must stay until that loop reads tracker() instead.
+  tracking::EkfTracker tracker_;
   std::unique_ptr<GuidanceLaw> law_;
   std::vector<AgentMessage> latest_;  // by sender, the newest message; valid where has_latest_
   std::vector<char> has_latest_;
@@ -74,7 +78,6 @@ class UavAgent {
   std::optional<double> last_range_;
   // Workspace of decide(), sized once.
   std::vector<const AgentMessage*> heard_;  // by slot: latest_ of a heard partner, else nullptr
-  std::vector<tracking::Track> partner_tracks_;
   guidance::PositionSequence target_positions_;
 };
 

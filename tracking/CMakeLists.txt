@@ -5,6 +5,7 @@ add_library(tracking STATIC
   ekf.cpp
   track_fusion.cpp
   target_prediction.cpp
+  ekf_tracker.cpp
 )
 add_library(standoff::tracking ALIAS tracking)
 target_include_directories(tracking PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

@@ -10,7 +10,7 @@
 namespace standoff::cosim {
 namespace {
 
-using test::allocationCount;
+using standoff::test::allocationCount;
 
 struct TeamCase {
   Law law;

@@ -8,6 +8,7 @@ standoff_test(tracking_tests
     team_fusion_consistency_test.cpp
     track_fusion_test.cpp
     target_prediction_test.cpp
+    ekf_tracker_test.cpp
   LIBS tracking)
 
 # Replaces the global operator new, so it must be its own executable.
