@@ -16,17 +16,14 @@ AgentMessage presized(int plan_steps) {
 Link::Link(int agents, const LinkOptions& options, uint64_t seed, int plan_steps)
     : agents_(agents),
       options_(options),
-      plan_steps_(plan_steps),
+      depth_(std::max(0, options.delay_steps) + 1),
       rng_(seed),
+      ring_(static_cast<size_t>(agents) * depth_,
+            Sent{presized(plan_steps), 0, std::vector<char>(agents, 0)}),
       silenced_(agents, false),
       bad_(static_cast<size_t>(agents) * agents, 0),
-      newest_(agents, -1),
+      newest_(agents, nullptr),
       delivered_(agents, presized(plan_steps)) {
-  // A message is in flight delay_steps + 1 steps at most when every receiver collects its
-  // messages each step (as the team does), so this many slots hold a whole team's traffic.
-  const size_t bound =
-      static_cast<size_t>(std::max(0, options.delay_steps) + 1) * agents * std::max(0, agents - 1);
-  slots_.assign(bound, InFlight{presized(plan_steps), -1, 0, false});
   delivery_.reserve(agents);
 }
 
@@ -45,47 +42,66 @@ bool Link::drawLoss(int sender, int receiver) {
   return bad != 0;
 }
 
-AgentMessage& Link::freeSlot(int receiver, int arrival_step) {
-  auto slot = std::find_if(slots_.begin(), slots_.end(), [](const InFlight& f) { return !f.busy; });
-  if (slot == slots_.end()) {
-    // A receiver that does not collect every step (a test, a lost UAV's inbox): grow.
-    slots_.push_back({presized(plan_steps_), -1, 0, false});
-    slot = slots_.end() - 1;
+void Link::spill(int entry) {
+  Sent& e = ring_[entry];
+  for (int receiver = 0; receiver < agents_; ++receiver) {
+    if (!e.pending[receiver]) continue;
+    spilled_.push_back({e.message, receiver, e.arrival_step});
+    e.pending[receiver] = 0;
   }
-  slot->receiver = receiver;
-  slot->arrival_step = arrival_step;
-  slot->busy = true;
-  return slot->message;
 }
 
 void Link::send(const AgentMessage& message, int step) {
-  if (silenced_[message.sender]) return;
+  const int sender = message.sender;
+  if (silenced_[sender]) return;
+  const int entry = sender * depth_ + ((step % depth_) + depth_) % depth_;
+  // In a team that collects every step the entry's message arrived and was taken a step ago.
+  spill(entry);
+  Sent& e = ring_[entry];
+  e.message = message;
+  e.arrival_step = step + options_.delay_steps;
   for (int receiver = 0; receiver < agents_; ++receiver) {
-    if (receiver == message.sender || silenced_[receiver]) continue;
-    if (!drawLoss(message.sender, receiver))
-      freeSlot(receiver, step + options_.delay_steps) = message;
+    if (receiver == sender || silenced_[receiver]) continue;
+    e.pending[receiver] = !drawLoss(sender, receiver);
   }
 }
 
 const std::vector<const AgentMessage*>& Link::deliver(int receiver, int step) {
   // Everything that has arrived leaves the link; of each sender only the newest is handed over.
-  std::fill(newest_.begin(), newest_.end(), -1);
-  for (int i = 0; i < static_cast<int>(slots_.size()); ++i) {
-    InFlight& f = slots_[i];
-    if (!f.busy || f.receiver != receiver || f.arrival_step > step) continue;
-    f.busy = false;
-    int& newest = newest_[f.message.sender];
-    if (newest < 0 || slots_[newest].message.sent_step < f.message.sent_step) newest = i;
+  std::fill(newest_.begin(), newest_.end(), nullptr);
+  auto consider = [&](const AgentMessage& m) {
+    const AgentMessage*& newest = newest_[m.sender];
+    if (!newest || newest->sent_step < m.sent_step) newest = &m;
+  };
+  for (Sent& e : ring_) {
+    if (!e.pending[receiver] || e.arrival_step > step) continue;
+    e.pending[receiver] = 0;
+    consider(e.message);
   }
+  for (const Spilled& f : spilled_)
+    if (f.receiver == receiver && f.arrival_step <= step) consider(f.message);
   delivery_.clear();
   for (int sender = 0; sender < agents_; ++sender) {
-    if (newest_[sender] < 0) continue;
-    delivered_[sender] = slots_[newest_[sender]].message;
+    if (!newest_[sender]) continue;
+    delivered_[sender] = *newest_[sender];
     delivery_.push_back(&delivered_[sender]);
   }
+  spilled_.erase(std::remove_if(spilled_.begin(), spilled_.end(),
+                                [&](const Spilled& f) {
+                                  return f.receiver == receiver && f.arrival_step <= step;
+                                }),
+                 spilled_.end());
   return delivery_;
 }
 
-void Link::silence(int agent) { silenced_[agent] = true; }
+void Link::silence(int agent) {
+  silenced_[agent] = true;
+  // What was still on its way to it is dropped (nothing collects it any more); what it sent
+  // before still arrives.
+  for (Sent& e : ring_) e.pending[agent] = 0;
+  spilled_.erase(std::remove_if(spilled_.begin(), spilled_.end(),
+                                [&](const Spilled& f) { return f.receiver == agent; }),
+                 spilled_.end());
+}
 
 }  // namespace standoff::cosim

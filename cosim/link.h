@@ -3,10 +3,11 @@
 // delivered: the paper's decentralised structure made explicit, so that delay and loss can be
 // simulated. The ideal link (no delay, no loss) is the paper's assumption.
 //
-// Messages in flight live in slots that are reused once delivered, made up front for as many
-// messages as a team whose agents collect every step can have in flight ((delay_steps + 1) n
-// (n - 1)), and a delivery is copied into buffers sized for the team: send() and deliver() do not
-// touch the heap.
+// A message is stored once per sender, in a ring of delay_steps + 1 entries, with one flag per
+// receiver (not lost, not yet delivered); a delivery is copied into buffers sized for the team.
+// For a team whose agents collect their messages every step that holds everything in flight, so
+// send() and deliver() do not touch the heap. (A receiver that does not collect keeps its
+// messages all the same: an entry still pending when its ring slot is reused spills to a list.)
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -48,29 +49,36 @@ class Link {
   // The messages that arrive at `receiver` at `step`: at most one per sender, the newest, in
   // sender order. The pointers stay valid until the next deliver().
   const std::vector<const AgentMessage*>& deliver(int receiver, int step);
-  // Stop carrying anything to or from this agent (a lost UAV).
+  // Stop carrying anything to or from this agent (a lost UAV): it sends nothing more, and what
+  // was on its way to it is dropped; what it sent before still arrives.
   void silence(int agent);
 
  private:
   bool drawLoss(int sender, int receiver);
-  AgentMessage& freeSlot(int receiver, int arrival_step);
+  // Moves what `entry` still holds for its receivers to the spill list.
+  void spill(int entry);
 
-  struct InFlight {
+  struct Sent {
     AgentMessage message;
-    int receiver = -1;
     int arrival_step = 0;
-    bool busy = false;
+    std::vector<char> pending;  // by receiver: to be delivered (not lost, not yet collected)
+  };
+  struct Spilled {
+    AgentMessage message;
+    int receiver;
+    int arrival_step;
   };
   int agents_;
   LinkOptions options_;
-  int plan_steps_;
+  int depth_;  // ring entries per sender: delay_steps + 1
   std::mt19937_64 rng_;
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
-  std::vector<InFlight> slots_;
+  std::vector<Sent> ring_;  // sender-major: entry sender * depth_ + step mod depth_
+  std::vector<Spilled> spilled_;
   std::vector<bool> silenced_;
   std::vector<char> bad_;  // burst state of each (sender, receiver) channel
-  // deliver()'s buffers: the newest arrived slot of each sender, its copy, and the answer.
-  std::vector<int> newest_;
+  // deliver()'s buffers: the newest arrived message of each sender, its copy, and the answer.
+  std::vector<const AgentMessage*> newest_;
   std::vector<AgentMessage> delivered_;
   std::vector<const AgentMessage*> delivery_;
 };

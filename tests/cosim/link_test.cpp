@@ -141,5 +141,31 @@ TEST(Link, AReceiverThatDoesNotCollectEveryStepStillGetsTheNewest) {
   EXPECT_TRUE(link.deliver(1, 10).empty());  // the older ones left the link with it
 }
 
+TEST(Link, AMessageNotYetCollectedWhenItsRingEntryIsReusedIsNotLost) {
+  // Delay 1: two ring entries per sender. The sender skips step 1, so the step-2 message takes
+  // the entry of the step-0 one, which arrived at step 1 but was not collected yet.
+  Link link(2, LinkOptions{1, 0.0}, 1, 2);
+  link.send(from(0, 0), 0);
+  link.send(from(0, 2), 2);
+  const auto got = link.deliver(1, 2);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0]->sent_step, 0);
+  EXPECT_TRUE(link.deliver(1, 2).empty());
+  const auto next = link.deliver(1, 3);
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_EQ(next[0]->sent_step, 2);
+}
+
+TEST(Link, ASilencedReceiverDropsWhatWasOnItsWayButItsOwnMessagesStillArrive) {
+  Link link(2, LinkOptions{2, 0.0}, 1, 2);
+  link.send(from(0, 0), 0);
+  link.send(from(1, 0), 0);
+  link.silence(1);
+  EXPECT_TRUE(link.deliver(1, 2).empty());
+  const auto got = link.deliver(0, 2);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0]->sender, 1);
+}
+
 }  // namespace
 }  // namespace standoff::cosim

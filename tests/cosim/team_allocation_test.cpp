@@ -15,6 +15,7 @@ using standoff::test::allocationCount;
 struct TeamCase {
   Law law;
   int uavs;
+  bool fault = false;  // one UAV lost in the middle of the measured steps
 };
 
 class TeamAllocationTest : public ::testing::TestWithParam<TeamCase> {};
@@ -27,6 +28,10 @@ TEST_P(TeamAllocationTest, ControlStepsAllocateNothing) {
   s.link_delay_steps = 2;
   s.link_loss_probability = 0.2;
   s.link_burst_length = 0;
+  if (GetParam().fault) {
+    s.fault_uav = 1;
+    s.fault_at_s = 30 * s.Ts;
+  }
   const std::vector<guidance::UavState> placement = initialPlacement(targetAt(0), s, 5);
   Team team(s, GetParam().law, placement, 7);
   // Warm-up: the first steps make the EKF tracks and fill the link's delay line.
@@ -39,17 +44,19 @@ TEST_P(TeamAllocationTest, ControlStepsAllocateNothing) {
   const long before = allocationCount();
   for (int step = kWarmup; step < kWarmup + 50; ++step) {
     const std::vector<AgentDecision>& d = team.decide(step, targetAt(step));
-    for (const AgentDecision& a : d) {
-      estimating += a.has_estimate;
-      iterations += a.iterations;
-      unconverged += !a.converged();
+    for (int i = 0; i < team.size(); ++i) {
+      if (team.lost(i)) continue;  // its entry is its last decision before the loss
+      estimating += d[i].has_estimate;
+      iterations += d[i].iterations;
+      unconverged += !d[i].converged();
     }
     team.fly();
   }
   const long allocations = allocationCount() - before;
   EXPECT_EQ(allocations, 0) << lawName(GetParam().law) << " team of " << s.uavs;
   // The loop did run the law on an estimate (else zero would prove nothing).
-  EXPECT_EQ(estimating, 50 * s.uavs);
+  // The fault takes UAV 1 out for the last 25 of the 50 steps.
+  EXPECT_EQ(estimating, GetParam().fault ? 50 * s.uavs - 25 : 50 * s.uavs);
   if (GetParam().law == Law::Nmpc) {
     EXPECT_GT(iterations, 0);
   } else {
@@ -59,10 +66,13 @@ TEST_P(TeamAllocationTest, ControlStepsAllocateNothing) {
 
 INSTANTIATE_TEST_SUITE_P(LawsAndTeams, TeamAllocationTest,
                          ::testing::Values(TeamCase{Law::Nmpc, 2}, TeamCase{Law::Nmpc, 3},
-                                           TeamCase{Law::Lvfg, 2}, TeamCase{Law::Lvfg, 3}),
+                                           TeamCase{Law::Lvfg, 2}, TeamCase{Law::Lvfg, 3},
+                                           TeamCase{Law::Nmpc, 3, true},
+                                           TeamCase{Law::Lvfg, 3, true}),
                          [](const auto& info) {
                            return std::string(lawName(info.param.law)) +
-                                  std::to_string(info.param.uavs);
+                                  std::to_string(info.param.uavs) +
+                                  (info.param.fault ? "WithFault" : "");
                          });
 
 TEST(TeamAllocationCounter, SeesAnEigenAllocation) {
