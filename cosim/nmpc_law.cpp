@@ -1,5 +1,7 @@
 #include "cosim/nmpc_law.h"
 
+#include <algorithm>
+#include <optional>
 #include <utility>
 
 namespace standoff::cosim {
