@@ -3,13 +3,29 @@
 #include <algorithm>
 
 namespace standoff::cosim {
+namespace {
 
-Link::Link(int agents, const LinkOptions& options, uint64_t seed)
+AgentMessage presized(int plan_steps) {
+  AgentMessage m;
+  m.plan.setZero(2, plan_steps);
+  return m;
+}
+
+}  // namespace
+
+Link::Link(int agents, const LinkOptions& options, uint64_t seed, int plan_steps)
     : agents_(agents),
       options_(options),
+      depth_(std::max(0, options.delay_steps) + 1),
       rng_(seed),
+      ring_(static_cast<size_t>(agents) * depth_,
+            Sent{presized(plan_steps), 0, std::vector<char>(agents, 0)}),
       silenced_(agents, false),
-      bad_(static_cast<size_t>(agents) * agents, 0) {}
+      bad_(static_cast<size_t>(agents) * agents, 0),
+      newest_(agents, nullptr),
+      delivered_(agents, presized(plan_steps)) {
+  delivery_.reserve(agents);
+}
 
 bool Link::drawLoss(int sender, int receiver) {
   // One draw per message and receiver whatever the options, so that one seed gives the same
@@ -26,35 +42,66 @@ bool Link::drawLoss(int sender, int receiver) {
   return bad != 0;
 }
 
-void Link::send(const AgentMessage& message, int step) {
-  if (silenced_[message.sender]) return;
+void Link::spill(int entry) {
+  Sent& e = ring_[entry];
   for (int receiver = 0; receiver < agents_; ++receiver) {
-    if (receiver == message.sender || silenced_[receiver]) continue;
-    if (!drawLoss(message.sender, receiver))
-      in_flight_.push_back({message, receiver, step + options_.delay_steps});
+    if (!e.pending[receiver]) continue;
+    spilled_.push_back({e.message, receiver, e.arrival_step});
+    e.pending[receiver] = 0;
   }
 }
 
-std::vector<AgentMessage> Link::deliver(int receiver, int step) {
-  std::vector<AgentMessage> out;
-  auto arrived = [&](const InFlight& f) {
-    return f.receiver == receiver && f.arrival_step <= step;
+void Link::send(const AgentMessage& message, int step) {
+  const int sender = message.sender;
+  if (silenced_[sender]) return;
+  const int entry = sender * depth_ + ((step % depth_) + depth_) % depth_;
+  // In a team that collects every step the entry's message arrived and was taken a step ago.
+  spill(entry);
+  Sent& e = ring_[entry];
+  e.message = message;
+  e.arrival_step = step + options_.delay_steps;
+  for (int receiver = 0; receiver < agents_; ++receiver) {
+    if (receiver == sender || silenced_[receiver]) continue;
+    e.pending[receiver] = !drawLoss(sender, receiver);
+  }
+}
+
+const std::vector<const AgentMessage*>& Link::deliver(int receiver, int step) {
+  // Everything that has arrived leaves the link; of each sender only the newest is handed over.
+  std::fill(newest_.begin(), newest_.end(), nullptr);
+  auto consider = [&](const AgentMessage& m) {
+    const AgentMessage*& newest = newest_[m.sender];
+    if (!newest || newest->sent_step < m.sent_step) newest = &m;
   };
-  for (const InFlight& f : in_flight_) {
-    if (!arrived(f)) continue;
-    auto same = std::find_if(out.begin(), out.end(),
-                             [&](const AgentMessage& m) { return m.sender == f.message.sender; });
-    if (same == out.end())
-      out.push_back(f.message);
-    else if (same->sent_step < f.message.sent_step)
-      *same = f.message;
+  for (Sent& e : ring_) {
+    if (!e.pending[receiver] || e.arrival_step > step) continue;
+    e.pending[receiver] = 0;
+    consider(e.message);
   }
-  in_flight_.erase(std::remove_if(in_flight_.begin(), in_flight_.end(), arrived), in_flight_.end());
-  std::sort(out.begin(), out.end(),
-            [](const AgentMessage& a, const AgentMessage& b) { return a.sender < b.sender; });
-  return out;
+  for (const Spilled& f : spilled_)
+    if (f.receiver == receiver && f.arrival_step <= step) consider(f.message);
+  delivery_.clear();
+  for (int sender = 0; sender < agents_; ++sender) {
+    if (!newest_[sender]) continue;
+    delivered_[sender] = *newest_[sender];
+    delivery_.push_back(&delivered_[sender]);
+  }
+  spilled_.erase(std::remove_if(spilled_.begin(), spilled_.end(),
+                                [&](const Spilled& f) {
+                                  return f.receiver == receiver && f.arrival_step <= step;
+                                }),
+                 spilled_.end());
+  return delivery_;
 }
 
-void Link::silence(int agent) { silenced_[agent] = true; }
+void Link::silence(int agent) {
+  silenced_[agent] = true;
+  // What was still on its way to it is dropped (nothing collects it any more); what it sent
+  // before still arrives.
+  for (Sent& e : ring_) e.pending[agent] = 0;
+  spilled_.erase(std::remove_if(spilled_.begin(), spilled_.end(),
+                                [&](const Spilled& f) { return f.receiver == agent; }),
+                 spilled_.end());
+}
 
 }  // namespace standoff::cosim
