@@ -85,6 +85,7 @@ record::TimeseriesRow makeRow(Law law, double t, const UavAgent& agent, const Ag
   row.phase_deg = gap_rad * 180.0 / M_PI;
   row.solve_us = lost ? 0 : d.solve_us;
   row.iterations = lost ? 0 : d.iterations;
+  if (!lost) row.solve_status = guidance::toString(d.status);
   row.target_heading = truth.heading_rad;
   row.lost = lost;
   // A lost UAV's row holds where it was lost; what it measured, solved or believed is no longer

@@ -51,6 +51,7 @@ void fillSamples(const Team& team, const std::vector<AgentDecision>& decisions,
     u.own_estimate = tracking::positionOf(a.ekf().state());
     u.has_estimate = d.has_estimate && a.ekf().initialised();
     u.solve_us = d.solve_us;
+    u.converged = d.converged();
     u.lost = team.lost(i);
     u.team_size = u.lost ? 0 : a.teamView().size();
     if (!u.lost) guidance_s += d.solve_us * 1e-6;

@@ -73,6 +73,7 @@ void MetricsAccumulator::add(double t, const Eigen::Vector2d& target_true,
     const bool outside = std::fabs(u.command.x() - options_.v0) > options_.vmax + 1e-9 ||
                          std::fabs(u.command.y()) > options_.wmax + 1e-9;
     violations_ += outside;
+    nonconverged_ += !u.converged;
     ++commands_;
     solve_us_.push_back(u.solve_us);
   }
@@ -111,7 +112,10 @@ LawMetrics MetricsAccumulator::result() const {
   }
   if (std::isfinite(min_sep_)) m.min_separation_m = min_sep_;
   if (n_fused_) m.target_rmse_m = std::sqrt(sum_fused2_ / n_fused_);
-  if (commands_) m.limit_violation_frac = static_cast<double>(violations_) / commands_;
+  if (commands_) {
+    m.limit_violation_frac = static_cast<double>(violations_) / commands_;
+    m.nonconverged_frac = static_cast<double>(nonconverged_) / commands_;
+  }
   if (!solve_us_.empty()) {
     std::vector<double> s = solve_us_;
     double sum = 0;

@@ -20,7 +20,8 @@ struct UavSample {
   bool has_estimate = false;
   double solve_us = 0;
   bool lost = false;
-  int team_size = 0;  // the team size the UAV's guidance assumed (0 = unknown)
+  int team_size = 0;      // the team size the UAV's guidance assumed (0 = unknown)
+  bool converged = true;  // the guidance computation ended converged (LVFG always)
 };
 
 struct MetricsOptions {
@@ -41,6 +42,7 @@ struct LawMetrics {
   Metric target_rmse_m;
   std::vector<Metric> target_rmse_single_m;
   Metric limit_violation_frac;
+  Metric nonconverged_frac;  // share of guidance computations that did not converge
   Metric solve_us_mean, solve_us_p99;
   int steps = 0;
   // Per UAV, in slot order (the pooled figures above average these).
@@ -74,7 +76,7 @@ class MetricsAccumulator {
   long n_fused_ = 0;
   std::vector<double> sum_own2_;
   std::vector<long> n_own_;
-  long violations_ = 0, commands_ = 0;
+  long violations_ = 0, commands_ = 0, nonconverged_ = 0;
   std::vector<double> solve_us_;
 };
 

@@ -41,6 +41,7 @@ nlohmann::json lawJson(const LawMetrics& m) {
           {"target_rmse_m", optionalJson(m.target_rmse_m)},
           {"target_rmse_single_m", optionalListJson(m.target_rmse_single_m)},
           {"limit_violation_frac", optionalJson(m.limit_violation_frac)},
+          {"nonconverged_frac", optionalJson(m.nonconverged_frac)},
           {"solve_us_mean", optionalJson(m.solve_us_mean)},
           {"solve_us_p99", optionalJson(m.solve_us_p99)},
           {"steps", m.steps}};

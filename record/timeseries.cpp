@@ -57,8 +57,8 @@ Column flag(const char* name, bool TimeseriesRow::*member) {
 }
 
 using R = TimeseriesRow;
-const std::array<Column, 31>& columns() {
-  static const std::array<Column, 31> table = {
+const std::array<Column, 32>& columns() {
+  static const std::array<Column, 32> table = {
       text("guidance", &R::guidance),
       real("t", &R::t),
       integer("uav", &R::uav),
@@ -90,6 +90,7 @@ const std::array<Column, 31>& columns() {
       flag("lost", &R::lost),
       integer("team_n", &R::team_n, false),
       text("partner_age_steps", &R::partner_age_steps, false),
+      text("solve_status", &R::solve_status, false),
   };
   return table;
 }

@@ -40,6 +40,9 @@ struct TimeseriesRow {
   // Age in control steps of the newest message this UAV holds from each slot, in slot order,
   // ';'-separated, '-' for itself (e.g. "-;1;9"); empty when lost or not recorded.
   std::string partner_age_steps;
+  // How the guidance computation ended: converged | max_iterations | step_too_small |
+  // invalid_problem (LVFG: converged); empty when lost or not recorded.
+  std::string solve_status;
 };
 
 // The header line, without a trailing newline.

@@ -76,7 +76,8 @@ const std::vector<MetricSpec>& reportMetrics() {
       {"mean_phase_error_deg", false, false},  {"uv_consumption", false, false},
       {"uw_consumption", false, false},        {"min_separation_m", true, false},
       {"target_rmse_m", false, false},         {"limit_violation_frac", false, false},
-      {"solve_us_mean", false, true},          {"solve_us_p99", false, true},
+      {"nonconverged_frac", false, false},     {"solve_us_mean", false, true},
+      {"solve_us_p99", false, true},
   };
   return metrics;
 }

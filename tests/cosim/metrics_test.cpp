@@ -139,3 +139,21 @@ TEST(Metrics, NoMeasurementMeansNoTrackErrorAndOneSurvivorNoPhaseError) {
 
 }  // namespace
 }  // namespace standoff::cosim
+
+namespace standoff::cosim {
+namespace {
+
+TEST(Metrics, NonConvergedFractionCountsTheSolvesThatDidNotConverge) {
+  MetricsAccumulator m(2, MetricsOptions{0, 0.5, 500, 40, 10, 0.2});
+  UavSample a, b;
+  a.position = {500, 0};
+  b.position = {-500, 0};
+  b.converged = false;
+  m.add(0, {0, 0}, {a, b});
+  a.converged = false;
+  m.add(0.5, {0, 0}, {a, b});
+  EXPECT_NEAR(m.result().nonconverged_frac.value(), 3.0 / 4.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace standoff::cosim

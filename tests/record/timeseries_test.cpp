@@ -46,6 +46,7 @@ TimeseriesRow awkwardRow() {
   row.lost = true;
   row.team_n = 3;
   row.partner_age_steps = "-;1;9";
+  row.solve_status = "max_iterations";
   return row;
 }
 
@@ -62,6 +63,7 @@ void expectIdentical(const TimeseriesRow& a, const TimeseriesRow& b) {
   EXPECT_EQ(a.lost, b.lost);
   EXPECT_EQ(a.team_n, b.team_n);
   EXPECT_EQ(a.partner_age_steps, b.partner_age_steps);
+  EXPECT_EQ(a.solve_status, b.solve_status);
   const double TimeseriesRow::*reals[] = {
       &TimeseriesRow::t,         &TimeseriesRow::x,         &TimeseriesRow::y,
       &TimeseriesRow::psi,       &TimeseriesRow::v,         &TimeseriesRow::omega,
@@ -86,7 +88,8 @@ TEST(Timeseries, HeaderStartsWithTheContractColumnsInOrder) {
       "est_y,est_vx,est_vy,range_m,standoff_error_m,phase_deg,solve_us,iterations";
   EXPECT_EQ(timeseriesHeader().substr(0, contract.size()), contract);
   EXPECT_EQ(timeseriesHeader().substr(contract.size()),
-            ",est_pxx,est_pxy,est_pyy,target_heading,measured,lost,team_n,partner_age_steps");
+            ",est_pxx,est_pxy,est_pyy,target_heading,measured,lost,team_n,partner_age_steps,solve_"
+            "status");
 }
 
 TEST(Timeseries, WriteThenReadGivesIdenticalBits) {
