@@ -30,13 +30,16 @@ foreach(resource ${STANDOFF_RESOURCES})
   configure_file(${resource} ${CMAKE_BINARY_DIR}/share/standoff/${name} COPYONLY)
 endforeach()
 
-# Modules: dependencies point one way (tracking, guidance <- cosim -> render; sumo_net used by both).
+# Modules: dependencies point one way (tracking, guidance <- cosim -> render; sumo_net used by both;
+# batch runs `standoff run` as processes and needs only common, render's script runner and cosim's
+# seed streams; common is the leaf every module may use).
 add_subdirectory(common)
 add_subdirectory(tracking)
 add_subdirectory(guidance)
 add_subdirectory(sumo_net)
 add_subdirectory(render)
 add_subdirectory(cosim)
+add_subdirectory(batch)
 add_subdirectory(app)
 
 # Install: bin/standoff, share/standoff/ (the resources above), and the estimator and guidance

@@ -9,9 +9,10 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "cosim/batch/batch_runner.h"
-#include "cosim/batch/progress.h"
-#include "cosim/batch/sweep.h"
+#include "common/write_error.h"
+#include "batch/batch_runner.h"
+#include "batch/progress.h"
+#include "batch/sweep.h"
 #include "cosim/seed_text.h"
 
 namespace standoff::app {
@@ -172,6 +173,10 @@ int execute(BatchArgs& a) {
     printer.finishLine();
     printError(e.what());
     return kExitBadInput;
+  } catch (const common::WriteError& e) {  // runs.jsonl, batch.json, a report: disk full, I/O
+    printer.finishLine();
+    printError(e.what());
+    return kExitOutputFailed;
   }
 }
 

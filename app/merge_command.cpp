@@ -3,8 +3,9 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "cosim/batch/batch_runner.h"
-#include "cosim/batch/merge.h"
+#include "common/write_error.h"
+#include "batch/batch_runner.h"
+#include "batch/merge.h"
 
 namespace standoff::app {
 namespace {
@@ -28,6 +29,9 @@ int execute(const MergeArgs& a) {
   } catch (const batch::BatchError& e) {
     printError(e.what());
     return kExitBadInput;
+  } catch (const common::WriteError& e) {  // runs.jsonl, batch.json, a report: disk full, I/O
+    printError(e.what());
+    return kExitOutputFailed;
   }
 }
 

@@ -8,7 +8,6 @@ find_path(TINYXML2_INCLUDE_DIR tinyxml2.h REQUIRED)
 find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 
 add_library(cosim STATIC
-  atomic_file.cpp
   chase.cpp
   fault_metrics.cpp
   interrupt.cpp
@@ -40,4 +39,3 @@ target_link_libraries(cosim
   PRIVATE yaml-cpp Threads::Threads ${SUMO_LIBSUMO} ${SUMO_LIBTRACI} ${TINYXML2_LIBRARY})
 target_compile_definitions(cosim PRIVATE
   STANDOFF_VERSION="${PROJECT_VERSION}")
-add_subdirectory(batch)

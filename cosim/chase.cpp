@@ -12,8 +12,8 @@
 #include <optional>
 #include <sstream>
 
+#include "common/atomic_file.h"
 #include "common/resources.h"
-#include "cosim/atomic_file.h"
 #include "cosim/drive_stats.h"
 #include "cosim/fault_metrics.h"
 #include "cosim/interrupt.h"
@@ -369,7 +369,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
     folder.carryOver(in.net_path, "sumo/" + name);
     in.net_path = (sumo_dir / name).string();
   }
-  writeFileAtomically(folder.staged("scenario.yaml").string(), scenarioToYaml(s));
+  common::writeFileAtomically(folder.staged("scenario.yaml").string(), scenarioToYaml(s));
 
   std::vector<std::string> generated_routes;
   std::unique_ptr<TrafficSource> source;
@@ -450,8 +450,9 @@ nlohmann::json runChase(const ChaseRequest& r) {
                          {"render", timing.render},
                          {"total", secondsSince(timing.start)}};
   // A path or vehicle id that is not UTF-8 must not fail a finished run: JSON needs UTF-8.
-  writeFileAtomically(folder.staged("summary.json").string(),
-                      summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  common::writeFileAtomically(
+      folder.staged("summary.json").string(),
+      summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   folder.commit();
   return summary;
 }

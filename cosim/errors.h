@@ -7,15 +7,17 @@
 // Anything else that escapes is a bug (exit 1, "internal error").
 #include <stdexcept>
 
+#include "common/write_error.h"
+
 namespace standoff::cosim {
 
 struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct OutputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// The file helpers of every module throw common::WriteError (common/atomic_file.h); being the
+// same type, it is caught as OutputError however deep below cosim it was thrown.
+using OutputError = common::WriteError;
 
 struct Interrupted : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "cosim/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sumo_net/xml_text.h"
 
 namespace standoff::cosim {
@@ -60,7 +60,7 @@ void writeReplayConfig(const fs::path& sumo_dir, const ReplaySpec& spec) {
     << "  <report>\n    <no-step-log value=\"true\"/>\n    <no-warnings value=\"true\"/>\n  "
        "</report>\n"
     << "</configuration>\n";
-  writeFileAtomically((sumo_dir / "run.sumocfg").string(), x.str());
+  common::writeFileAtomically((sumo_dir / "run.sumocfg").string(), x.str());
 }
 
 void writeTargetRoute(const fs::path& path, const TrafficSource& source) {
@@ -82,7 +82,7 @@ void writeTargetRoute(const fs::path& path, const TrafficSource& source) {
   if (std::isfinite(source.targetSpeedFactor()))
     x << " speedFactor=\"" << number(source.targetSpeedFactor()) << "\"";
   x << ">\n    <route edges=\"" << edges << "\"/>\n  </vehicle>\n</routes>\n";
-  writeFileAtomically(path.string(), x.str());
+  common::writeFileAtomically(path.string(), x.str());
 }
 
 }  // namespace standoff::cosim

@@ -9,8 +9,9 @@ namespace standoff::render {
 // PATH and /usr/bin/python3 that imports matplotlib; "" when none does.
 std::string findPythonWithMatplotlib();
 
-// Runs `python script args...` (each argument shell-quoted). Returns "" on success, otherwise the
-// tail of the script's combined output (at most `max_chars`), for the caller's error message.
+// Runs `python script args...` (an argv, no shell: any file name is safe). Returns "" on success,
+// otherwise the tail of the script's combined output (at most `max_chars`), for the caller's
+// error message.
 std::string runPythonScript(const std::string& python, const std::string& script,
                             const std::vector<std::string>& args, size_t max_chars = 800);
 

@@ -1,36 +1,14 @@
 #include "render/video_sink.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/socket.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
 namespace standoff::render {
 namespace {
-
-std::string temporaryNameFor(const std::string& path) {
-  // Same directory (rename is atomic there); ends in .mp4 so every muxer recognises it.
-  return path + ".partial.mp4";
-}
-
-bool isExecutable(const std::string& path) {
-  struct stat info;
-  return ::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
-         ::access(path.c_str(), X_OK) == 0;
-}
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -104,19 +82,6 @@ bool shiftChunkOffsets(std::string& data, const Box& box, std::uint64_t delta) {
 
 }  // namespace
 
-std::string findOnPath(const std::string& name) {
-  if (name.find('/') != std::string::npos) return isExecutable(name) ? name : "";
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "/usr/bin:/bin");
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    if (dir.empty()) continue;
-    const std::string candidate = dir + "/" + name;
-    if (isExecutable(candidate)) return candidate;
-  }
-  return "";
-}
-
 bool faststartMp4(const std::string& input_path, const std::string& output_path,
                   std::string* error) {
   auto fail = [&](const std::string& what) {
@@ -147,22 +112,22 @@ bool faststartMp4(const std::string& input_path, const std::string& output_path,
       if (i != moov) result.append(data, top[i].begin, top[i].end - top[i].begin);
     }
   }
-  std::ofstream out(output_path, std::ios::binary | std::ios::trunc);
-  out.write(result.data(), static_cast<std::streamsize>(result.size()));
-  out.close();
-  if (!out) return fail("cannot write " + output_path);
+  // Whole or not at all, so that the output may be the input itself (read completely above).
+  try {
+    common::writeFileAtomically(output_path, result);
+  } catch (const common::WriteError&) {
+    return fail("cannot write " + output_path);
+  }
   return true;
 }
 
-VideoSink::VideoSink(const VideoSinkOptions& options)
-    : options_(options), temporary_path_(temporaryNameFor(options.path)) {
+VideoSink::VideoSink(const VideoSinkOptions& options) : options_(options), video_(options.path) {
   if (options_.size.width <= 0 || options_.size.height <= 0 || options_.size.width % 2 ||
       options_.size.height % 2) {
     throw std::runtime_error(options_.path + ": frame size must be positive and even");
   }
-  std::remove(temporary_path_.c_str());
   const std::string ffmpeg =
-      options_.encoder == EncoderChoice::kOpenCv ? std::string() : findOnPath("ffmpeg");
+      options_.encoder == EncoderChoice::kOpenCv ? std::string() : common::findOnPath("ffmpeg");
   if (!ffmpeg.empty()) {
     startFfmpeg(ffmpeg);
     return;
@@ -170,10 +135,11 @@ VideoSink::VideoSink(const VideoSinkOptions& options)
   if (options_.encoder == EncoderChoice::kFfmpeg) {
     throw std::runtime_error(options_.path + ": cannot encode video: no ffmpeg on PATH");
   }
-  writer_.open(temporary_path_, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), options_.fps,
+  // The temporary ends in .mp4 (common::AtomicFile keeps the extension): OpenCV picks the
+  // container by it.
+  writer_.open(temporaryPath(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'), options_.fps,
                options_.size, true);
   if (!writer_.isOpened()) {
-    std::remove(temporary_path_.c_str());
     throw std::runtime_error(options_.path +
                              ": cannot encode video: no ffmpeg on PATH and OpenCV's avc1 (H.264) "
                              "writer does not open");
@@ -186,71 +152,50 @@ VideoSink::~VideoSink() {
 
 void VideoSink::startFfmpeg(const std::string& ffmpeg) {
   log_path_ = options_.path + ".ffmpeg.log";
-  // A socket rather than a pipe: send(MSG_NOSIGNAL) reports a dead encoder as EPIPE without a
-  // process-wide SIGPIPE handler (a library must not change signal dispositions).
-  int fds[2];
-  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0) {
-    throw std::runtime_error(options_.path +
-                             ": cannot start ffmpeg: socketpair: " + std::strerror(errno));
-  }
   const std::string size =
       std::to_string(options_.size.width) + "x" + std::to_string(options_.size.height);
   char fps[32];
   std::snprintf(fps, sizeof fps, "%.6g", options_.fps);
   const std::string crf = std::to_string(options_.crf);
-  std::vector<std::string> args = {ffmpeg,
-                                   "-nostdin",
-                                   "-loglevel",
-                                   "error",
-                                   "-y",
-                                   "-f",
-                                   "rawvideo",
-                                   "-pix_fmt",
-                                   "bgr24",
-                                   "-s",
-                                   size,
-                                   "-r",
-                                   fps,
-                                   "-i",
-                                   "pipe:0",
-                                   "-c:v",
-                                   "libx264",
-                                   "-preset",
-                                   options_.preset,
-                                   "-crf",
-                                   crf,
-                                   "-pix_fmt",
-                                   "yuv420p",
-                                   "-movflags",
-                                   "+faststart",
-                                   "-f",
-                                   "mp4",
-                                   temporary_path_};
   // -nostdin only stops ffmpeg reading keys from stdin; "pipe:0" still reads the frames.
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw std::runtime_error(options_.path +
-                             ": cannot start ffmpeg: fork: " + std::strerror(errno));
+  const std::vector<std::string> args = {ffmpeg,
+                                         "-nostdin",
+                                         "-loglevel",
+                                         "error",
+                                         "-y",
+                                         "-f",
+                                         "rawvideo",
+                                         "-pix_fmt",
+                                         "bgr24",
+                                         "-s",
+                                         size,
+                                         "-r",
+                                         fps,
+                                         "-i",
+                                         "pipe:0",
+                                         "-c:v",
+                                         "libx264",
+                                         "-preset",
+                                         options_.preset,
+                                         "-crf",
+                                         crf,
+                                         "-pix_fmt",
+                                         "yuv420p",
+                                         "-movflags",
+                                         "+faststart",
+                                         "-f",
+                                         "mp4",
+                                         temporaryPath()};
+  common::SubprocessOptions pipe_in;
+  pipe_in.input_pipe = true;
+  pipe_in.stdout_to = common::OutputTarget::null();
+  pipe_in.stderr_to = common::OutputTarget::file(log_path_);
+  try {
+    ffmpeg_ = common::Subprocess::spawn(args, pipe_in);
+  } catch (const common::SubprocessError& e) {
+    throw std::runtime_error(options_.path + ": cannot start ffmpeg: " + e.what());
   }
-  if (pid == 0) {  // child: only async-signal-safe calls until exec
-    ::dup2(fds[1], 0);
-    const int log = ::open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int null_fd = ::open("/dev/null", O_WRONLY);
-    if (null_fd >= 0) ::dup2(null_fd, 1);
-    if (log >= 0) ::dup2(log, 2);
-    ::signal(SIGPIPE, SIG_DFL);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  ::close(fds[1]);
-  socket_fd_ = fds[0];
-  child_pid_ = pid;
+  uses_ffmpeg_ = true;
 }
 
 std::string VideoSink::ffmpegLog() const {
@@ -267,88 +212,68 @@ void VideoSink::write(const cv::Mat& bgr) {
                              std::to_string(options_.size.width) + "x" +
                              std::to_string(options_.size.height) + " BGR");
   }
-  if (child_pid_ <= 0) {
+  if (!uses_ffmpeg_) {
     writer_.write(bgr);
     ++frames_;
     return;
   }
   const cv::Mat contiguous = bgr.isContinuous() ? bgr : bgr.clone();
-  const auto* data = contiguous.data;
-  std::size_t left = contiguous.total() * contiguous.elemSize();
-  while (left > 0) {
-    const ssize_t sent = ::send(socket_fd_, data, left, MSG_NOSIGNAL);
-    if (sent < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = errno == EPIPE ? "ffmpeg stopped" : std::strerror(errno);
-      closeFfmpeg(true);
-      const std::string log = ffmpegLog();
-      std::remove(temporary_path_.c_str());
-      std::remove(log_path_.c_str());
-      done_ = true;
-      throw std::runtime_error(options_.path + ": video encoding failed (" + why + "): " + log);
-    }
-    data += sent;
-    left -= static_cast<std::size_t>(sent);
+  std::string why;
+  if (!ffmpeg_.writeInput(contiguous.data, contiguous.total() * contiguous.elemSize(), &why)) {
+    closeFfmpeg(true);
+    const std::string log = ffmpegLog();
+    video_.discard();
+    std::remove(log_path_.c_str());
+    done_ = true;
+    throw std::runtime_error(options_.path + ": video encoding failed (" + why + "): " + log);
   }
   ++frames_;
 }
 
-void VideoSink::closeFfmpeg(bool kill) {
-  if (socket_fd_ >= 0) {
-    ::close(socket_fd_);
-    socket_fd_ = -1;
-  }
-  if (child_pid_ > 0) {
-    if (kill) ::kill(child_pid_, SIGKILL);
-    int status = 0;
-    while (::waitpid(child_pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    child_pid_ = -child_pid_;  // remember that ffmpeg was used, but is gone
-    last_status_ = status;
-  }
+common::ProcessExit VideoSink::closeFfmpeg(bool kill) {
+  ffmpeg_.closeInput();
+  if (kill) ffmpeg_.kill();
+  return ffmpeg_.wait();
 }
 
 void VideoSink::finish() {
   if (done_) return;
   done_ = true;
   std::string failure;
-  if (child_pid_ > 0) {
-    closeFfmpeg(false);
-    if (!WIFEXITED(last_status_) || WEXITSTATUS(last_status_) != 0) {
-      failure = "ffmpeg failed: " + ffmpegLog();
-    }
+  if (uses_ffmpeg_) {
+    const common::ProcessExit exit = closeFfmpeg(false);
+    if (!exit.succeeded()) failure = "ffmpeg failed: " + ffmpegLog();
     std::remove(log_path_.c_str());
   } else {
     writer_.release();
     // OpenCV writes the index at the end; move it to the front as ffmpeg's +faststart does.
-    const std::string faststarted = temporary_path_ + ".faststart.mp4";
     std::string error;
-    if (faststartMp4(temporary_path_, faststarted, &error)) {
-      std::rename(faststarted.c_str(), temporary_path_.c_str());
-    } else {
-      std::remove(faststarted.c_str());
+    if (!faststartMp4(temporaryPath(), temporaryPath(), &error))
       failure = "faststart remux failed: " + error;
-    }
   }
   if (failure.empty() && frames_ == 0) failure = "no frames were written";
-  if (failure.empty() && std::rename(temporary_path_.c_str(), options_.path.c_str()) != 0) {
-    failure = std::string("cannot rename the finished video: ") + std::strerror(errno);
+  if (failure.empty()) {
+    try {
+      video_.commit();
+    } catch (const common::WriteError& e) {
+      failure = std::string("cannot rename the finished video: ") + e.what();
+    }
   }
   if (!failure.empty()) {
-    std::remove(temporary_path_.c_str());
+    video_.discard();
     throw std::runtime_error(options_.path + ": " + failure);
   }
 }
 
 void VideoSink::abort() noexcept {
   done_ = true;
-  if (child_pid_ > 0) {
+  if (uses_ffmpeg_) {
     closeFfmpeg(true);
     std::remove(log_path_.c_str());
   } else if (writer_.isOpened()) {
     writer_.release();
   }
-  std::remove(temporary_path_.c_str());
+  video_.discard();
 }
 
 }  // namespace standoff::render

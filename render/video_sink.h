@@ -8,6 +8,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "common/atomic_file.h"
+#include "common/subprocess.h"
 #include "render/render_options.h"
 
 namespace standoff::render {
@@ -45,28 +47,25 @@ class VideoSink : public FrameSink {
   // Stops the encoder and removes the temporary file; the final path is left untouched.
   void abort() noexcept;
 
-  const std::string& temporaryPath() const { return temporary_path_; }
-  bool usesFfmpeg() const { return child_pid_ != -1; }
+  const std::string& temporaryPath() const { return video_.temporaryPath(); }
+  bool usesFfmpeg() const { return uses_ffmpeg_; }
   int framesWritten() const { return frames_; }
 
  private:
   void startFfmpeg(const std::string& ffmpeg);
   std::string ffmpegLog() const;
-  void closeFfmpeg(bool kill);
+  // Ends ffmpeg's input and waits for it (kill: SIGKILL first); the exit it returns.
+  common::ProcessExit closeFfmpeg(bool kill);
 
   VideoSinkOptions options_;
-  std::string temporary_path_;
+  common::AtomicFile video_;  // the encoder writes its temporary; finish() commits it
   std::string log_path_;
-  int socket_fd_ = -1;
-  int child_pid_ = -1;  // > 0 while ffmpeg runs; negated after it was reaped
-  int last_status_ = 0;
+  common::Subprocess ffmpeg_;  // running while frames are piped to it
+  bool uses_ffmpeg_ = false;
   cv::VideoWriter writer_;
   int frames_ = 0;
   bool done_ = false;
 };
-
-// Absolute path of an executable found on PATH, or "" when there is none.
-std::string findOnPath(const std::string& name);
 
 // Rewrites an mp4 so that its index (moov) precedes the media data (browsers can start playing
 // before the whole file arrived), patching the chunk offsets. Returns false with `error` set when

@@ -1,11 +1,5 @@
 #include "sumo_net/osm_import.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <atomic>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -17,7 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
-extern char** environ;
+#include "common/atomic_file.h"
+#include "common/subprocess.h"
 
 namespace standoff::sumo_net {
 namespace {
@@ -59,36 +54,6 @@ std::string lastErrorLine(const std::string& log_path) {
     if (line.rfind("Error:", 0) == 0) last_error = line;
   }
   return !last_error.empty() ? last_error : last_line;
-}
-
-// Runs argv[0] found on PATH with stdout and stderr appended to log_path; returns the wait status
-// or -1 if it could not be started (errno kept in *spawn_error).
-int runLogged(const std::vector<std::string>& args, const std::string& log_path, int* spawn_error) {
-  std::vector<char*> argv;
-  for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) {
-    *spawn_error = rc;
-    return -1;
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      *spawn_error = errno;
-      return -1;
-    }
-  }
-  return status;
 }
 
 // The file's bytes; a file that cannot be opened is reported through makeError(reason).
@@ -138,28 +103,25 @@ std::string convertOsm(const std::string& osm_path, const std::string& cache_dir
   const fs::path output = fs::path(cache_dir) / ("osm-" + hash + ".net.xml.gz");
   if (fs::is_regular_file(output, ec)) return output.string();
 
-  // A temporary name unique per process and call: concurrent conversions never see a
-  // half-written network, and the rename below is atomic.
-  static std::atomic<unsigned> call_counter{0};
-  const fs::path temporary =
-      fs::path(cache_dir) / ("osm-" + hash + ".tmp" + std::to_string(getpid()) + "-" +
-                             std::to_string(call_counter++) + ".net.xml.gz");
+  // A temporary name unique per process and call (same extension: netconvert gzips by it):
+  // concurrent conversions never see a half-written network, and the commit is atomic.
+  common::AtomicFile network(output.string());
   const std::string log = (fs::path(cache_dir) / ("osm-" + hash + ".log")).string();
   std::vector<std::string> args = {"netconvert", "--osm-files", osm_path, "-t", typemaps};
   for (const std::string& option : conversionOptions()) args.push_back(option);
   args.push_back("-o");
-  args.push_back(temporary.string());
+  args.push_back(network.temporaryPath());
 
-  int spawn_error = 0;
-  const int status = runLogged(args, log, &spawn_error);
-  if (status < 0)
-    throw osmError(osm_path,
-                   "netconvert cannot be started: " + std::string(std::strerror(spawn_error)));
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::is_regular_file(temporary, ec)) {
-    fs::remove(temporary, ec);
-    const std::string why = WIFEXITED(status)
-                                ? "exit status " + std::to_string(WEXITSTATUS(status))
-                                : "killed by signal " + std::to_string(WTERMSIG(status));
+  common::SubprocessOptions to_log;
+  to_log.stdout_to = common::OutputTarget::file(log);
+  to_log.stderr_to = common::OutputTarget::sameAsStdout();
+  common::ProcessExit exit;
+  try {
+    exit = common::Subprocess::spawn(args, to_log).wait();
+  } catch (const common::SubprocessError& e) {
+    throw osmError(osm_path, e.what());
+  }
+  if (!exit.succeeded() || !fs::is_regular_file(network.temporaryPath(), ec)) {
     const std::string error = lastErrorLine(log);
     // The usual reason on a small or special map: every way's type is outside the typemaps or
     // closed to passenger cars (e.g. highway=raceway, which SUMO's default typemap keeps for vip).
@@ -167,12 +129,12 @@ std::string convertOsm(const std::string& osm_path, const std::string& cache_dir
                                  ? " (no way of the file is a road open to passenger cars under "
                                    "the typemaps; --osm-typemap can add types)"
                                  : "";
-    throw osmError(osm_path,
-                   "netconvert failed (" + why + "): " + error + hint + " (full log: " + log + ")");
+    throw osmError(osm_path, "netconvert failed (" + exit.describe() + "): " + error + hint +
+                                 " (full log: " + log + ")");
   }
-  fs::rename(temporary, output, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
+  try {
+    network.commit();
+  } catch (const common::WriteError&) {
     throw osmError(osm_path, "converted network cannot be moved to '" + output.string() + "'");
   }
   return output.string();

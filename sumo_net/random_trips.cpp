@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "common/atomic_file.h"
 #include "sumo_net/xml_text.h"
 
 namespace standoff::sumo_net {
@@ -72,9 +73,9 @@ std::vector<Trip> makeRandomTrips(const RoadNetwork& net, const TripOptions& opt
 void writeRandomTrips(const RoadNetwork& net, const TripOptions& options, uint64_t seed,
                       const std::string& path) {
   const std::vector<Trip> trips = makeRandomTrips(net, options, seed);
-  const std::string temporary = path + ".tmp";
+  common::AtomicFile file(path);
   {
-    std::ofstream out(temporary, std::ios::trunc);
+    std::ofstream out(file.temporaryPath(), std::ios::trunc);
     if (!out) throw std::runtime_error("trips file '" + path + "': cannot be written");
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     out << "<!-- random trips from " << xmlEscaped(net.path) << ", seed " << seed << " -->\n";
@@ -88,16 +89,11 @@ void writeRandomTrips(const RoadNetwork& net, const TripOptions& options, uint64
     }
     out << "</routes>\n";
     out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw std::runtime_error("trips file '" + path + "': write failed");
-    }
+    if (!out) throw std::runtime_error("trips file '" + path + "': write failed");
   }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
+  try {
+    file.commit();
+  } catch (const common::WriteError&) {
     throw std::runtime_error("trips file '" + path + "': cannot be renamed into place");
   }
 }

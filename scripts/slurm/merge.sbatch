@@ -36,7 +36,7 @@ if ((${#absent[@]})); then
   echo "merge.sbatch: ${absent[*]} wrote nothing; merged the other shards only" >&2
   exit 1
 fi
-# report.json is written with sorted keys and a 2-space indent (cosim/batch/report.h), so an
+# report.json is written with sorted keys and a 2-space indent (batch/report.h), so an
 # empty list of missing runs is this exact line.
 if ! grep -q '^    "missing": \[\],\?$' "$out/merged/report.json"; then
   echo "merge.sbatch: some runs are missing (see $out/merged/report.md); re-submit to resume" >&2

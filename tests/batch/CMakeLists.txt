@@ -1,4 +1,4 @@
-# Tests of cosim/batch: statistics, runs.jsonl, report (unit), and `standoff batch`/`merge` on
+# Tests of batch/: statistics, runs.jsonl, report (unit), and `standoff batch`/`merge` on
 # real SUMO (end to end).
 # Sources are named from CMAKE_CURRENT_LIST_DIR so that the file also works when include()d.
 standoff_test(batch_unit_test

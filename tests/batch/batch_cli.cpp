@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "cosim/batch/report.h"
-#include "cosim/batch/run_log.h"
+#include "batch/report.h"
+#include "batch/run_log.h"
 
 namespace standoff::test {
 

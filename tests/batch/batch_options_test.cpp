@@ -1,4 +1,4 @@
-#include "cosim/batch/batch_options.h"
+#include "batch/batch_options.h"
 
 #include <set>
 

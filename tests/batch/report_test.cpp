@@ -1,4 +1,4 @@
-#include "cosim/batch/report.h"
+#include "batch/report.h"
 
 #include <gtest/gtest.h>
 

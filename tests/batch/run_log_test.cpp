@@ -1,4 +1,4 @@
-#include "cosim/batch/run_log.h"
+#include "batch/run_log.h"
 
 #include <unistd.h>
 

@@ -105,7 +105,8 @@ TEST_F(OutputFolder, VideoOutsideTheFolderIsPublishedWithTheRun) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(fs::file_size(video), 1000u);
   EXPECT_FALSE(fs::exists(out_ + "/chase.mp4"));
-  EXPECT_FALSE(fs::exists(video + ".partial.mp4"));
+  for (const auto& entry : fs::directory_iterator(dir_ + "/elsewhere"))  // no temporary is left
+    EXPECT_EQ(entry.path().filename().string(), "chase-7.mp4");
 }
 
 TEST_F(OutputFolder, OutputFolderThatCannotBeCreatedIsBadInput) {

@@ -7,12 +7,15 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
 #include <string>
 
 #include <opencv2/imgproc.hpp>
+
+#include "common/subprocess.h"
 
 namespace standoff::render {
 namespace {
@@ -47,7 +50,8 @@ std::string tempVideo(const std::string& name) {
 }
 
 void requireFfprobe() {
-  if (findOnPath("ffprobe").empty()) GTEST_SKIP() << "ffprobe not on PATH (apt-get install ffmpeg)";
+  if (common::findOnPath("ffprobe").empty())
+    GTEST_SKIP() << "ffprobe not on PATH (apt-get install ffmpeg)";
 }
 
 void writeAndCheck(EncoderChoice encoder, const std::string& name) {
@@ -77,7 +81,7 @@ void writeAndCheck(EncoderChoice encoder, const std::string& name) {
 
 TEST(VideoSink, FfmpegVideoDecodesAsH264Yuv420WithEveryFrame) {
   requireFfprobe();
-  if (findOnPath("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg not on PATH";
+  if (common::findOnPath("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg not on PATH";
   writeAndCheck(EncoderChoice::kFfmpeg, "ffmpeg.mp4");
 }
 
@@ -119,7 +123,11 @@ TEST(VideoSink, KilledRenderLeavesNoFileUnderTheFinalName) {
   EXPECT_TRUE(WIFSIGNALED(status));
   ::usleep(300 * 1000);  // the orphaned encoder finishes its (temporary) file
   EXPECT_FALSE(exists(options.path));
-  std::remove((options.path + ".partial.mp4").c_str());
+  // The killed render's temporary (render_sink_killed.partial-<pid>-<n>.mp4) is left to the
+  // orphaned encoder; clean it up.
+  for (const auto& entry : std::filesystem::directory_iterator(::testing::TempDir()))
+    if (entry.path().filename().string().rfind("render_sink_killed.partial-", 0) == 0)
+      std::filesystem::remove(entry.path());
   std::remove((options.path + ".ffmpeg.log").c_str());
 }
 

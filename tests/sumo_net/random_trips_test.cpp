@@ -1,9 +1,12 @@
 #include "sumo_net/random_trips.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -112,7 +115,12 @@ TEST(RandomTrips, WritesSumoTripsFileDeterministically) {
   EXPECT_NE(text.find("<routes>"), std::string::npos);
   EXPECT_NE(text.find("<trip id=\"bg0\" depart=\"0.00\" from=\""), std::string::npos);
   EXPECT_NE(text.find("departLane=\"best\" departSpeed=\"max\"/>"), std::string::npos);
-  EXPECT_FALSE(std::filesystem::exists(dir.file("a.trips.xml.tmp")));
+  // No temporary is left beside the two files.
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"a.trips.xml", "b.trips.xml"}));
 }
 
 TEST(RandomTrips, UnwritablePathThrowsNamingIt) {

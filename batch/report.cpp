@@ -1,10 +1,10 @@
-#include "cosim/batch/report.h"
+#include "batch/report.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include "cosim/batch/statistics.h"
+#include "batch/statistics.h"
 
 namespace standoff::batch {
 namespace {

@@ -13,7 +13,7 @@
 namespace standoff::batch {
 
 // The content of a runs.jsonl is not a batch's record (a corrupt line, runs of two batches):
-// bad input, as opposed to an I/O failure (plain std::runtime_error).
+// bad input, as opposed to an I/O failure (common::WriteError).
 struct RunLogError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -36,6 +36,7 @@ std::vector<nlohmann::json> deduplicateRuns(const std::vector<nlohmann::json>& r
 class RunLog {
  public:
   // Opens (creating if needed) PATH for appending, first truncating a torn last line away.
+  // Throws common::WriteError when it cannot.
   explicit RunLog(const std::string& path);
   ~RunLog();
   RunLog(const RunLog&) = delete;
@@ -46,7 +47,7 @@ class RunLog {
   bool contains(int run) const { return recorded_.count(run) > 0; }
   size_t discardedTornBytes() const { return torn_bytes_; }
 
-  // Appends one record as one line: a single write(), then fsync. Throws std::runtime_error
+  // Appends one record as one line: a single write(), then fsync. Throws common::WriteError
   // when the write fails or is short (disk full): the batch must not go on silently.
   void append(const nlohmann::json& record);
 

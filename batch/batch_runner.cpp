@@ -1,4 +1,4 @@
-#include "cosim/batch/batch_runner.h"
+#include "batch/batch_runner.h"
 
 #include <time.h>
 
@@ -7,12 +7,14 @@
 #include <fstream>
 #include <list>
 #include <memory>
+#include <optional>
 
-#include "cosim/atomic_file.h"
-#include "cosim/batch/child_process.h"
-#include "cosim/batch/report.h"
-#include "cosim/batch/report_figure.h"
-#include "cosim/batch/run_log.h"
+#include "batch/report.h"
+#include "batch/report_figure.h"
+#include "batch/run_log.h"
+#include "batch/worker_log.h"
+#include "common/atomic_file.h"
+#include "common/subprocess.h"
 
 namespace standoff::batch {
 namespace fs = std::filesystem;
@@ -33,10 +35,24 @@ struct Worker {
   int run = 0;
   int64_t seed = 0;
   std::string dir;
-  ChildProcess process;
+  common::Subprocess process;
   Clock::time_point started;
   bool timed_out = false;
 };
+
+// libsumo holds one simulation per process, so every run is its own process, never a thread.
+// stdout to /dev/null and stderr to `stderr_path`; the worker leads its own process group (a
+// terminal's Ctrl-C reaches only the batch, which then stops the workers itself) and is killed by
+// the kernel if the batch dies, so a SIGKILL'ed batch leaves no orphan simulations behind.
+common::Subprocess startWorker(const std::vector<std::string>& argv,
+                               const std::string& stderr_path) {
+  common::SubprocessOptions options;
+  options.stdout_to = common::OutputTarget::null();
+  options.stderr_to = common::OutputTarget::file(stderr_path);
+  options.own_process_group = true;
+  options.die_with_parent = true;
+  return common::Subprocess::spawn(argv, options);
+}
 
 std::vector<std::string> workerArgv(const BatchOptions& o, const std::string& exe, int run,
                                     int64_t seed, const std::string& dir) {
@@ -59,20 +75,18 @@ void preflight(const BatchOptions& o, const std::string& exe) {
   fs::create_directories(dir, ec);
   std::vector<std::string> argv = workerArgv(o, exe, -1, batchRunSeed(o.seed, 0), dir);
   argv.push_back("--check");
-  ChildProcess child = ChildProcess::spawn(argv, dir + "/stderr.log");
-  ChildExit exit;
-  const Clock::time_point start = Clock::now();
-  while (!child.poll(exit)) {
-    if (secondsSince(start) > 600) {  // an --osm conversion may take a while, never forever
-      child.kill();
-      while (!child.poll(exit)) sleepMilliseconds(50);
-      break;
-    }
-    sleepMilliseconds(20);
+  common::ProcessExit exit;
+  std::string message;
+  try {
+    // An --osm conversion may take a while, never forever.
+    exit = startWorker(argv, dir + "/stderr.log").wait(600);
+    message = lastNonEmptyLine(dir + "/stderr.log");
+  } catch (const common::SubprocessError& e) {
+    exit = common::ProcessExit{false, 127, 0, false};
+    message = e.what();
   }
-  std::string message = lastNonEmptyLine(dir + "/stderr.log");
   fs::remove_all(dir, ec);
-  if (exit.signalled || exit.exit_code != 0) {
+  if (!exit.succeeded()) {
     const std::string prefix = "standoff: ";
     if (message.compare(0, prefix.size(), prefix) == 0) message = message.substr(prefix.size());
     throw BatchError(message.empty() ? "the run arguments were refused (standoff run --check)"
@@ -106,7 +120,7 @@ nlohmann::json failedRecord(const Worker& w, const std::string& error) {
 }
 
 // The record of a finished worker: its summary plus run/status, or the failure and why.
-nlohmann::json recordOf(const Worker& w, const ChildExit& exit, double timeout_s) {
+nlohmann::json recordOf(const Worker& w, const common::ProcessExit& exit, double timeout_s) {
   const std::string stderr_last = lastNonEmptyLine(w.dir + "/stderr.log");
   const std::string detail = stderr_last.empty() ? "" : ": " + stderr_last;
   if (w.timed_out) {
@@ -149,7 +163,7 @@ void checkOrWriteIdentity(const BatchOptions& o) {
       }
     }
   }
-  cosim::writeFileAtomically(path, wanted.dump(2) + "\n");
+  common::writeFileAtomically(path, wanted.dump(2) + "\n");
 }
 
 }  // namespace
@@ -169,8 +183,8 @@ nlohmann::json writeReports(const std::string& dir, const std::vector<int>& expe
   const std::vector<nlohmann::json> records = deduplicateRuns(readRunLog(log_path).records);
   const nlohmann::json report = buildReport(records, expected_runs);
   figure_warning = writeBoxplot(log_path, dir + "/report_boxplot.png");
-  cosim::writeFileAtomically(dir + "/report.json", reportJsonText(report));
-  cosim::writeFileAtomically(
+  common::writeFileAtomically(dir + "/report.json", reportJsonText(report));
+  common::writeFileAtomically(
       dir + "/report.md",
       reportMarkdown(report, figure_warning.empty() ? "report_boxplot.png" : ""));
   return report;
@@ -182,7 +196,7 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
   std::error_code ec;
   fs::create_directories(o.out_dir + "/runs", ec);
   if (ec) throw BatchError(o.out_dir + ": cannot create the output directory: " + ec.message());
-  const std::string exe = o.executable.empty() ? currentExecutablePath() : o.executable;
+  const std::string exe = o.executable.empty() ? common::currentExecutablePath() : o.executable;
   // Before the identity is written, so that the corrected command can run in the same DIR.
   preflight(o, exe);
   checkOrWriteIdentity(o);
@@ -237,18 +251,25 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
       fs::remove_all(dir, ec);  // leftovers of a run killed in flight by an earlier session
       fs::create_directories(dir, ec);
       if (ec) throw BatchError(dir + ": cannot create: " + ec.message());
-      Worker w{run,
-               seed,
-               dir,
-               ChildProcess::spawn(workerArgv(o, exe, run, seed, dir), dir + "/stderr.log"),
-               Clock::now(),
-               false};
+      Worker w{run, seed, dir, {}, Clock::now(), false};
+      try {
+        w.process = startWorker(workerArgv(o, exe, run, seed, dir), dir + "/stderr.log");
+      } catch (const common::SubprocessError& e) {
+        // Recorded like a worker that failed: the batch goes on (fork may fail only briefly).
+        const nlohmann::json record = failedRecord(w, e.what());
+        log.append(record);
+        ++state.recorded;
+        ++state.finished_session;
+        ++state.failed;
+        report(&record);
+        continue;
+      }
       workers.push_back(std::move(w));
     }
     bool any_finished = false;
     for (auto it = workers.begin(); it != workers.end();) {
-      ChildExit exit;
-      if (!it->process.poll(exit)) {
+      const std::optional<common::ProcessExit> exit = it->process.poll();
+      if (!exit) {
         if (!it->timed_out && secondsSince(it->started) > timeout_s) {
           it->timed_out = true;
           it->process.kill();
@@ -260,7 +281,7 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
         it = workers.erase(it);
         continue;
       }
-      const nlohmann::json record = recordOf(*it, exit, timeout_s);
+      const nlohmann::json record = recordOf(*it, *exit, timeout_s);
       log.append(record);
       ++state.recorded;
       ++state.finished_session;
@@ -281,10 +302,8 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
     for (const Worker& w : workers) w.process.terminate();
     const Clock::time_point asked = Clock::now();
     while (!workers.empty()) {
-      for (auto it = workers.begin(); it != workers.end();) {
-        ChildExit exit;
-        it = it->process.poll(exit) ? workers.erase(it) : std::next(it);
-      }
+      for (auto it = workers.begin(); it != workers.end();)
+        it = it->process.poll() ? workers.erase(it) : std::next(it);
       if (workers.empty()) break;
       if (secondsSince(asked) > grace_s)
         for (const Worker& w : workers) w.process.kill();

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cosim/batch/batch_options.h"
+#include "batch/batch_options.h"
 
 namespace standoff::batch {
 
@@ -45,7 +45,7 @@ struct BatchResult {
 // Runs the batch described by `options`. `progress` is called about every 200 ms and after each
 // recorded run; `stop` (set from a signal handler) ends the batch early: SIGTERM to the workers,
 // then SIGKILL to those still alive after `grace_s`. Throws BatchError for bad options or an
-// output directory holding a different batch; std::runtime_error when runs.jsonl cannot be
+// output directory holding a different batch; common::WriteError when runs.jsonl cannot be
 // written.
 BatchResult runBatch(const BatchOptions& options, const ProgressCallback& progress = {},
                      const volatile std::sig_atomic_t* stop = nullptr, double grace_s = 10.0);

@@ -1,4 +1,4 @@
-#include "cosim/batch/report_figure.h"
+#include "batch/report_figure.h"
 
 #include <unistd.h>
 
@@ -6,7 +6,6 @@
 
 #include "common/resources.h"
 #include "render/python_script.h"
-
 
 namespace standoff::batch {
 

@@ -1,7 +1,7 @@
 #pragma once
 // --sweep KEY=v1,v2,...: one batch per value (run with --set KEY=v) in DIR/sweep-<value>/, and
 // DIR/report.json / report.md with the values side by side.
-#include "cosim/batch/batch_runner.h"
+#include "batch/batch_runner.h"
 
 namespace standoff::batch {
 

@@ -1,4 +1,4 @@
-#include "cosim/batch/statistics.h"
+#include "batch/statistics.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <string>
 
-#include "cosim/batch/report.h"
+#include "batch/report.h"
 
 namespace standoff::batch {
 namespace {

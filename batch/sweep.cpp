@@ -1,10 +1,10 @@
-#include "cosim/batch/sweep.h"
+#include "batch/sweep.h"
 
 #include <filesystem>
 #include <fstream>
 
-#include "cosim/atomic_file.h"
-#include "cosim/batch/report.h"
+#include "batch/report.h"
+#include "common/atomic_file.h"
 
 namespace standoff::batch {
 
@@ -40,8 +40,8 @@ nlohmann::json writeSweepReports(const std::string& dir, const SweepSpec& sweep)
     entries.push_back({value, report});
   }
   const nlohmann::json report = buildSweepReport(sweep.key, entries);
-  cosim::writeFileAtomically(dir + "/report.json", reportJsonText(report));
-  cosim::writeFileAtomically(dir + "/report.md", sweepReportMarkdown(report));
+  common::writeFileAtomically(dir + "/report.json", reportJsonText(report));
+  common::writeFileAtomically(dir + "/report.md", sweepReportMarkdown(report));
   return report;
 }
 
@@ -59,7 +59,7 @@ SweepResult runSweep(const BatchOptions& options, const SweepSpec& sweep,
                      ": holds a sweep of a different key or values; use "
                      "another --out");
   }
-  cosim::writeFileAtomically(
+  common::writeFileAtomically(
       options.out_dir + "/sweep.json",
       nlohmann::json{{"key", sweep.key}, {"values", sweep.values}}.dump(2) + "\n");
   SweepResult result;

@@ -1,13 +1,13 @@
-#include "cosim/batch/merge.h"
+#include "batch/merge.h"
 
 #include <filesystem>
 #include <fstream>
 #include <numeric>
 
-#include "cosim/atomic_file.h"
-#include "cosim/batch/batch_runner.h"
-#include "cosim/batch/run_log.h"
-#include "cosim/batch/sweep.h"
+#include "batch/batch_runner.h"
+#include "batch/run_log.h"
+#include "batch/sweep.h"
+#include "common/atomic_file.h"
 
 namespace standoff::batch {
 namespace fs = std::filesystem;
@@ -88,13 +88,13 @@ void mergeOne(const std::vector<std::string>& inputs, const std::string& out_dir
   std::string lines;
   for (const auto& r : runs)
     lines += r.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-  cosim::writeFileAtomically(out_dir + "/runs.jsonl", lines);
+  common::writeFileAtomically(out_dir + "/runs.jsonl", lines);
   if (!identity.is_null()) {
     // Unsharded: `standoff batch` with the same options on the merged directory resumes the
     // missing runs.
     nlohmann::json merged = identity;
     merged["shard"] = {{"index", 0}, {"count", 1}};
-    cosim::writeFileAtomically(out_dir + "/batch.json", merged.dump(2) + "\n");
+    common::writeFileAtomically(out_dir + "/batch.json", merged.dump(2) + "\n");
   }
   std::string warning;
   const nlohmann::json report = writeReports(out_dir, expected, warning);
@@ -133,7 +133,7 @@ MergeResult mergeBatches(const std::vector<std::string>& inputs, const std::stri
       value_inputs.push_back(dir + "/" + sweepDirectoryName(value));
     mergeOne(value_inputs, out_dir + "/" + sweepDirectoryName(value), result);
   }
-  cosim::writeFileAtomically(
+  common::writeFileAtomically(
       out_dir + "/sweep.json",
       nlohmann::json{{"key", sweep.key}, {"values", sweep.values}}.dump(2) + "\n");
   writeSweepReports(out_dir, sweep);

@@ -1,4 +1,4 @@
-#include "cosim/batch/run_log.h"
+#include "batch/run_log.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,6 +10,8 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/write_error.h"
 
 namespace standoff::batch {
 namespace {
@@ -83,11 +85,11 @@ std::vector<nlohmann::json> deduplicateRuns(const std::vector<nlohmann::json>& r
 RunLog::RunLog(const std::string& path) : path_(path) {
   RunLogContents contents = readRunLog(path);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw std::runtime_error(systemError(path, "cannot open for appending"));
+  if (fd_ < 0) throw common::WriteError(systemError(path, "cannot open for appending"));
   if (contents.torn_bytes > 0) {
     // Only this process appends (one batch per directory), so truncating here cannot race.
     if (::ftruncate(fd_, static_cast<off_t>(contents.valid_bytes)) != 0)
-      throw std::runtime_error(systemError(path, "cannot truncate a torn last line"));
+      throw common::WriteError(systemError(path, "cannot truncate a torn last line"));
     ::fsync(fd_);
   }
   torn_bytes_ = contents.torn_bytes;
@@ -107,14 +109,14 @@ void RunLog::append(const nlohmann::json& record) {
   do {
     written = ::write(fd_, line.data(), line.size());
   } while (written < 0 && errno == EINTR);
-  if (written < 0) throw std::runtime_error(systemError(path_, "append failed"));
+  if (written < 0) throw common::WriteError(systemError(path_, "append failed"));
   if (static_cast<size_t>(written) != line.size()) {
     // A short write leaves a torn line: cut it off now rather than at the next resume.
     struct stat st {};
     if (::fstat(fd_, &st) == 0) ::ftruncate(fd_, st.st_size - static_cast<off_t>(written));
-    throw std::runtime_error(path_ + ": short write (disk full?)");
+    throw common::WriteError(path_ + ": short write (disk full?)");
   }
-  if (::fsync(fd_) != 0) throw std::runtime_error(systemError(path_, "fsync failed"));
+  if (::fsync(fd_) != 0) throw common::WriteError(systemError(path_, "fsync failed"));
   records_.push_back(record);
   ++recorded_[record["run"].get<int>()];
 }

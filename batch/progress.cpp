@@ -1,4 +1,4 @@
-#include "cosim/batch/progress.h"
+#include "batch/progress.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // Text of the batch's progress display (the CLI decides where and how often to print it).
 #include <string>
 
-#include "cosim/batch/batch_runner.h"
+#include "batch/batch_runner.h"
 
 namespace standoff::batch {
 

@@ -1,0 +1,33 @@
+// `standoff merge` / `batch` whose own files cannot be written: exit 4 naming the file (as
+// `standoff run`), never exit 1 ("internal error"), and no temporary left behind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "e2e/cli_harness.h"
+
+namespace standoff::test {
+namespace {
+namespace fs = std::filesystem;
+
+TEST(BatchWriteFailure, MergeThatCannotWriteItsRunLogExits4NamingIt) {
+  const std::string in = freshDir("batch_write_failure_in");
+  writeFile(in + "/runs.jsonl",
+            "{\"run\":0,\"seed\":5,\"status\":\"failed\",\"error\":\"hand-made\"}\n");
+  const std::string out = freshDir("batch_write_failure_out");
+  // A folder where the merged runs.jsonl must go: the rename onto it fails.
+  fs::create_directories(out + "/runs.jsonl/in-the-way");
+  const CliResult r = runStandoff("merge " + in + " --out " + out);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find(out + "/runs.jsonl"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(out))
+    names.push_back(entry.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"runs.jsonl"});
+}
+
+}  // namespace
+}  // namespace standoff::test
