@@ -2,7 +2,6 @@
 
 #include <time.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <list>
@@ -14,17 +13,15 @@
 #include "batch/run_log.h"
 #include "batch/worker_log.h"
 #include "common/atomic_file.h"
+#include "common/stopwatch.h"
 #include "common/subprocess.h"
 
 namespace standoff::batch {
 namespace fs = std::filesystem;
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using Clock = common::SteadyClock;
+using common::secondsSince;
 
 void sleepMilliseconds(int ms) {
   timespec ts{ms / 1000, (ms % 1000) * 1000000L};

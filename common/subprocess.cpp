@@ -1,7 +1,6 @@
 #include "common/subprocess.h"
 
 #include <fcntl.h>
-#include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
@@ -12,10 +11,11 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+
+#include "common/stopwatch.h"
 
 namespace standoff::common {
 namespace {
@@ -324,11 +324,9 @@ ProcessExit Subprocess::wait(double timeout_s) {
     if (WIFSIGNALED(status)) return ProcessExit{true, -1, WTERMSIG(status), false};
     return ProcessExit{false, WEXITSTATUS(status), 0, false};
   }
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                        std::chrono::duration<double>(timeout_s));
+  const SteadyClock::time_point start = SteadyClock::now();
   double nap = 0.001;
-  while (Clock::now() < deadline) {
+  while (secondsSince(start) < timeout_s) {
     if (std::optional<ProcessExit> exit = poll()) return *exit;
     sleepSeconds(nap);
     nap = std::min(nap * 2, 0.05);
