@@ -1,9 +1,8 @@
 #include "batch/batch_cli.h"
 
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,41 +34,27 @@ std::string freshTestDir(const std::string& name) {
   return dir;
 }
 
-pid_t startStandoffCli(const std::vector<std::string>& args, const std::string& stderr_path) {
+common::Subprocess startStandoffCli(const std::vector<std::string>& args,
+                                    const std::string& stderr_path) {
   std::vector<std::string> argv = {STANDOFF_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<char*> c_argv;
-  for (auto& a : argv) c_argv.push_back(a.data());
-  c_argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int null_fd = ::open("/dev/null", O_RDWR);
-    const int err_fd = ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(null_fd, 0);
-    ::dup2(null_fd, 1);
-    ::dup2(err_fd, 2);
-    ::execv(c_argv[0], c_argv.data());
-    ::_exit(127);
-  }
-  return pid;
+  common::SubprocessOptions options;
+  options.stdout_to = common::OutputTarget::null();
+  options.stderr_to = common::OutputTarget::file(stderr_path);
+  return common::Subprocess::spawn(argv, options);
 }
 
-int waitForExit(pid_t pid) {
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-  }
-  return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
+int waitForExit(common::Subprocess& process) {
+  const common::ProcessExit exit = process.wait();
+  return exit.signalled ? 128 + exit.signal : exit.exit_code;
 }
 
 BatchCliResult runStandoffCli(const std::vector<std::string>& args) {
   const std::string err_path = freshTestDir("stderr") + "/stderr.txt";
-  int status = 0;
-  const pid_t pid = startStandoffCli(args, err_path);
-  while (::waitpid(pid, &status, 0) < 0) {
-  }
+  const common::ProcessExit exit = startStandoffCli(args, err_path).wait();
   BatchCliResult r;
-  r.signalled = WIFSIGNALED(status);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.signalled = exit.signalled;
+  r.exit_code = exit.signalled ? -1 : exit.exit_code;
   r.err = readText(err_path);
   return r;
 }

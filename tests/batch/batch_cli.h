@@ -1,11 +1,11 @@
 #pragma once
 // Runs the real `standoff` binary (batch, merge) for the end-to-end tests of the batch runner.
-#include <sys/types.h>
-
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "common/subprocess.h"
 
 namespace standoff::test {
 
@@ -17,10 +17,12 @@ struct BatchCliResult {
 
 // Runs `standoff ARGS...` to completion; stdin/stdout on /dev/null, stderr captured.
 BatchCliResult runStandoffCli(const std::vector<std::string>& args);
-// Starts `standoff ARGS...` in the background with stderr to `stderr_path`; returns its pid.
-pid_t startStandoffCli(const std::vector<std::string>& args, const std::string& stderr_path);
+// Starts `standoff ARGS...` in the background with stderr to `stderr_path` (common::Subprocess,
+// the launcher the batch itself uses for its workers).
+common::Subprocess startStandoffCli(const std::vector<std::string>& args,
+                                    const std::string& stderr_path);
 // Waits for a background process; exit code, or 128 + signal when killed.
-int waitForExit(pid_t pid);
+int waitForExit(common::Subprocess& process);
 
 // A fresh, empty directory under the test temp dir (named after the current test).
 std::string freshTestDir(const std::string& name);

@@ -107,11 +107,11 @@ TEST_F(BatchE2e, MergeDropsDuplicateRuns) {
 
 TEST_F(BatchE2e, ResumeAfterSigkillEqualsAnUninterruptedBatch) {
   const std::string dir = freshTestDir("killed");
-  const pid_t pid = startStandoffCli(with(smallBatchArgs(dir, kRuns), {"--jobs", "1"}),
-                                     dir + "/../killed_stderr.txt");
+  common::Subprocess batch = startStandoffCli(with(smallBatchArgs(dir, kRuns), {"--jobs", "1"}),
+                                              dir + "/../killed_stderr.txt");
   waitUntil([&] { return completeLines(dir + "/runs.jsonl") >= 1; });
-  ::kill(pid, SIGKILL);
-  EXPECT_EQ(waitForExit(pid), 128 + SIGKILL);
+  batch.kill();
+  EXPECT_EQ(waitForExit(batch), 128 + SIGKILL);
   const int recorded = completeLines(dir + "/runs.jsonl");
   EXPECT_LT(recorded, kRuns) << "the kill came too late to test a resume";
   // Every line present is whole (ends in a newline and parses).
@@ -205,11 +205,11 @@ TEST_F(BatchE2e, ARunOverItsTimeoutIsRecordedAsFailed) {
 
 TEST_F(BatchE2e, SigtermStopsTheWorkersAndExits130WithoutRecordingThem) {
   const std::string dir = freshTestDir("term");
-  const pid_t pid = startStandoffCli(with(smallBatchArgs(dir, kRuns), {"--jobs", "2"}),
-                                     dir + "/../term_stderr.txt");
+  common::Subprocess batch = startStandoffCli(with(smallBatchArgs(dir, kRuns), {"--jobs", "2"}),
+                                              dir + "/../term_stderr.txt");
   waitUntil([&] { return fs::exists(dir + "/runs/run-0/stderr.log"); });
-  ::kill(pid, SIGTERM);
-  EXPECT_EQ(waitForExit(pid), 130);
+  batch.terminate();
+  EXPECT_EQ(waitForExit(batch), 130);
   const int recorded = completeLines(dir + "/runs.jsonl");
   EXPECT_LT(recorded, kRuns);
   for (const auto& r : deterministicRecords(dir + "/runs.jsonl")) EXPECT_EQ(r["status"], "ok");
