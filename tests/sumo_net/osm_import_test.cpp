@@ -1,5 +1,6 @@
 #include "sumo_net/osm_import.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -87,6 +88,24 @@ TEST_F(OsmImport, TypemapChangesTheCacheKeyAndMissingOneIsReported) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("nope.typ.xml"), std::string::npos) << e.what();
   }
+}
+
+TEST_F(OsmImport, MissingNetconvertIsNamedAndLeavesNoTemporary) {
+  const char* saved = std::getenv("PATH");
+  const std::string path = saved ? saved : "";
+  ::setenv("PATH", dir_.file("no-programs-here").c_str(), 1);
+  std::string message;
+  try {
+    convertOsm(kTinyOsm, dir_.file("cache"));
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_NE(message.find("netconvert"), std::string::npos) << message;
+  EXPECT_NE(message.find(kTinyOsm), std::string::npos) << message;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_.file("cache")))
+    EXPECT_EQ(entry.path().filename().string().find(".net.xml.gz"), std::string::npos)
+        << entry.path();
 }
 
 TEST(Fnv1aHex, MatchesReferenceValues) {
