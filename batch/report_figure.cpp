@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 
+#include "common/atomic_file.h"
 #include "common/resources.h"
 #include "render/python_script.h"
 
@@ -21,9 +22,18 @@ std::string writeBoxplot(const std::string& runs_jsonl, const std::string& png_p
   if (python.empty())
     return "no python3 with matplotlib (apt-get install python3-matplotlib, or set "
            "STANDOFF_PYTHON); report_boxplot.png skipped";
-  const std::string failure = render::runPythonScript(python, script, {runs_jsonl, png_path}, 200);
-  if (failure.empty()) return "";
-  return "box plot failed (" + failure + "); report_boxplot.png skipped";
+  // Whole or not at all: the script writes a temporary ending in .png (matplotlib picks the
+  // format by it), published only when the script succeeded.
+  common::AtomicFile png(png_path);
+  const std::string failure =
+      render::runPythonScript(python, script, {runs_jsonl, png.temporaryPath()}, 200);
+  if (!failure.empty()) return "box plot failed (" + failure + "); report_boxplot.png skipped";
+  try {
+    png.commit();
+  } catch (const common::WriteError& e) {
+    return std::string(e.what()) + "; report_boxplot.png skipped";
+  }
+  return "";
 }
 
 }  // namespace standoff::batch

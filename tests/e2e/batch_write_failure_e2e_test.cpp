@@ -2,6 +2,7 @@
 // `standoff run`), never exit 1 ("internal error"), and no temporary left behind.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,6 +28,24 @@ TEST(BatchWriteFailure, MergeThatCannotWriteItsRunLogExits4NamingIt) {
   for (const auto& entry : fs::directory_iterator(out))
     names.push_back(entry.path().filename().string());
   EXPECT_EQ(names, std::vector<std::string>{"runs.jsonl"});
+}
+
+TEST(BatchWriteFailure, MergeWritesItsFilesWholeWithNoTemporaryLeft) {
+  const std::string in = freshDir("batch_write_whole_in");
+  writeFile(in + "/runs.jsonl",
+            "{\"run\":0,\"seed\":5,\"status\":\"failed\",\"error\":\"hand-made\"}\n");
+  const std::string out = freshDir("batch_write_whole_out");
+  const CliResult r = runStandoff("merge " + in + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(out))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  std::vector<std::string> expected = {"report.json", "report.md", "runs.jsonl"};
+  // The box plot needs python3 with matplotlib; without it the merge says so and skips it.
+  if (r.err.find("report_boxplot.png skipped") == std::string::npos)
+    expected.insert(expected.begin() + 2, "report_boxplot.png");
+  EXPECT_EQ(names, expected) << r.err;
 }
 
 }  // namespace
