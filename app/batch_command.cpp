@@ -9,10 +9,10 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "common/write_error.h"
 #include "batch/batch_runner.h"
 #include "batch/progress.h"
 #include "batch/sweep.h"
+#include "common/write_error.h"
 #include "cosim/seed_text.h"
 
 namespace standoff::app {

@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "common/write_error.h"
 #include "batch/batch_runner.h"
 #include "batch/merge.h"
+#include "common/write_error.h"
 
 namespace standoff::app {
 namespace {
