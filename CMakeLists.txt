@@ -34,6 +34,7 @@ endforeach()
 # batch runs `standoff run` as processes and needs only common, render's script runner and cosim's
 # seed streams; common is the leaf every module may use).
 add_subdirectory(common)
+add_subdirectory(record)
 add_subdirectory(tracking)
 add_subdirectory(guidance)
 add_subdirectory(sumo_net)

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/video_renderer.h"
 #include "cosim/chase.h"
 #include "cosim/interrupt.h"
 #include "cosim/seed_text.h"
@@ -65,6 +66,7 @@ int execute(RunArgs& a) {
     r.notice = [](const std::string& note) {
       std::fprintf(stderr, "standoff: %s\n", note.c_str());
     };
+    r.renderer = chaseRenderer();
     if (a.check_only) {
       cosim::checkChaseRequest(r);
       return kExitOk;
@@ -126,6 +128,7 @@ Action addRunCommand(CLI::App& app) {
                   "follow this existing vehicle (default: a new car on a random route)");
   run->add_option("--seed", args->seed,
                   "seeds everything: SUMO, the route, sensor noise, placement")
+      ->type_name("UINT64")
       ->capture_default_str();
   run->add_option("--duration", r.duration_s, "simulated seconds")->capture_default_str();
   run->add_option("--guidance", args->guidance, "nmpc, lvfg or both")->capture_default_str();
