@@ -12,8 +12,8 @@
 #include <optional>
 #include <sstream>
 
+#include "common/atomic_file.h"
 #include "common/resources.h"
-#include "cosim/atomic_file.h"
 #include "cosim/chase_loop.h"
 #include "cosim/drive_stats.h"
 #include "cosim/fault_metrics.h"
@@ -403,7 +403,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
   ResolvedInputs& in = p.inputs;
   RunFolder folder(r.out_dir);
   const fs::path sumo_dir = startSumoFolder(r, in, folder);
-  writeFileAtomically(folder.staged("scenario.yaml").string(), scenarioToYaml(s));
+  common::writeFileAtomically(folder.staged("scenario.yaml").string(), scenarioToYaml(s));
 
   std::vector<std::string> generated_routes;
   auto t0 = Clock::now();
@@ -450,8 +450,9 @@ nlohmann::json runChase(const ChaseRequest& r) {
                          {"render", timing.render},
                          {"total", secondsSince(timing.start)}};
   // A path or vehicle id that is not UTF-8 must not fail a finished run: JSON needs UTF-8.
-  writeFileAtomically(folder.staged("summary.json").string(),
-                      summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  common::writeFileAtomically(
+      folder.staged("summary.json").string(),
+      summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   folder.commit();
   return summary;
 }
