@@ -122,6 +122,10 @@ Action addRunCommand(CLI::App& app) {
                   "replay a target trajectory CSV (t,x,y[,speed,heading]) instead of SUMO");
   run->add_option("--traci", r.traci,
                   "attach to a running SUMO server HOST:PORT instead of embedded libsumo");
+  run->add_option("--traci-timeout", r.traci_timeout_s,
+                  "seconds a --traci server may leave a request unanswered before the run fails "
+                  "(0 = wait forever)")
+      ->capture_default_str();
   run->add_option("--target", r.target,
                   "follow this existing vehicle (default: a new car on a random route)");
   run->add_option("--seed", args->seed,

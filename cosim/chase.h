@@ -27,6 +27,7 @@ struct VideoRequest {
 // Longest --duration (11.6 days of simulated time): beyond it the step counters, the background
 // trips and the recorded timeseries would grow without a useful bound.
 constexpr double kMaxDuration_s = 1e6;
+constexpr double kMaxTraciTimeout_s = 1e6;
 
 struct ChaseRequest {
   std::string net, sumocfg, osm, trajectory, traci;  // at most one traffic input besides --net
@@ -41,6 +42,9 @@ struct ChaseRequest {
   VideoRequest video;
   bool figures = false;
   bool progress = true;  // progress on stderr
+  // With --traci: how long the server may leave one request unanswered after the handshake
+  // before the run fails (exit 3); 0 waits forever. At most kMaxTraciTimeout_s.
+  double traci_timeout_s = 60;
   // Told what the user should know about how their inputs were read (e.g. "--target F is a
   // flow; following its first vehicle, F.0"); the library itself never prints.
   std::function<void(const std::string&)> notice;

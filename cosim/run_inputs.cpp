@@ -170,6 +170,8 @@ ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache
         "--target cannot be combined with --trajectory (the trajectory is the target)");
   if (!(r.duration_s > 0) || !(r.duration_s <= kMaxDuration_s))
     throw InputError("--duration must be a positive number of seconds, at most 1e6 (11.6 days)");
+  if (!(r.traci_timeout_s >= 0) || !(r.traci_timeout_s <= kMaxTraciTimeout_s))
+    throw InputError("--traci-timeout must be a number of seconds in [0, 1e6] (0 = wait forever)");
   checkBackgroundTripCount(r);
   // Each control step writes timeseries rows: bounded like the duration itself (1e6 s at the
   // default Ts = 0.5 s), so a tiny control.Ts cannot make a run of billions of steps.
@@ -267,6 +269,7 @@ TrafficRequest makeTrafficRequest(const ChaseRequest& r, const ResolvedInputs& i
   t.target_continuous = s.target_continuous;
   t.time_to_teleport_s = s.time_to_teleport_s;
   t.log_path = (sumo_dir / "sumo.log").string();
+  t.answer_timeout_s = r.traci_timeout_s;
   // Background traffic per seed, unless the user's configuration or server brings its own.
   if (r.sumocfg.empty() && r.traci.empty() && s.traffic_period_s > 0 && in.network) {
     sumo_net::TripOptions trips;

@@ -9,10 +9,12 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -46,7 +48,7 @@ bool sendAll(int fd, const char* data, size_t n) {
 int pollMs(Clock::time_point deadline) {
   const auto left =
       std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-  return static_cast<int>(std::max<long long>(0, left));
+  return static_cast<int>(std::clamp<long long>(left, 0, std::numeric_limits<int>::max()));
 }
 
 // A blocking TCP connection to host:port, established within timeout_s.
@@ -170,20 +172,32 @@ void TraciRelay::forward() {
   size_t header_bytes = 0;      // of the current server message's length prefix
   uint64_t body_remaining = 0;  // of the current server message, after its prefix
   bool answered = false;        // the server has sent at least one byte
-  bool asked = false;           // libtraci has sent at least one byte
+  // libtraci is synchronous: after it sends a request it waits for the whole answer. `waiting`
+  // is true from a request until the server's bytes end on a message boundary; while it is, the
+  // server must send something before `answer_deadline` (the handshake has its own limit).
+  bool waiting = false;
   Clock::time_point answer_deadline{};
+  const auto timeoutMs = [](double s) {
+    return std::chrono::milliseconds(static_cast<long long>(s * 1000));
+  };
   pollfd p[3] = {{client_fd_, POLLIN, 0}, {server_fd_, POLLIN, 0}, {wake_fds_[0], POLLIN, 0}};
   while (true) {
-    const int timeout = asked && !answered ? pollMs(answer_deadline) : -1;
-    const int ready = ::poll(p, 3, timeout);
+    const bool bounded = waiting && (!answered || limits_.answer_timeout_s > 0);
+    const int ready = ::poll(p, 3, bounded ? pollMs(answer_deadline) : -1);
     if (ready < 0 && errno == EINTR) continue;
     if (ready < 0) return fail(std::string("relay poll failed: ") + std::strerror(errno), false);
     if (p[2].revents & POLLIN) return;
     if (ready == 0) {
-      char text[96];
-      std::snprintf(text, sizeof text, "no answer from a SUMO server within %g s",
-                    limits_.first_answer_timeout_s);
-      return fail(text, true);
+      char text[128];
+      if (!answered) {
+        std::snprintf(text, sizeof text, "no answer from a SUMO server within %g s",
+                      limits_.first_answer_timeout_s);
+        return fail(text, true);
+      }
+      std::snprintf(text, sizeof text, "the server stopped answering: no answer within %g s",
+                    limits_.answer_timeout_s);
+      answer_timed_out_ = true;
+      return fail(text, false);
     }
     if (p[0].revents & (POLLIN | POLLHUP | POLLERR)) {
       const ssize_t n = ::recv(client_fd_, buffer.data(), buffer.size(), 0);
@@ -193,10 +207,10 @@ void TraciRelay::forward() {
         p[0].fd = -1;
         return;
       }
-      if (!asked) {
-        asked = true;
-        answer_deadline = Clock::now() + std::chrono::milliseconds(static_cast<long long>(
-                                             limits_.first_answer_timeout_s * 1000));
+      if (!waiting) {
+        waiting = true;
+        answer_deadline = Clock::now() + timeoutMs(answered ? limits_.answer_timeout_s
+                                                            : limits_.first_answer_timeout_s);
       }
       if (!sendAll(server_fd_, buffer.data(), static_cast<size_t>(n)))
         return fail("the server closed the connection", false);
@@ -208,6 +222,8 @@ void TraciRelay::forward() {
                              : "the peer closed the connection without answering the handshake",
                     !answered);
       answered = true;
+      // A slow answer that keeps arriving is not a silent server: each chunk renews the limit.
+      answer_deadline = Clock::now() + timeoutMs(limits_.answer_timeout_s);
       // What passed the checks goes to libtraci in one write: a header sent apart from its body
       // would wake libtraci twice per message.
       std::string out;
@@ -244,6 +260,7 @@ void TraciRelay::forward() {
         body_remaining -= chunk;
       }
       if (!sendAll(client_fd_, out.data(), out.size())) return;
+      if (body_remaining == 0 && header_bytes == 0) waiting = false;  // the answer is complete
     }
   }
 }

@@ -18,6 +18,10 @@ namespace standoff::cosim {
 struct TraciRelayLimits {
   double connect_timeout_s = 10;       // to reach the server
   double first_answer_timeout_s = 15;  // from libtraci's first request to the server's answer
+  // After the handshake: the longest the server may stay silent while libtraci waits for an
+  // answer (0 = forever). Generous, since with several clients a step legitimately waits for
+  // the others; past it the run fails instead of hanging.
+  double answer_timeout_s = 60;
   uint32_t max_message_bytes = 64u << 20;
 };
 
@@ -38,6 +42,9 @@ class TraciRelay {
   // True once the relay has ended the connection because the server broke the protocol or went
   // silent during the handshake (as opposed to the server closing the connection).
   bool peerMisbehaved() const { return misbehaved_; }
+  // True once the relay has ended the connection because the server, after answering before,
+  // left a request unanswered for longer than answer_timeout_s.
+  bool answerTimedOut() const { return answer_timed_out_; }
   // Ends the connection now (after a failure): libtraci's next read sees end-of-file, so its
   // farewell to a peer that no longer answers cannot block.
   void disconnect(const std::string& reason) { fail(reason, false); }
@@ -56,6 +63,7 @@ class TraciRelay {
   mutable std::mutex mutex_;
   std::string failure_;
   std::atomic<bool> misbehaved_{false};
+  std::atomic<bool> answer_timed_out_{false};
   std::thread thread_;
 };
 

@@ -3,6 +3,7 @@
 // server through a TraciRelay, which keeps a hostile or silent peer from aborting or hanging us.
 #include <libsumo/libtraci.h>
 
+#include <cstdio>
 #include <memory>
 
 #include "cosim/sumo_source_impl.h"
@@ -71,7 +72,9 @@ class TraciSource : public detail::SumoSource<LibtraciApi> {
  private:
   void connect() {
     try {
-      relay_ = std::make_unique<TraciRelay>(host_, port_);
+      TraciRelayLimits limits;
+      limits.answer_timeout_s = request().answer_timeout_s;
+      relay_ = std::make_unique<TraciRelay>(host_, port_, limits);
     } catch (const std::exception& e) {
       throw TrafficInputError(where_ + ": cannot connect to a SUMO server (" + e.what() + ")");
     }
@@ -136,6 +139,13 @@ class TraciSource : public detail::SumoSource<LibtraciApi> {
   // Once it has, a broken exchange is a SUMO failure (exit 3).
   SimulationError midRunFailure(const std::string& what) const {
     const std::string reason = relay_ ? relay_->failure() : "";
+    if (relay_ && relay_->answerTimedOut()) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    ": the server sent no answer within %g s (--traci-timeout; 0 waits forever)",
+                    request().answer_timeout_s);
+      return SimulationError(where_ + text);
+    }
     return SimulationError(where_ + ": " + (reason.empty() ? what : reason + " (" + what + ")"));
   }
 

@@ -50,7 +50,8 @@ struct TrafficRequest {
   double target_min_route_m = 2000;
   bool target_continuous = true;
   double time_to_teleport_s = 300;
-  std::string log_path;  // SUMO's message log
+  std::string log_path;          // SUMO's message log
+  double answer_timeout_s = 60;  // a TraCI server's longest silence after the handshake; 0 = none
   // A TraCI source calls this after the handshake and before it touches the simulation; it throws
   // (InputError or TrafficInputError) to refuse a server whose step or network does not fit.
   std::function<void(const ServerFacts&)> accept_server;

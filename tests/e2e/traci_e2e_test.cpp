@@ -326,11 +326,13 @@ TEST_F(Traci, PeerThatAcceptsAndNeverAnswersIsRefusedAfterTheTimeout) {
 }
 
 // A SUMO server that dies mid-run, played by a proxy in front of a real server that cuts the
-// connection once it has passed on `cut_after` bytes of the server's answers.
+// connection once it has passed on `cut_after` bytes of the server's answers; or, with
+// `go_silent`, keeps both connections open and simply stops passing anything on (a server that
+// hangs: stopped with SIGSTOP, deadlocked, or behind a dead network link).
 class DyingServer {
  public:
-  DyingServer(int real_port, size_t cut_after)
-      : peer_([real_port, cut_after](int c) {
+  DyingServer(int real_port, size_t cut_after, bool go_silent = false)
+      : peer_([real_port, cut_after, go_silent](int c) {
           const int s = ::socket(AF_INET, SOCK_STREAM, 0);
           sockaddr_in addr{};
           addr.sin_family = AF_INET;
@@ -355,6 +357,9 @@ class DyingServer {
               passed += static_cast<size_t>(n);
             }
           }
+          // Silent: swallow the client's requests, answer nothing, until the client hangs up.
+          while (go_silent && ::recv(c, buffer, sizeof buffer, 0) > 0) {
+          }
           ::shutdown(c, SHUT_RDWR);
           ::close(s);
         }) {}
@@ -371,6 +376,26 @@ TEST_F(Traci, ServerThatDiesMidRunIsASimulationFailure) {
       runBounded("run --traci " + dying.address() + kSettings + " --duration 600 --out " + out());
   expectRefused(r, 3, {dying.address(), "closed the connection"});
   EXPECT_FALSE(fs::exists(out() + "/summary.json"));
+}
+
+// After the handshake and a few steps the server stops answering but keeps the connection open:
+// without a per-answer limit the run waited forever.
+TEST_F(Traci, ServerThatGoesSilentMidRunFailsAfterTraciTimeout) {
+  const SumoServer server(net_, "0.1");
+  const DyingServer silent(server.port(), 200000, /*go_silent=*/true);
+  const CliResult r = runBounded("run --traci " + silent.address() + kSettings +
+                                 " --duration 600 --traci-timeout 1 --out " + out());
+  expectRefused(r, 3, {silent.address(), "no answer within 1 s", "--traci-timeout"});
+  EXPECT_FALSE(fs::exists(out() + "/summary.json"));
+}
+
+TEST_F(Traci, TraciTimeoutMustBeAFiniteNonNegativeNumber) {
+  for (const char* bad : {"-1", "nan", "inf", "1e300"}) {
+    const CliResult r = runStandoff("run --check --traci 127.0.0.1:1 --traci-timeout " +
+                                    std::string(bad) + " --out " + out());
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("--traci-timeout"), std::string::npos) << r.err;
+  }
 }
 
 }  // namespace
