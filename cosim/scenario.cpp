@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <variant>
 
@@ -296,14 +297,19 @@ YAML::Node overrideValue(const Key& key, const std::string& text) {
   throw ScenarioError(msg);
 }
 
+// `seen` holds every key set so far, by its full dotted name: a key given twice (a repeated
+// mapping key, which YAML forbids but yaml-cpp keeps, or `control.Ts` beside `control: {Ts}`)
+// is refused, since silently keeping one of the two values runs a scenario the user did not write.
 void applyYamlNode(Scenario& s, const YAML::Node& node, const std::string& prefix,
-                   const std::string& file) {
+                   const std::string& file, std::set<std::string>& seen) {
   for (const auto& item : node) {
     const std::string name = prefix + item.first.as<std::string>();
     const YAML::Node& value = item.second;
     const Key* key = findKey(name);
+    if (!seen.insert(name).second)
+      throw ScenarioError(file + ": scenario key '" + name + "' is given twice");
     if (value.IsMap() && !key) {
-      applyYamlNode(s, value, name + ".", file);
+      applyYamlNode(s, value, name + ".", file, seen);
       continue;
     }
     if (!key) unknownKey(name, file + ": ");
@@ -435,7 +441,16 @@ Scenario loadScenario(const std::string& path) {
   if (!in) throw ScenarioError(path + ": cannot open scenario file");
   YAML::Node root;
   try {
-    root = YAML::Load(in);
+    // All documents are read: a second one (after `---`) would otherwise be dropped silently.
+    std::vector<YAML::Node> documents = YAML::LoadAll(in);
+    // An empty document (a stray trailing `---`) holds nothing to drop.
+    documents.erase(std::remove_if(documents.begin(), documents.end(),
+                                   [](const YAML::Node& d) { return d.IsNull(); }),
+                    documents.end());
+    if (documents.size() > 1)
+      throw ScenarioError(path + ": holds " + std::to_string(documents.size()) +
+                          " YAML documents (separated by ---); a scenario is one mapping");
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::Exception& e) {
     throw ScenarioError(path + ": invalid YAML: " + e.what());
   }
@@ -443,7 +458,8 @@ Scenario loadScenario(const std::string& path) {
   if (root.IsNull()) return s;
   if (!root.IsMap()) throw ScenarioError(path + ": a scenario file must be a YAML mapping of keys");
   try {
-    applyYamlNode(s, root, "", path);
+    std::set<std::string> seen;
+    applyYamlNode(s, root, "", path, seen);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(path + ": invalid value: " + e.what());
   }
