@@ -51,6 +51,8 @@ std::vector<Sample> readTrajectory(const std::string& path, bool& has_kinematics
   has_kinematics = false;
   while (std::getline(in, line)) {
     ++line_no;
+    // A UTF-8 byte-order mark, as spreadsheet programs write: not part of the header's "t".
+    if (line_no == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
     const std::vector<std::string> cells = splitCsv(line);
     const std::string where = path + ":" + std::to_string(line_no) + ": ";
