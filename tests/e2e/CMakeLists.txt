@@ -10,6 +10,7 @@ standoff_test(e2e_test
     sumo_inputs_e2e_test.cpp
     replay_e2e_test.cpp
     traci_e2e_test.cpp
+    red_team_e2e_test.cpp
   LIBS cosim tinyxml2)
 add_dependencies(e2e_test standoff)
 target_compile_definitions(e2e_test PRIVATE STANDOFF_BINARY="$<TARGET_FILE:standoff>")

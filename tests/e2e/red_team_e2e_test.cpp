@@ -1,0 +1,94 @@
+// What a red-team pass over the issue-14 fixes found: inputs that still gave a plausible run with
+// exit 0 although part of what the user wrote was dropped, or that a user's ordinary tools write
+// and standoff refused. Each case runs the real binary on files the test writes itself.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "e2e/cli_harness.h"
+
+namespace standoff::test {
+namespace {
+namespace fs = std::filesystem;
+
+class RedTeam : public testing::Test {
+ protected:
+  void SetUp() override { dir_ = freshDir("redteam"); }
+
+  std::string file(const std::string& name, const std::string& text) {
+    writeFile(dir_ + "/" + name, text);
+    return dir_ + "/" + name;
+  }
+
+  // A target crossing 400 m at 10 m/s: a run without SUMO, a few seconds long.
+  std::string straightDrive(const std::string& prefix = "") {
+    std::string csv = prefix + "t,x,y\n";
+    for (int t = 0; t <= 40; t += 2)
+      csv += std::to_string(t) + "," + std::to_string(10 * t) + ",200\n";
+    return file("drive.csv", csv);
+  }
+
+  CliResult replay(const std::string& trajectory, const std::string& out,
+                   const std::string& extra = "") {
+    return runStandoff(
+        "run --no-progress --guidance lvfg --duration 10 --set control.warmup_s=1"
+        " --trajectory " +
+        trajectory + " --out " + out + " " + extra);
+  }
+
+  // `run --check` and the run refuse the scenario with exit 2 and one line naming `mentions`,
+  // and the run leaves no summary.
+  void expectScenarioRefused(const std::string& yaml, const std::string& mentions) {
+    const std::string config = file("scenario.yaml", yaml);
+    const std::string drive = straightDrive();
+    for (const char* mode : {" --check", ""}) {
+      const std::string out = dir_ + "/out" + (*mode ? "-check" : "-run");
+      const CliResult r = replay(drive, out, "--config " + config + mode);
+      EXPECT_FALSE(r.signalled) << mode;
+      EXPECT_EQ(r.exit_code, 2) << mode << "\n" << r.err;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+      EXPECT_NE(r.err.find(mentions), std::string::npos) << mode << "\nstderr: " << r.err;
+      EXPECT_FALSE(fs::exists(out + "/summary.json")) << mode;
+    }
+  }
+
+  std::string dir_;
+};
+
+// YAML forbids a repeated key; yaml-cpp keeps both and the later value used to win silently.
+TEST_F(RedTeam, ScenarioKeyGivenTwiceIsRefused) {
+  expectScenarioRefused("control:\n  Ts: 0.5\n  Ts: 1\n", "'control.Ts' is given twice");
+}
+
+TEST_F(RedTeam, ScenarioSectionGivenTwiceIsRefused) {
+  expectScenarioRefused("control:\n  Ts: 0.5\ncontrol:\n  Ts: 1\n", "'control' is given twice");
+}
+
+TEST_F(RedTeam, ScenarioKeyGivenDottedAndNestedIsRefused) {
+  expectScenarioRefused("control:\n  Ts: 0.5\ncontrol.Ts: 1\n", "'control.Ts' is given twice");
+}
+
+// Only the first document was read: the second one's values were dropped without a word.
+TEST_F(RedTeam, ScenarioOfTwoYamlDocumentsIsRefused) {
+  expectScenarioRefused("control:\n  Ts: 0.5\n---\ncontrol:\n  Ts: 1\n", "2 YAML documents");
+}
+
+TEST_F(RedTeam, ScenarioWithAStrayTrailingDocumentSeparatorIsAccepted) {
+  const std::string config = file("scenario.yaml", "control:\n  Ts: 0.5\n---\n");
+  const CliResult r = replay(straightDrive(), dir_ + "/out", "--check --config " + config);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+// Spreadsheet programs save CSV with a UTF-8 byte-order mark; it used to make the header
+// "not start with t,x,y". The run must be the same as without the mark.
+TEST_F(RedTeam, TrajectoryWithAByteOrderMarkIsRead) {
+  const CliResult plain = replay(straightDrive(), dir_ + "/plain");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const CliResult bom = replay(straightDrive("\xEF\xBB\xBF"), dir_ + "/bom");
+  ASSERT_EQ(bom.exit_code, 0) << bom.err;
+  EXPECT_EQ(withoutTiming(readJson(dir_ + "/bom/summary.json")),
+            withoutTiming(readJson(dir_ + "/plain/summary.json")));
+}
+
+}  // namespace
+}  // namespace standoff::test
