@@ -1,6 +1,8 @@
 #include "cosim/run_folder.h"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -149,15 +151,42 @@ void RunFolder::publishElsewhere(const std::string& staged_name, const fs::path&
   elsewhere_.emplace_back(staged_name, to);
 }
 
+namespace {
+
+// An exclusive flock on DIR itself for the duration of a commit: two runs finishing at once into
+// the same DIR used to interleave their removes and moves, so DIR mixed the two runs' outputs (or
+// one failed with "Directory not empty", exit 4). Serialised, the last commit wins whole.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& dir)
+      : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    while (fd_ >= 0 && ::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+    }
+  }
+  ~FolderLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+}  // namespace
+
 void RunFolder::commit() {
   std::error_code ec;
+  const FolderLock lock(dir_);
   for (const auto& [name, to] : elsewhere_) moveInto(staging_ / name, to);
   for (const std::string& name : runOutputNames()) {
     fs::remove_all(dir_ / name, ec);
     if (ec) throw OutputError((dir_ / name).string() + ": cannot replace (" + ec.message() + ")");
   }
-  for (const std::string& name : runOutputNames())
-    if (fs::exists(staging_ / name, ec)) moveInto(staging_ / name, dir_ / name);
+  // summary.json (first in the list) is moved last: a reader that sees it sees the whole run.
+  const auto& names = runOutputNames();
+  for (auto name = names.rbegin(); name != names.rend(); ++name)
+    if (fs::exists(staging_ / *name, ec)) moveInto(staging_ / *name, dir_ / *name);
   fs::remove_all(staging_, ec);
   committed_ = true;
 }
