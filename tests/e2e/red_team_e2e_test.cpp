@@ -2,6 +2,8 @@
 // exit 0 although part of what the user wrote was dropped, or that a user's ordinary tools write
 // and standoff refused. Each case runs the real binary on files the test writes itself.
 #include <filesystem>
+#include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -28,12 +30,14 @@ class RedTeam : public testing::Test {
     return file("drive.csv", csv);
   }
 
+  static std::string replayArgs(const std::string& trajectory, const std::string& out) {
+    return "run --no-progress --guidance lvfg --duration 10 --set control.warmup_s=1"
+           " --trajectory " +
+           trajectory + " --out " + out;
+  }
   CliResult replay(const std::string& trajectory, const std::string& out,
                    const std::string& extra = "") {
-    return runStandoff(
-        "run --no-progress --guidance lvfg --duration 10 --set control.warmup_s=1"
-        " --trajectory " +
-        trajectory + " --out " + out + " " + extra);
+    return runStandoff(replayArgs(trajectory, out) + " " + extra);
   }
 
   // `run --check` and the run refuse the scenario with exit 2 and one line naming `mentions`,
@@ -88,6 +92,65 @@ TEST_F(RedTeam, TrajectoryWithAByteOrderMarkIsRead) {
   ASSERT_EQ(bom.exit_code, 0) << bom.err;
   EXPECT_EQ(withoutTiming(readJson(dir_ + "/bom/summary.json")),
             withoutTiming(readJson(dir_ + "/plain/summary.json")));
+}
+
+// The UAVs' states of every row (guidance,t,uav,x,y,psi,v,omega): the run's outcome without the
+// wall-clock columns.
+std::string flownStates(const std::string& timeseries) {
+  std::istringstream in(readFile(timeseries));
+  std::string line, states;
+  while (std::getline(in, line)) {
+    size_t at = 0;
+    for (int field = 0; field < 8 && at != std::string::npos; ++field) at = line.find(',', at + 1);
+    states += line.substr(0, at) + "\n";
+  }
+  return states;
+}
+
+// Runs finishing at once into one --out used to interleave their publishing: one failed with
+// exit 4 ("Directory not empty") and DIR could hold one run's summary beside another's records.
+TEST_F(RedTeam, ConcurrentRunsIntoOneOutputFolderLeaveOneWholeRun) {
+  // Embedded SUMO on a small grid without background traffic: runs of about a second, so that
+  // their commits overlap.
+  const std::string net = dir_ + "/grid.net.xml";
+  ASSERT_EQ(std::system(("netgenerate --grid --grid.number 4 --grid.length 200 -o " + net +
+                         " >/dev/null 2>&1")
+                            .c_str()),
+            0);
+  const auto args = [&](const std::string& out) {
+    return "run --no-progress --guidance lvfg --duration 10 --set control.warmup_s=5"
+           " --set traffic.warmup_s=5 --set traffic.target_min_route_m=300"
+           " --set traffic.period_s=0 --net " +
+           net + " --out " + out;
+  };
+  const std::string shared = dir_ + "/shared";
+  for (int round = 0; round < 3; ++round) {
+    // All six started at once by one shell, each recording its exit status (the harness's
+    // runStandoff shares one stderr file and cannot run concurrently).
+    std::string script;
+    for (int seed = 1; seed <= 6; ++seed) {
+      const std::string rc = dir_ + "/rc" + std::to_string(seed);
+      script += "(" + std::string(STANDOFF_BINARY) + " " + args(shared) + " --seed " +
+                std::to_string(seed) + " >/dev/null 2>" + rc + ".err; echo $? >" + rc + ") & ";
+    }
+    ASSERT_EQ(std::system((script + "wait").c_str()), 0);
+    for (int seed = 1; seed <= 6; ++seed) {
+      const std::string rc = dir_ + "/rc" + std::to_string(seed);
+      EXPECT_EQ(readFile(rc), "0\n") << readFile(rc + ".err");
+    }
+    const int seed = readJson(shared + "/summary.json")["seed"].get<int>();
+    const std::string solo = dir_ + "/solo-" + std::to_string(seed);
+    if (!fs::exists(solo)) {
+      ASSERT_EQ(runStandoff(args(solo) + " --seed " + std::to_string(seed)).exit_code, 0);
+    }
+    EXPECT_EQ(flownStates(shared + "/timeseries.csv"), flownStates(solo + "/timeseries.csv"))
+        << "summary.json of seed " << seed << " beside another run's timeseries.csv";
+    EXPECT_EQ(readFile(shared + "/scenario.yaml"), readFile(solo + "/scenario.yaml"));
+    for (const auto& entry : fs::directory_iterator(shared)) {
+      EXPECT_EQ(entry.path().filename().string().rfind(".standoff-staging-", 0), std::string::npos)
+          << entry.path();
+    }
+  }
 }
 
 }  // namespace
