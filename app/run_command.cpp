@@ -41,6 +41,9 @@ std::string metricText(const nlohmann::json& law, const char* key, int decimals)
 
 int execute(RunArgs& a) {
   cosim::ChaseRequest& r = a.request;
+  // From the first moment of a run, Ctrl-C / SIGTERM end it with 130 and DIR as it was (the loop
+  // polls the flag; SUMO's start-up finishes first). A --check just ends.
+  if (!a.check_only) cosim::installInterruptHandlers();
   try {
     if (a.guidance == "both")
       r.laws = {cosim::Law::Nmpc, cosim::Law::Lvfg};
@@ -71,7 +74,6 @@ int execute(RunArgs& a) {
       cosim::checkChaseRequest(r);
       return kExitOk;
     }
-    cosim::installInterruptHandlers();
     const nlohmann::json summary = cosim::runChase(r);
     std::fprintf(stderr,
                  "standoff: outputs in %s (summary.json, timeseries.csv, scenario.yaml%s)\n",
@@ -124,6 +126,10 @@ Action addRunCommand(CLI::App& app) {
                   "replay a target trajectory CSV (t,x,y[,speed,heading]) instead of SUMO");
   run->add_option("--traci", r.traci,
                   "attach to a running SUMO server HOST:PORT instead of embedded libsumo");
+  run->add_option("--traci-timeout", r.traci_timeout_s,
+                  "seconds a --traci server may leave a request unanswered before the run fails "
+                  "(0 = wait forever)")
+      ->capture_default_str();
   run->add_option("--target", r.target,
                   "follow this existing vehicle (default: a new car on a random route)");
   run->add_option("--seed", args->seed,
