@@ -24,7 +24,7 @@ struct FaultOptions {
 // Means over the control steps of one window (only those with t >= warmup_s), UAVs not lost.
 struct ErrorWindow {
   std::optional<double> mean_standoff_error_m;  // nothing when no step fell in the window
-  std::optional<double> mean_phase_error_deg;  // nothing when fewer than two UAVs flew
+  std::optional<double> mean_phase_error_deg;   // nothing when fewer than two UAVs flew
   int steps = 0;
 };
 

@@ -9,7 +9,6 @@
 #include "common/resources.h"
 #include "render/python_script.h"
 
-
 namespace standoff::render {
 
 const std::vector<std::string>& figureFileNames() {

@@ -20,9 +20,9 @@ int main() {
   }
   guidance::UavState state;
   state << 600, 0, M_PI / 2, 40, 0;
-  const guidance::LvfgCommand c = guidance::lvfgCommand(
-      state, tracking::positionOf(ekf.state()), Eigen::Vector2d(10, 0), M_PI, M_PI,
-      guidance::LvfgOptions{}, guidance::AircraftLimits{});
+  const guidance::LvfgCommand c =
+      guidance::lvfgCommand(state, tracking::positionOf(ekf.state()), Eigen::Vector2d(10, 0), M_PI,
+                            M_PI, guidance::LvfgOptions{}, guidance::AircraftLimits{});
   const double error = (tracking::positionOf(ekf.state()) - car).norm();
   std::printf("%.3f %.3f\n", error, c.u(0));
   return error < 50 && std::isfinite(c.u(0)) ? 0 : 1;
