@@ -1,5 +1,6 @@
 // `standoff render RUN_DIR`: the video (and figures) of a finished run, from its recorded outputs.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -122,6 +123,15 @@ int execute(const RenderArgs& a) {
     if (a.whole_network) o.camera = render::CameraMode::kWholeNetwork;
     if (const std::string bad = o.validate(); !bad.empty()) throw BadInput(bad);
     if (rows.empty()) throw BadInput(a.run_dir + "/timeseries.csv: no rows to render");
+    // A recording with non-finite or absurd positions (a diverged or edited file) would draw
+    // an empty or meaningless video: refuse it by its row.
+    for (size_t i = 0; i < rows.size(); ++i) {
+      const record::TimeseriesRow& row = rows[i];
+      for (const double v : {row.t, row.x, row.y, row.target_x, row.target_y})
+        if (!std::isfinite(v) || std::fabs(v) > 1e9)
+          throw BadInput(a.run_dir + "/timeseries.csv: data row " + std::to_string(i + 1) +
+                         " (t, x, y, target_x, target_y) is not finite or beyond 1e9");
+    }
     double t_min = rows.front().t, t_max = rows.front().t;
     for (const auto& row : rows) {
       t_min = std::min(t_min, row.t);

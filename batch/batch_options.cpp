@@ -70,8 +70,13 @@ std::string parseSweep(const std::string& text, SweepSpec& sweep) {
     const std::string value =
         list.substr(begin, comma == std::string::npos ? comma : comma - begin);
     if (value.empty()) return "--sweep '" + text + "': empty value in the list";
-    for (const std::string& seen : s.values)
+    for (const std::string& seen : s.values) {
       if (seen == value) return "--sweep '" + text + "': value '" + value + "' is repeated";
+      // Two values must not share a folder (a/b and a_b would both be sweep-a_b).
+      if (sweepDirectoryName(seen) == sweepDirectoryName(value))
+        return "--sweep '" + text + "': values '" + seen + "' and '" + value +
+               "' would share the folder " + sweepDirectoryName(value);
+    }
     s.values.push_back(value);
     if (comma == std::string::npos) break;
     begin = comma + 1;

@@ -80,6 +80,12 @@ TEST(ParseSweep, RejectsEmptyOrRepeatedValues) {
   EXPECT_NE(parseSweep("nmpc.horizon", s), "");
 }
 
+TEST(ParseSweep, RejectsValuesThatWouldShareAFolder) {
+  SweepSpec s;
+  const std::string error = parseSweep("name=a/b,a_b", s);
+  EXPECT_NE(error.find("sweep-a_b"), std::string::npos) << error;
+}
+
 TEST(SweepDirectoryName, CannotEscapeTheOutputDirectory) {
   EXPECT_EQ(sweepDirectoryName("0.5"), "sweep-0.5");
   EXPECT_EQ(sweepDirectoryName("../x"), "sweep-.._x");

@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <ostream>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -22,6 +23,9 @@ struct GoldenCase {
   std::string scenario;  // "default" or a file under config/
   int seed;
 };
+
+// gtest names a failing case by this, not by the struct's bytes.
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.scenario << " seed " << c.seed; }
 
 std::string goldenDir(const GoldenCase& c) {
   return std::string(STANDOFF_TEST_DATA_DIR) + "/golden/" + c.scenario + "-seed" +

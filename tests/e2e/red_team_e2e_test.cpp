@@ -155,3 +155,38 @@ TEST_F(RedTeam, ConcurrentRunsIntoOneOutputFolderLeaveOneWholeRun) {
 
 }  // namespace
 }  // namespace standoff::test
+
+namespace standoff::test {
+namespace {
+
+TEST(RedTeamRender, RecordingWithNonFinitePositionsIsRefused) {
+  const std::string dir = freshDir("render_nan");
+  std::string csv = "t,x,y\n";
+  for (int t = 0; t <= 20; t += 2)
+    csv += std::to_string(t) + "," + std::to_string(1000 + 10 * t) + ",1500\n";
+  writeFile(dir + "/drive.csv", csv);
+  const std::string out = dir + "/run";
+  ASSERT_EQ(runStandoff("run --no-progress --guidance lvfg --duration 10 --trajectory " + dir +
+                        "/drive.csv --net " + std::string(STANDOFF_SOURCE_DIR) +
+                        "/sumo_net/default/urban.net.xml.gz --out " + out)
+                .exit_code,
+            0);
+  // Replace the x of the third data row by nan, as a diverged or edited recording would hold.
+  std::string series = readFile(out + "/timeseries.csv");
+  size_t line = 0;
+  for (int k = 0; k < 3; ++k) line = series.find('\n', line) + 1;
+  const size_t x_begin = [&] {
+    size_t p = line;
+    for (int c = 0; c < 3; ++c) p = series.find(',', p) + 1;
+    return p;
+  }();
+  series.replace(x_begin, series.find(',', x_begin) - x_begin, "nan");
+  writeFile(out + "/timeseries.csv", series);
+  const CliResult r = runStandoff("render " + out + " --size 320x240 --out " + dir + "/v.mp4");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("data row 3"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/v.mp4"));
+}
+
+}  // namespace
+}  // namespace standoff::test
