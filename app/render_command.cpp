@@ -110,7 +110,7 @@ int execute(const RenderArgs& a) {
     o.output_path = a.out.empty() ? (dir / "chase.mp4").string() : a.out;
     try {
       // The run's own recordings (timeseries.csv, ...) and non-files are never overwritten.
-      cosim::checkOutputFile(o.output_path, "--out", {".mp4", ".mkv", ".mov", ".avi"}, a.run_dir);
+      cosim::checkOutputFile(o.output_path, "--out", cosim::videoFileExtensions(), a.run_dir);
       if (!a.frames_dir.empty()) cosim::checkOutputDirectory(a.frames_dir, "--frames");
     } catch (const cosim::InputError& e) {
       throw BadInput(e.what());

@@ -14,11 +14,13 @@
 
 #include "common/atomic_file.h"
 #include "common/resources.h"
+#include "common/stopwatch.h"
 #include "cosim/chase_loop.h"
 #include "cosim/drive_stats.h"
 #include "cosim/fault_metrics.h"
 #include "cosim/interrupt.h"
 #include "cosim/metrics.h"
+#include "cosim/metrics_observer.h"
 #include "cosim/placement.h"
 #include "cosim/replay_files.h"
 #include "cosim/run_folder.h"
@@ -36,11 +38,8 @@ namespace standoff::cosim {
 namespace fs = std::filesystem;
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using Clock = common::SteadyClock;
+using common::secondsSince;
 
 // The ages of the newest message the agent holds from each slot, "-" for itself: "-;1;9".
 std::string partnerAges(const UavAgent& agent, int team_size) {
@@ -98,13 +97,9 @@ record::TimeseriesRow makeRow(Law law, double t, const UavAgent& agent, const Ag
   return row;
 }
 
-// Video containers ffmpeg writes H.264 into; anything else named as --video is a mistake.
-const std::vector<std::string> kVideoExtensions = {".mp4", ".mkv", ".mov", ".avi"};
-
 // What runChase knows once every input is checked, before it touches the disk.
 struct PreparedChase {
   ResolvedInputs inputs;
-  bool video = false;
 };
 
 // The one validation layer: `standoff run --check`, the batch preflight and the run all go
@@ -120,50 +115,20 @@ PreparedChase prepareChase(const ChaseRequest& r, const std::string& osm_cache_d
   checkOutputDirectory(r.out_dir, "--out");
   PreparedChase p;
   if (!r.video.path.empty()) {
-    checkOutputFile(r.video.path, "--video", kVideoExtensions, r.out_dir);
+    checkOutputFile(r.video.path, "--video", videoFileExtensions(), r.out_dir);
     if (!r.video.frames_dir.empty()) checkOutputDirectory(r.video.frames_dir, "--frames");
     if (!r.renderer.check_video || !r.renderer.start_video)
       throw InputError("--video: this program has no video renderer");
     if (const std::string bad = r.renderer.check_video(r.video, r.duration_s); !bad.empty())
       throw InputError("--video: " + bad);
-    p.video = true;
   }
   p.inputs = resolveInputs(r, osm_cache_dir);
   if (r.notice && !p.inputs.target_note.empty()) r.notice(p.inputs.target_note);
   // A TraCI server's network is known only after the handshake (runChase checks it then).
-  if (p.video && !p.inputs.network && r.traci.empty())
+  if (!r.video.path.empty() && !p.inputs.network && r.traci.empty())
     throw InputError("--video needs a road network (give --net with --trajectory)");
   return p;
 }
-
-// The contract's metrics of every law (cosim/metrics.h, cosim/fault_metrics.h).
-class MetricsObserver : public ChaseObserver {
- public:
-  MetricsObserver(const Scenario& s, size_t laws) {
-    const MetricsOptions mo{s.warmup_s, s.Ts, s.rd, s.v0, s.vmax, s.wmax};
-    fault_options_.uav = s.fault_uav;
-    fault_options_.warmup_s = s.warmup_s;
-    fault_options_.rd = s.rd;
-    for (size_t l = 0; l < laws; ++l) {
-      metrics_.emplace_back(s.uavs, mo);
-      faults_.emplace_back(fault_options_);
-    }
-  }
-  void onStep(const ChaseStep& step) override {
-    for (size_t l = 0; l < step.laws.size(); ++l) {
-      metrics_[l].add(step.truth.t, step.truth.position, step.laws[l].samples);
-      faults_[l].add(step.truth.t, step.truth.position, step.laws[l].samples);
-    }
-  }
-  const MetricsAccumulator& metrics(size_t l) const { return metrics_[l]; }
-  const FaultAccumulator& faults(size_t l) const { return faults_[l]; }
-  const FaultOptions& faultOptions() const { return fault_options_; }
-
- private:
-  FaultOptions fault_options_;
-  std::vector<MetricsAccumulator> metrics_;
-  std::vector<FaultAccumulator> faults_;
-};
 
 // The run's record: timeseries.csv rows, and the live video drawn from the same rows.
 class RecordObserver : public ChaseObserver {
@@ -304,7 +269,7 @@ nlohmann::json summaryJson(const ChaseRequest& r, const ResolvedInputs& in,
 
 std::unique_ptr<LiveVideo> startVideo(const PreparedChase& p, const ChaseRequest& r,
                                       RunFolder& folder) {
-  if (!p.video) return nullptr;
+  if (r.video.path.empty()) return nullptr;
   // The video is encoded into the staging folder and published with the other outputs.
   const fs::path wanted = fs::absolute(r.video.path).lexically_normal();
   if (wanted != folder.dir() / "chase.mp4") folder.publishElsewhere("chase.mp4", wanted);
@@ -415,7 +380,8 @@ nlohmann::json runChase(const ChaseRequest& r) {
   std::vector<Team> teams;
   for (Law law : r.laws) teams.emplace_back(s, law, placement, r.seed);
 
-  if (p.video && !in.network) throw InputError("--video needs a road network (give --net)");
+  if (!r.video.path.empty() && !in.network)
+    throw InputError("--video needs a road network (give --net)");
   std::unique_ptr<LiveVideo> video = startVideo(p, r, folder);
   std::ofstream ts(folder.staged("timeseries.csv"), std::ios::trunc);
   if (!ts) throw OutputError("--out " + r.out_dir + ": cannot write timeseries.csv");

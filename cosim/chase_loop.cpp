@@ -1,18 +1,15 @@
 #include "cosim/chase_loop.h"
 
-#include <chrono>
 #include <stdexcept>
 
+#include "common/stopwatch.h"
 #include "cosim/errors.h"
 
 namespace standoff::cosim {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using Clock = common::SteadyClock;
+using common::secondsSince;
 
 // A diverged integration or estimate must fail the run, not be averaged into its metrics.
 void checkFinite(const Team& team, const TargetTruth& truth) {

@@ -71,6 +71,11 @@ const std::vector<std::string>& runOutputNames() {
   return names;
 }
 
+const std::vector<std::string>& videoFileExtensions() {
+  static const std::vector<std::string> extensions = {".mp4", ".mkv", ".mov", ".avi"};
+  return extensions;
+}
+
 void checkOutputDirectory(const std::string& dir, const std::string& option) {
   std::error_code ec;
   const fs::file_status st = fs::status(dir, ec);

@@ -19,6 +19,10 @@ const std::vector<std::string>& runOutputNames();
 // Throws InputError naming `option`.
 void checkOutputDirectory(const std::string& dir, const std::string& option);
 
+// The containers the video is written in (ffmpeg's H.264 muxers); a --video or render --out
+// with another extension is a mistake.
+const std::vector<std::string>& videoFileExtensions();
+
 // Checks, without creating anything, a user-chosen output file (e.g. --video PATH): its folder can
 // be created and written, its name ends in one of `extensions`, it is not a folder, device or
 // other special file, and it is none of the run's own outputs in `run_dir`. An existing regular

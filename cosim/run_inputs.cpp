@@ -38,13 +38,23 @@ std::string shortNumber(double v) {
   return text;
 }
 
+// Background traffic per seed, unless the user's configuration or server brings its own, or the
+// trajectory is the only traffic.
+bool generatesBackgroundTraffic(const ChaseRequest& r) {
+  return r.scenario.traffic_period_s > 0 && r.sumocfg.empty() && r.traci.empty() &&
+         r.trajectory.empty();
+}
+
+// The background trips depart until the end of the warm-up and the chase, with a minute to spare.
+double backgroundTrafficEnd_s(const ChaseRequest& r) {
+  return r.scenario.traffic_warmup_s + r.duration_s + 60;
+}
+
 // The background trips a run would write: bounded before anything is allocated for them.
 void checkBackgroundTripCount(const ChaseRequest& r) {
   const Scenario& s = r.scenario;
-  // Only runs that generate their own traffic (see makeTrafficSource) write background trips.
-  if (!(s.traffic_period_s > 0) || !r.sumocfg.empty() || !r.traci.empty() || !r.trajectory.empty())
-    return;
-  const double span_s = s.traffic_warmup_s + r.duration_s + 60;
+  if (!generatesBackgroundTraffic(r)) return;
+  const double span_s = backgroundTrafficEnd_s(r);
   if (span_s / s.traffic_period_s > sumo_net::kMaxTrips)
     throw InputError("scenario key 'traffic.period_s' = " + shortNumber(s.traffic_period_s) +
                      " would make more than 1e6 background trips over " + shortNumber(span_s) +
@@ -157,7 +167,10 @@ void resolveTarget(const ChaseRequest& r, const SumoConfigFiles& files, Resolved
 
 }  // namespace
 
-ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache_dir) {
+namespace {
+
+// The options that do not depend on any file: their combinations and bounds.
+void checkRequestOptions(const ChaseRequest& r) {
   int traffic_inputs = !r.sumocfg.empty() + !r.osm.empty() + !r.trajectory.empty();
   if (!r.net.empty() && (!r.sumocfg.empty() || !r.osm.empty()))
     throw InputError(
@@ -181,7 +194,12 @@ ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache
   if (r.laws.empty()) throw InputError("--guidance: no guidance law selected");
   if (!r.osm_typemaps.empty() && r.osm.empty())
     throw InputError("--osm-typemap needs --osm (it applies to the OpenStreetMap conversion)");
+}
 
+}  // namespace
+
+ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache_dir) {
+  checkRequestOptions(r);
   ResolvedInputs in;
   in.sumo_step_s = r.scenario.sumo_step_s;
   in.target_vehicle = r.target;
@@ -270,11 +288,10 @@ TrafficRequest makeTrafficRequest(const ChaseRequest& r, const ResolvedInputs& i
   t.time_to_teleport_s = s.time_to_teleport_s;
   t.log_path = (sumo_dir / "sumo.log").string();
   t.answer_timeout_s = r.traci_timeout_s;
-  // Background traffic per seed, unless the user's configuration or server brings its own.
-  if (r.sumocfg.empty() && r.traci.empty() && s.traffic_period_s > 0 && in.network) {
+  if (generatesBackgroundTraffic(r) && in.network) {
     sumo_net::TripOptions trips;
     trips.begin_s = 0;
-    trips.end_s = s.traffic_warmup_s + r.duration_s + 60;
+    trips.end_s = backgroundTrafficEnd_s(r);
     trips.period_s = s.traffic_period_s;
     const std::string path = (sumo_dir / "background.rou.xml").string();
     sumo_net::writeRandomTrips(*in.network, trips, deriveSeed(r.seed, SeedStream::Route, 7), path);

@@ -46,12 +46,6 @@ void UavAgent::sense(const Eigen::Vector2d& target_true) {
   if (z) last_range_ = z->range_m;
 }
 
-AgentMessage UavAgent::message(int step) const {
-  AgentMessage m;
-  writeMessage(step, m);
-  return m;
-}
-
 void UavAgent::writeMessage(int step, AgentMessage& out) const {
   out.sender = config_.id;
   out.sent_step = step;

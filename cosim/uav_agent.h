@@ -39,9 +39,8 @@ class UavAgent {
 
   // Radar sample of the true target and the EKF cycle (predict, then update if detected).
   void sense(const Eigen::Vector2d& target_true);
-  // What this agent sends at `step`: its state, its last plan, its local track.
-  AgentMessage message(int step) const;
-  // The same into `out`; no allocation once out's plan has the horizon's size.
+  // What this agent sends at `step` (its state, its last plan, its local track), into `out`; no
+  // allocation once out's plan has the horizon's size.
   void writeMessage(int step, AgentMessage& out) const;
   // Keeps the newest message of each partner (and so learns who is still alive).
   void receive(const std::vector<const AgentMessage*>& messages);

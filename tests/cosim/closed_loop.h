@@ -8,6 +8,7 @@
 #include "cosim/chase_loop.h"
 #include "cosim/fault_metrics.h"
 #include "cosim/metrics.h"
+#include "cosim/metrics_observer.h"
 #include "cosim/placement.h"
 #include "cosim/team.h"
 
@@ -61,38 +62,34 @@ struct Outcome {
 // Called after every control step's decisions, before the team flies.
 using StepObserver = std::function<void(int step, double t, const Team& team)>;
 
-// The metrics a run reports, plus what the tests look at, as one observer of the loop.
+// A run's metrics (the shipped MetricsObserver), plus what the tests look at, as observers of the
+// loop.
 class OutcomeObserver : public ChaseObserver {
  public:
   OutcomeObserver(const Scenario& s, double late_from_s, StepObserver observe)
-      : metrics_(s.uavs, options(s, s.warmup_s)),
-        late_(s.uavs, options(s, late_from_s)),
-        fault_(faultOptions(s)),
+      : metrics_(s, 1),
+        late_(s.uavs, lateOptions(s, late_from_s)),
         limits_{s.v0, s.vmax, s.wmax, true},
         observe_(std::move(observe)) {}
   void onStep(const ChaseStep& step) override {
     const LawStep& law = step.laws.front();
     for (const AgentDecision& d : law.decisions) within_ = within_ && limits_.within(d.flown);
-    metrics_.add(step.truth.t, step.truth.position, law.samples);
+    metrics_.onStep(step);
     late_.add(step.truth.t, step.truth.position, law.samples);
-    fault_.add(step.truth.t, step.truth.position, law.samples);
     if (observe_) observe_(step.step, step.truth.t, law.team);
   }
-  Outcome outcome() const { return {metrics_.result(), late_.result(), fault_.result(), within_}; }
+  Outcome outcome() const {
+    return {metrics_.metrics(0).result(), late_.result(), metrics_.faults(0).result(), within_};
+  }
 
  private:
-  static MetricsOptions options(const Scenario& s, double warmup_s) {
-    return {warmup_s, s.Ts, s.rd, s.v0, s.vmax, s.wmax};
+  static MetricsOptions lateOptions(const Scenario& s, double late_from_s) {
+    MetricsOptions o = metricsOptions(s);
+    o.warmup_s = late_from_s;
+    return o;
   }
-  static FaultOptions faultOptions(const Scenario& s) {
-    FaultOptions fo;
-    fo.uav = s.fault_uav;
-    fo.warmup_s = s.warmup_s;
-    fo.rd = s.rd;
-    return fo;
-  }
-  MetricsAccumulator metrics_, late_;
-  FaultAccumulator fault_;
+  MetricsObserver metrics_;
+  MetricsAccumulator late_;
   guidance::AircraftLimits limits_;
   StepObserver observe_;
   bool within_ = true;

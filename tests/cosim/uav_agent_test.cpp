@@ -31,7 +31,9 @@ TEST(UavAgent, AnNmpcSolveCutShortIsReportedAsNotConverged) {
   int unconverged = 0;
   for (const AgentDecision& a : d) {
     unconverged += !a.converged();
-    if (!a.converged()) EXPECT_EQ(a.status, guidance::SolveStatus::MaxIterations);
+    if (!a.converged()) {
+      EXPECT_EQ(a.status, guidance::SolveStatus::MaxIterations);
+    }
   }
   EXPECT_GT(unconverged, 0);
 }

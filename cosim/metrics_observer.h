@@ -1,0 +1,49 @@
+#pragma once
+// The contract's metrics of every law's team, as an observer of the control loop: what a run
+// reports in summary.json, and what the team tests check.
+#include <vector>
+
+#include "cosim/chase_loop.h"
+#include "cosim/fault_metrics.h"
+#include "cosim/metrics.h"
+#include "cosim/scenario.h"
+
+namespace standoff::cosim {
+
+// The metrics' and the fault report's options of a scenario.
+inline MetricsOptions metricsOptions(const Scenario& s) {
+  return {s.warmup_s, s.Ts, s.rd, s.v0, s.vmax, s.wmax};
+}
+inline FaultOptions faultOptions(const Scenario& s) {
+  FaultOptions fo;
+  fo.uav = s.fault_uav;
+  fo.warmup_s = s.warmup_s;
+  fo.rd = s.rd;
+  return fo;
+}
+
+class MetricsObserver : public ChaseObserver {
+ public:
+  MetricsObserver(const Scenario& s, size_t laws) : fault_options_(cosim::faultOptions(s)) {
+    for (size_t l = 0; l < laws; ++l) {
+      metrics_.emplace_back(s.uavs, metricsOptions(s));
+      faults_.emplace_back(fault_options_);
+    }
+  }
+  void onStep(const ChaseStep& step) override {
+    for (size_t l = 0; l < step.laws.size(); ++l) {
+      metrics_[l].add(step.truth.t, step.truth.position, step.laws[l].samples);
+      faults_[l].add(step.truth.t, step.truth.position, step.laws[l].samples);
+    }
+  }
+  const MetricsAccumulator& metrics(size_t l) const { return metrics_[l]; }
+  const FaultAccumulator& faults(size_t l) const { return faults_[l]; }
+  const FaultOptions& faultOptions() const { return fault_options_; }
+
+ private:
+  FaultOptions fault_options_;
+  std::vector<MetricsAccumulator> metrics_;
+  std::vector<FaultAccumulator> faults_;
+};
+
+}  // namespace standoff::cosim
