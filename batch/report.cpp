@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "batch/statistics.h"
@@ -24,22 +25,31 @@ nlohmann::json intervalJson(const MeanInterval& m) {
 
 bool isOk(const nlohmann::json& record) { return record.value("status", "") == "ok"; }
 
-// The metric of one law in one run, when that law ran and produced a finite number.
+// The metric of one law in one run, when that law ran and produced a finite number. A dotted
+// name is a path into the law's object: "prediction_rmse_m.2" is prediction_rmse_m's "2".
 bool metricValue(const nlohmann::json& record, const char* law, const char* metric, double& out) {
   if (!isOk(record)) return false;
   const auto guidance = record.find("guidance");
   if (guidance == record.end() || !guidance->is_object()) return false;
   const auto law_it = guidance->find(law);
   if (law_it == guidance->end() || !law_it->is_object()) return false;
-  const auto value = law_it->find(metric);
-  if (value == law_it->end() || !value->is_number()) return false;
+  const nlohmann::json* value = &*law_it;
+  const std::string path = metric;
+  for (size_t begin = 0; begin <= path.size();) {
+    const size_t dot = std::min(path.find('.', begin), path.size());
+    const auto child = value->find(path.substr(begin, dot - begin));
+    if (!value->is_object() || child == value->end()) return false;
+    value = &*child;
+    begin = dot + 1;
+  }
+  if (!value->is_number()) return false;
   out = value->get<double>();
   return std::isfinite(out);
 }
 
 nlohmann::json metricReport(const std::vector<nlohmann::json>& records, const MetricSpec& spec) {
   nlohmann::json j;
-  j["better"] = spec.higher_is_better ? "higher" : "lower";
+  j["better"] = betterText(spec);
   j["wall_clock"] = spec.wall_clock;
   for (const char* law : kLaws) {
     std::vector<double> values;
@@ -55,7 +65,10 @@ nlohmann::json metricReport(const std::vector<nlohmann::json>& records, const Me
     if (!metricValue(r, "nmpc", spec.name, a) || !metricValue(r, "lvfg", spec.name, b)) continue;
     nmpc.push_back(a);
     lvfg.push_back(b);
-    const double advantage = spec.higher_is_better ? a - b : b - a;  // > 0: NMPC better
+    // > 0: NMPC better
+    const double advantage = spec.ideal ? std::fabs(b - *spec.ideal) - std::fabs(a - *spec.ideal)
+                             : spec.higher_is_better ? a - b
+                                                     : b - a;
     if (advantage > 0)
       ++nmpc_wins;
     else if (advantage < 0)
@@ -70,12 +83,24 @@ nlohmann::json metricReport(const std::vector<nlohmann::json>& records, const Me
 
 }  // namespace
 
+std::string betterText(const MetricSpec& spec) {
+  if (spec.ideal) {
+    char text[48];
+    std::snprintf(text, sizeof text, "closer to %g", *spec.ideal);
+    return text;
+  }
+  return spec.higher_is_better ? "higher" : "lower";
+}
+
 const std::vector<MetricSpec>& reportMetrics() {
   static const std::vector<MetricSpec> metrics = {
       {"mean_standoff_error_m", false, false}, {"rms_standoff_error_m", false, false},
+      {"max_standoff_error_m", false, false},  {"p99_standoff_error_m", false, false},
       {"mean_phase_error_deg", false, false},  {"uv_consumption", false, false},
       {"uw_consumption", false, false},        {"min_separation_m", true, false},
-      {"target_rmse_m", false, false},         {"limit_violation_frac", false, false},
+      {"target_rmse_m", false, false},         {"target_nees", false, false, 2.0},
+      {"prediction_rmse_m.2", false, false},   {"prediction_rmse_m.4", false, false},
+      {"prediction_rmse_m.8", false, false},   {"limit_violation_frac", false, false},
       {"nonconverged_frac", false, false},     {"solve_us_mean", false, true},
       {"solve_us_p99", false, true},
   };

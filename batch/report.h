@@ -3,6 +3,7 @@
 // Student-t interval, the paired difference NMPC - LVFG, and per-run wins. report.json is a pure
 // function of the run records (sorted keys, no timestamps), so a merged sharded batch gives the
 // same bytes as the unsharded one.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,10 +15,16 @@ inline constexpr const char* kBatchReportSchema = "standoff.batch_report.v1";
 inline constexpr const char* kSweepReportSchema = "standoff.sweep_report.v1";
 
 struct MetricSpec {
-  const char* name;
+  const char* name;  // a key of the law's object; dotted for a nested one ("prediction_rmse_m.2")
   bool higher_is_better;  // only min_separation_m: farther apart is safer
   bool wall_clock;        // timing metrics differ between machines and runs of the same seed
+  // Set for a metric whose best value is not an extreme: closer to it is better (target_nees: a
+  // consistent filter's mean NEES is the dimension, 2).
+  std::optional<double> ideal = std::nullopt;
 };
+
+// "higher", "lower" or "closer to 2": which way a metric is better.
+std::string betterText(const MetricSpec& spec);
 
 // The metrics of the report, in report order.
 const std::vector<MetricSpec>& reportMetrics();

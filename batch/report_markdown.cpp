@@ -46,7 +46,8 @@ std::string reportMarkdown(const nlohmann::json& report, const std::string& figu
       "Means over runs with a 95 % Student-t confidence interval [low, high]. NMPC - LVFG is the "
       "paired difference over the runs in which both laws succeeded. Wins count, per such run, "
       "which law did better: lower is better for every metric except `min_separation_m`, where "
-      "higher (farther apart) is better. `solve_us_*` are wall-clock times of this machine.\n\n";
+      "higher (farther apart) is better, and `target_nees`, where closer to 2 (a consistent "
+      "track) is better. `solve_us_*` are wall-clock times of this machine.\n\n";
   md += "| metric | better | NMPC | LVFG | NMPC - LVFG | wins NMPC / LVFG / tie |\n";
   md += "|---|---|---|---|---|---|\n";
   for (const MetricSpec& spec : reportMetrics()) {
@@ -81,13 +82,12 @@ std::string sweepReportMarkdown(const nlohmann::json& sweep) {
   md +=
       "Each value ran its own batch (DIR/sweep-<value>/, with its own report.md). Means with "
       "95 % Student-t intervals; NMPC - LVFG paired over runs where both laws succeeded; lower "
-      "is better except `min_separation_m`.\n\n";
+      "is better except `min_separation_m` (higher) and `target_nees` (closer to 2).\n\n";
   md += "| " + key + " | runs |\n|---|---|\n";
   for (const auto& e : sweep["values"])
     md += "| " + e.value("value", "") + " | " + runsLine(e["report"]["runs"]) + " |\n";
   for (const MetricSpec& spec : reportMetrics()) {
-    md += std::string("\n## `") + spec.name + "` (" + (spec.higher_is_better ? "higher" : "lower") +
-          " is better)\n\n";
+    md += std::string("\n## `") + spec.name + "` (" + betterText(spec) + " is better)\n\n";
     md += "| " + key + " | NMPC | LVFG | NMPC - LVFG | wins NMPC / LVFG / tie |\n";
     md += "|---|---|---|---|---|\n";
     for (const auto& e : sweep["values"]) {

@@ -11,6 +11,7 @@ add_library(cosim STATIC
   chase.cpp
   chase_loop.cpp
   fault_metrics.cpp
+  fused_track_sampler.cpp
   interrupt.cpp
   law_registry.cpp
   libsumo_source.cpp
@@ -19,6 +20,7 @@ add_library(cosim STATIC
   metrics.cpp
   nmpc_law.cpp
   placement.cpp
+  prediction_metrics.cpp
   replay_files.cpp
   run_folder.cpp
   route_vehicles.cpp

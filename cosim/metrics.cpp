@@ -3,8 +3,31 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
 
 namespace standoff::cosim {
+namespace {
+
+// The nearest-rank 99th percentile: the smallest sample that at least 99 % of them do not
+// exceed. `values` is not empty.
+double percentile99(std::vector<double> values) {
+  const size_t k =
+      std::min(values.size() - 1, static_cast<size_t>(std::ceil(0.99 * values.size())) - 1);
+  std::nth_element(values.begin(), values.begin() + k, values.end());
+  return values[k];
+}
+
+// (e^T P^-1 e) of the position error e; empty when P is not positive definite.
+std::optional<double> positionNees(const Eigen::Vector2d& error, const Eigen::Matrix2d& P) {
+  const Eigen::LLT<Eigen::Matrix2d> llt(P);
+  if (llt.info() != Eigen::Success) return std::nullopt;
+  const double nees = error.dot(llt.solve(error));
+  return std::isfinite(nees) ? std::optional<double>(nees) : std::nullopt;
+}
+
+}  // namespace
 
 double slotGap(const Eigen::Vector2d& centre, const Eigen::Vector2d& uav,
                const Eigen::Vector2d& ccw_neighbour) {
@@ -42,10 +65,22 @@ MetricsAccumulator::MetricsAccumulator(int uavs, const MetricsOptions& options)
       n_err_uav_(uavs, 0),
       min_sep_(std::numeric_limits<double>::infinity()),
       sum_own2_(uavs, 0.0),
-      n_own_(uavs, 0) {}
+      n_own_(uavs, 0),
+      predictions_(uavs, options.Ts) {}
 
 void MetricsAccumulator::add(double t, const Eigen::Vector2d& target_true,
                              const std::vector<UavSample>& uavs) {
+  static const std::vector<FusedTrackSample> kNoTracks;
+  add(t, target_true, uavs, kNoTracks);
+}
+
+void MetricsAccumulator::add(double t, const Eigen::Vector2d& target_true,
+                             const std::vector<UavSample>& uavs,
+                             const std::vector<FusedTrackSample>& tracks) {
+  if (!tracks.empty() && tracks.size() != uavs.size())
+    throw std::logic_error("MetricsAccumulator::add: one fused track per UAV, or none");
+  // Predictions made earlier come due whatever this step is (the warm-up's made none).
+  predictions_.beginStep(target_true);
   // Separation counts from the very first step: a collision during warm-up is still a collision.
   for (int i = 0; i < uavs_; ++i)
     for (int j = i + 1; j < uavs_; ++j)
@@ -60,6 +95,7 @@ void MetricsAccumulator::add(double t, const Eigen::Vector2d& target_true,
     sum_err_ += err;
     sum_err2_ += err * err;
     ++n_err_;
+    errors_.push_back(err);
     sum_err_uav_[i] += err;
     ++n_err_uav_[i];
     uv_[i] += std::fabs(u.flown.x() - options_.v0) * options_.Ts;
@@ -69,6 +105,14 @@ void MetricsAccumulator::add(double t, const Eigen::Vector2d& target_true,
       ++n_fused_;
       sum_own2_[i] += (u.own_estimate - target_true).squaredNorm();
       ++n_own_[i];
+      if (!tracks.empty()) {
+        predictions_.keep(i, tracks[i].predicted);
+        if (const auto nees =
+                positionNees(u.fused_estimate - target_true, tracks[i].position_cov)) {
+          sum_nees_ += *nees;
+          ++n_nees_;
+        }
+      }
     }
     const bool outside = std::fabs(u.command.x() - options_.v0) > options_.vmax + 1e-9 ||
                          std::fabs(u.command.y()) > options_.wmax + 1e-9;
@@ -89,6 +133,8 @@ LawMetrics MetricsAccumulator::result() const {
   if (n_err_ > 0) {
     m.mean_standoff_error_m = sum_err_ / n_err_;
     m.rms_standoff_error_m = std::sqrt(sum_err2_ / n_err_);
+    m.max_standoff_error_m = *std::max_element(errors_.begin(), errors_.end());
+    m.p99_standoff_error_m = percentile99(errors_);
     double uv = 0, uw = 0;
     for (int i = 0; i < uavs_; ++i) {
       uv += uv_[i] / uavs_;
@@ -112,18 +158,17 @@ LawMetrics MetricsAccumulator::result() const {
   }
   if (std::isfinite(min_sep_)) m.min_separation_m = min_sep_;
   if (n_fused_) m.target_rmse_m = std::sqrt(sum_fused2_ / n_fused_);
+  m.prediction_rmse_m = predictions_.rmse();
+  if (n_nees_) m.target_nees = sum_nees_ / n_nees_;
   if (commands_) {
     m.limit_violation_frac = static_cast<double>(violations_) / commands_;
     m.nonconverged_frac = static_cast<double>(nonconverged_) / commands_;
   }
   if (!solve_us_.empty()) {
-    std::vector<double> s = solve_us_;
     double sum = 0;
-    for (double v : s) sum += v;
-    m.solve_us_mean = sum / s.size();
-    const size_t k = std::min(s.size() - 1, static_cast<size_t>(std::ceil(0.99 * s.size())) - 1);
-    std::nth_element(s.begin(), s.begin() + k, s.end());
-    m.solve_us_p99 = s[k];
+    for (double v : solve_us_) sum += v;
+    m.solve_us_mean = sum / solve_us_.size();
+    m.solve_us_p99 = percentile99(solve_us_);
   }
   return m;
 }

@@ -1,10 +1,13 @@
 #pragma once
 // The run's figures of merit, per guidance law, exactly as defined in design/contract.md:
 // over control steps with t >= warmup_s, all UAVs pooled (min separation: the whole run).
+#include <array>
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "cosim/prediction_metrics.h"
 
 namespace standoff::cosim {
 
@@ -37,10 +40,15 @@ using Metric = std::optional<double>;
 
 struct LawMetrics {
   Metric mean_standoff_error_m, rms_standoff_error_m, mean_phase_error_deg;
+  // The worst standoff error, and its 99th percentile (the rule of solve_us_p99).
+  Metric max_standoff_error_m, p99_standoff_error_m;
   Metric uv_consumption, uw_consumption;  // empty when no UAV flew a step after the warm-up
   Metric min_separation_m;                // empty when two UAVs never flew at the same step
   Metric target_rmse_m;
   std::vector<Metric> target_rmse_single_m;
+  // By kPredictionHorizonsS: the fused track's predicted position vs the truth h seconds later.
+  std::array<Metric, kPredictionHorizons> prediction_rmse_m;
+  Metric target_nees;  // mean position NEES (dimension 2) of the fused track
   Metric limit_violation_frac;
   Metric nonconverged_frac;  // share of guidance computations that did not converge
   Metric solve_us_mean, solve_us_p99;
@@ -57,6 +65,10 @@ struct LawMetrics {
 class MetricsAccumulator {
  public:
   MetricsAccumulator(int uavs, const MetricsOptions& options);
+  // Once per control step, in order. `tracks` (one per UAV, beside `uavs`) feed the fused-track
+  // figures (prediction_rmse_m, target_nees); without them those stay empty.
+  void add(double t, const Eigen::Vector2d& target_true, const std::vector<UavSample>& uavs,
+           const std::vector<FusedTrackSample>& tracks);
   void add(double t, const Eigen::Vector2d& target_true, const std::vector<UavSample>& uavs);
   LawMetrics result() const;
 
@@ -69,6 +81,7 @@ class MetricsAccumulator {
   double sum_phase_ = 0;
   long n_phase_ = 0;
   std::vector<double> uv_, uw_;
+  std::vector<double> errors_;  // every standoff error sample, for the max and p99
   std::vector<double> sum_err_uav_;
   std::vector<long> n_err_uav_;
   double min_sep_;
@@ -76,6 +89,9 @@ class MetricsAccumulator {
   long n_fused_ = 0;
   std::vector<double> sum_own2_;
   std::vector<long> n_own_;
+  PredictionAccumulator predictions_;
+  double sum_nees_ = 0;
+  long n_nees_ = 0;
   long violations_ = 0, commands_ = 0, nonconverged_ = 0;
   std::vector<double> solve_us_;
 };

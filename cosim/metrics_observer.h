@@ -5,6 +5,7 @@
 
 #include "cosim/chase_loop.h"
 #include "cosim/fault_metrics.h"
+#include "cosim/fused_track_sampler.h"
 #include "cosim/metrics.h"
 #include "cosim/scenario.h"
 
@@ -24,7 +25,10 @@ inline FaultOptions faultOptions(const Scenario& s) {
 
 class MetricsObserver : public ChaseObserver {
  public:
-  MetricsObserver(const Scenario& s, size_t laws) : fault_options_(cosim::faultOptions(s)) {
+  MetricsObserver(const Scenario& s, size_t laws)
+      : fault_options_(cosim::faultOptions(s)),
+        sampler_(s.Ts),
+        tracks_(laws, std::vector<FusedTrackSample>(s.uavs)) {
     for (size_t l = 0; l < laws; ++l) {
       metrics_.emplace_back(s.uavs, metricsOptions(s));
       faults_.emplace_back(fault_options_);
@@ -32,7 +36,8 @@ class MetricsObserver : public ChaseObserver {
   }
   void onStep(const ChaseStep& step) override {
     for (size_t l = 0; l < step.laws.size(); ++l) {
-      metrics_[l].add(step.truth.t, step.truth.position, step.laws[l].samples);
+      sampler_.fill(step.laws[l], tracks_[l]);
+      metrics_[l].add(step.truth.t, step.truth.position, step.laws[l].samples, tracks_[l]);
       faults_[l].add(step.truth.t, step.truth.position, step.laws[l].samples);
     }
   }
@@ -44,6 +49,8 @@ class MetricsObserver : public ChaseObserver {
   FaultOptions fault_options_;
   std::vector<MetricsAccumulator> metrics_;
   std::vector<FaultAccumulator> faults_;
+  FusedTrackSampler sampler_;
+  std::vector<std::vector<FusedTrackSample>> tracks_;  // by law, one per UAV; sized once
 };
 
 }  // namespace standoff::cosim

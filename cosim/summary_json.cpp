@@ -14,6 +14,14 @@ nlohmann::json optionalListJson(const std::vector<std::optional<double>>& values
   return list;
 }
 
+// {"2": rmse, "4": rmse, "8": rmse}, keyed by the horizon in whole seconds.
+nlohmann::json horizonsJson(const std::array<Metric, kPredictionHorizons>& values) {
+  nlohmann::json by_horizon = nlohmann::json::object();
+  for (int j = 0; j < kPredictionHorizons; ++j)
+    by_horizon[std::to_string(static_cast<int>(kPredictionHorizonsS[j]))] = optionalJson(values[j]);
+  return by_horizon;
+}
+
 nlohmann::json windowJson(const ErrorWindow& w) {
   return {{"mean_standoff_error_m", optionalJson(w.mean_standoff_error_m)},
           {"mean_phase_error_deg", optionalJson(w.mean_phase_error_deg)},
@@ -34,12 +42,16 @@ nlohmann::json lawJson(const LawMetrics& m) {
   return {{"per_uav", per_uav},
           {"mean_standoff_error_m", optionalJson(m.mean_standoff_error_m)},
           {"rms_standoff_error_m", optionalJson(m.rms_standoff_error_m)},
+          {"max_standoff_error_m", optionalJson(m.max_standoff_error_m)},
+          {"p99_standoff_error_m", optionalJson(m.p99_standoff_error_m)},
           {"mean_phase_error_deg", optionalJson(m.mean_phase_error_deg)},
           {"uv_consumption", optionalJson(m.uv_consumption)},
           {"uw_consumption", optionalJson(m.uw_consumption)},
           {"min_separation_m", optionalJson(m.min_separation_m)},
           {"target_rmse_m", optionalJson(m.target_rmse_m)},
           {"target_rmse_single_m", optionalListJson(m.target_rmse_single_m)},
+          {"prediction_rmse_m", horizonsJson(m.prediction_rmse_m)},
+          {"target_nees", optionalJson(m.target_nees)},
           {"limit_violation_frac", optionalJson(m.limit_violation_frac)},
           {"nonconverged_frac", optionalJson(m.nonconverged_frac)},
           {"solve_us_mean", optionalJson(m.solve_us_mean)},

@@ -51,6 +51,65 @@ TEST(BatchReport, HigherSeparationWins) {
   EXPECT_EQ(m["wins"]["lvfg"], 2);
 }
 
+// Runs whose laws carry the tracking and excursion metrics of summary.json.
+std::vector<nlohmann::json> trackedRuns() {
+  std::vector<nlohmann::json> runs;
+  // (NMPC, LVFG) per run: NEES 2.5 vs 1.0, 1.9 vs 3.0; 2 s prediction RMSE 4 vs 6, 8 vs null.
+  const double nees[2][2] = {{2.5, 1.0}, {1.9, 3.0}};
+  for (int run = 0; run < 2; ++run) {
+    nlohmann::json r = okRun(run, 10, 20, 900, 1000);
+    for (int l = 0; l < 2; ++l) {
+      nlohmann::json& law = r["guidance"][l == 0 ? "nmpc" : "lvfg"];
+      law["target_nees"] = nees[run][l];
+      law["max_standoff_error_m"] = 40.0 + l;
+      law["p99_standoff_error_m"] = 30.0 + l;
+      law["prediction_rmse_m"] = {{"2", 4.0 * (run + 1) + 2 * l}, {"4", 9.0}, {"8", nullptr}};
+    }
+    r["guidance"]["lvfg"]["prediction_rmse_m"]["2"] = run == 0 ? nlohmann::json(6.0) : nullptr;
+    runs.push_back(r);
+  }
+  return runs;
+}
+
+TEST(BatchReport, ListsThePredictionErrorOfEachHorizonAndItsNulls) {
+  const nlohmann::json m = buildReport(trackedRuns(), {0, 1})["metrics"];
+  ASSERT_TRUE(m.contains("prediction_rmse_m.2"));
+  EXPECT_EQ(m["prediction_rmse_m.2"]["nmpc"]["n"], 2);
+  EXPECT_DOUBLE_EQ(m["prediction_rmse_m.2"]["nmpc"]["mean"].get<double>(), 6.0);  // (4 + 8) / 2
+  EXPECT_EQ(m["prediction_rmse_m.2"]["lvfg"]["n"], 1);                            // run 1's is null
+  EXPECT_EQ(m["prediction_rmse_m.2"]["better"], "lower");
+  EXPECT_DOUBLE_EQ(m["prediction_rmse_m.4"]["lvfg"]["mean"].get<double>(), 9.0);
+  EXPECT_EQ(m["prediction_rmse_m.8"]["nmpc"]["n"], 0);
+  EXPECT_TRUE(m["prediction_rmse_m.8"]["nmpc"]["mean"].is_null());
+}
+
+TEST(BatchReport, ListsTheExcursionMetrics) {
+  const nlohmann::json m = buildReport(trackedRuns(), {0, 1})["metrics"];
+  EXPECT_DOUBLE_EQ(m["max_standoff_error_m"]["lvfg"]["mean"].get<double>(), 41.0);
+  EXPECT_DOUBLE_EQ(m["p99_standoff_error_m"]["nmpc"]["mean"].get<double>(), 30.0);
+  EXPECT_EQ(m["max_standoff_error_m"]["wins"]["nmpc"], 2);
+}
+
+TEST(BatchReport, NeesCloserToTheDimensionWins) {
+  const nlohmann::json m = buildReport(trackedRuns(), {0, 1})["metrics"]["target_nees"];
+  EXPECT_EQ(m["better"], "closer to 2");
+  // Run 0: |2.5 - 2| < |1.0 - 2|, NMPC; run 1: |1.9 - 2| < |3.0 - 2|, NMPC. Lower would split.
+  EXPECT_EQ(m["wins"]["nmpc"], 2);
+  EXPECT_EQ(m["wins"]["lvfg"], 0);
+  EXPECT_DOUBLE_EQ(m["nmpc"]["mean"].get<double>(), 2.2);
+}
+
+TEST(BatchReportMarkdown, ListsTheTrackingAndExcursionMetrics) {
+  const std::string md = reportMarkdown(buildReport(trackedRuns(), {0, 1}), "");
+  for (const char* name :
+       {"`target_nees`", "`prediction_rmse_m.2`", "`prediction_rmse_m.4`", "`prediction_rmse_m.8`",
+        "`max_standoff_error_m`", "`p99_standoff_error_m`", "closer to 2"})
+    EXPECT_NE(md.find(name), std::string::npos) << name;
+  const std::string sweep = sweepReportMarkdown(
+      buildSweepReport("link.delay_steps", {{"0", buildReport(trackedRuns(), {0, 1})}}));
+  EXPECT_NE(sweep.find("## `target_nees` (closer to 2 is better)"), std::string::npos);
+}
+
 TEST(BatchReport, CountsFailuresAndMissingRuns) {
   const nlohmann::json r = buildReport(sampleRuns(), {0, 1, 2, 3, 4});
   EXPECT_EQ(r["runs"]["expected"], 5);

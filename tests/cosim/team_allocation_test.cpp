@@ -3,7 +3,9 @@
 // executable, so this is a test program of its own.
 #include <gtest/gtest.h>
 
+#include "cosim/fused_track_sampler.h"
 #include "cosim/placement.h"
+#include "cosim/prediction_metrics.h"
 #include "cosim/team.h"
 #include "support/malloc_counter.h"
 
@@ -74,6 +76,34 @@ INSTANTIATE_TEST_SUITE_P(LawsAndTeams, TeamAllocationTest,
                                   std::to_string(info.param.uavs) +
                                   (info.param.fault ? "WithFault" : "");
                          });
+
+TEST(TrackMetricsAllocation, PredictingAndScoringTheFusedTracksAllocatesNothing) {
+  // The metrics predict 8 s ahead with their own buffer, longer than the law's horizon, and
+  // keep the predictions in a ring until their truths arrive: both sized once.
+  Scenario s;
+  Team team(s, Law::Lvfg, initialPlacement(targetAt(0), s, 5), 7);
+  FusedTrackSampler sampler(s.Ts);
+  PredictionAccumulator predictions(s.uavs, s.Ts);
+  std::vector<UavSample> samples(s.uavs);
+  std::vector<FusedTrackSample> tracks(s.uavs);
+  int scored_steps = 0;
+  long allocations = 0;
+  for (int step = 0; step < 60; ++step) {
+    const std::vector<AgentDecision>& d = team.decide(step, targetAt(step));
+    for (int i = 0; i < s.uavs; ++i) samples[i].has_estimate = d[i].has_estimate;
+    const long before = allocationCount();
+    sampler.fill(LawStep{team, d, samples}, tracks);
+    predictions.beginStep(targetAt(step));
+    for (int i = 0; i < s.uavs; ++i)
+      if (samples[i].has_estimate) predictions.keep(i, tracks[i].predicted);
+    allocations += allocationCount() - before;
+    scored_steps += samples[0].has_estimate;
+    team.fly();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(scored_steps, 40);
+  EXPECT_TRUE(predictions.rmse()[2]);  // the 8 s predictions were made and scored
+}
 
 TEST(TeamAllocationCounter, SeesAnEigenAllocation) {
   // Guards the test itself: if malloc were not interposed, zero would be vacuous.

@@ -183,6 +183,11 @@ TEST_F(OutputFolder, MetricsThatDoNotExistAreNull) {
     EXPECT_TRUE(m["mean_phase_error_deg"].is_null()) << law;
     EXPECT_TRUE(m["uv_consumption"].is_null()) << law;
     EXPECT_TRUE(m["target_rmse_m"].is_null()) << law;
+    EXPECT_TRUE(m["max_standoff_error_m"].is_null()) << law;
+    EXPECT_TRUE(m["p99_standoff_error_m"].is_null()) << law;
+    EXPECT_TRUE(m["target_nees"].is_null()) << law;
+    for (const char* horizon : {"2", "4", "8"})
+      EXPECT_TRUE(m["prediction_rmse_m"][horizon].is_null()) << law << " " << horizon;
     EXPECT_EQ(m["steps"], 0) << law;
     EXPECT_TRUE(m["min_separation_m"].is_number()) << law;
   }

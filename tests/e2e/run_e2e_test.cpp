@@ -48,8 +48,12 @@ TEST(RunE2E, BothLawsOnTheBundledNetworkWriteTheContractOutputs) {
     for (const char* key :
          {"mean_standoff_error_m", "rms_standoff_error_m", "mean_phase_error_deg", "uv_consumption",
           "uw_consumption", "min_separation_m", "target_rmse_m", "target_rmse_single_m",
-          "limit_violation_frac", "solve_us_mean", "solve_us_p99", "steps"})
+          "limit_violation_frac", "solve_us_mean", "solve_us_p99", "steps", "max_standoff_error_m",
+          "p99_standoff_error_m", "prediction_rmse_m", "target_nees"})
       EXPECT_TRUE(m.contains(key)) << law << "." << key;
+    for (const char* horizon : {"2", "4", "8"})
+      EXPECT_TRUE(m["prediction_rmse_m"][horizon].is_number()) << law << " " << horizon;
+    EXPECT_GE(m["max_standoff_error_m"].get<double>(), m["p99_standoff_error_m"].get<double>());
     EXPECT_GT(m["steps"].get<int>(), 100);
     EXPECT_GT(m["min_separation_m"].get<double>(), 30.0) << law;
     EXPECT_EQ(m["target_rmse_single_m"].size(), 2u);
