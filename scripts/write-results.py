@@ -21,7 +21,13 @@ PAPER_TABLE2 = [
 EXTRA_METRICS = [
     ("limit_violation_frac", "steps whose command broke the limits"),
     ("min_separation_m", "closest UAV-UAV distance (m)"),
+    ("max_standoff_error_m", "largest standoff error (m)"),
+    ("p99_standoff_error_m", "99th percentile of the standoff error (m)"),
     ("target_rmse_m", "fused target position RMSE (m)"),
+    ("prediction_rmse_m.2", "fused track's 2 s prediction RMSE (m)"),
+    ("prediction_rmse_m.4", "fused track's 4 s prediction RMSE (m)"),
+    ("prediction_rmse_m.8", "fused track's 8 s prediction RMSE (m)"),
+    ("target_nees", "fused track's mean position NEES (2 = consistent)"),
     ("solve_us_mean", "guidance time per UAV per step (us)"),
 ]
 
@@ -238,6 +244,12 @@ def main():
         w(f"- Fused target RMSE {fmt(statistics.mean(fused))} m vs each UAV's own EKF "
           f"{fmt(statistics.mean(single))} m (mean over UAVs, laws and routes); the fused track "
           f"beats both UAVs' own tracks in {better} of {len(per_route)} route-law pairs.")
+    w(f"- The fused track predicted ahead by its own Singer model misses the car by "
+      f"{cell(metric(default, 'prediction_rmse_m.2', 'nmpc'))} m at 2 s, "
+      f"{cell(metric(default, 'prediction_rmse_m.4', 'nmpc'))} m at 4 s and "
+      f"{cell(metric(default, 'prediction_rmse_m.8', 'nmpc'))} m at 8 s (RMS, NMPC's UAVs); "
+      f"its mean position NEES is {cell(metric(default, 'target_nees', 'nmpc'))} (NMPC), "
+      f"{cell(metric(default, 'target_nees', 'lvfg'))} (LVFG) against 2 for a consistent track.")
     w(f"- Closest approach between the UAVs: {cell(metric(default, 'min_separation_m', 'nmpc'))} m "
       f"(NMPC), {cell(metric(default, 'min_separation_m', 'lvfg'))} m (LVFG); the collision "
       f"radius rc is {fmt(rc)} m.")
