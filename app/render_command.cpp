@@ -141,7 +141,7 @@ int execute(const RenderArgs& a) {
     if (const std::string bad = o.validateFrameCount(std::max(t_max - t_min, o.frameInterval_s()));
         !bad.empty())
       throw BadInput(bad);
-    render::renderRecording(network, rows, o, scenario.rd, laws);
+    render::renderRecording(network, rows, o, scenario.standoff.rd, laws);
     std::fprintf(stderr, "standoff: wrote %s\n", o.output_path.c_str());
     if (a.figures) {
       render::writeFigures(a.run_dir, (dir / "figures").string());

@@ -22,6 +22,7 @@ struct RunArgs {
   std::string size = "1280x720";
   int uavs = 0;
   bool check_only = false;
+  bool help_scenario = false;
   CLI::Option* video_option = nullptr;
   CLI::Option* uavs_option = nullptr;
 };
@@ -40,6 +41,10 @@ std::string metricText(const nlohmann::json& law, const char* key, int decimals)
 }
 
 int execute(RunArgs& a) {
+  if (a.help_scenario) {
+    std::fputs(cosim::scenarioKeyTable().c_str(), stdout);
+    return kExitOk;
+  }
   cosim::ChaseRequest& r = a.request;
   // From the first moment of a run, Ctrl-C / SIGTERM end it with 130 and DIR as it was (the loop
   // polls the flag; SUMO's start-up finishes first). A --check just ends.
@@ -59,7 +64,7 @@ int execute(RunArgs& a) {
     r.seed = *seed;
     r.scenario = a.config.empty() ? cosim::Scenario{} : cosim::loadScenario(a.config);
     for (const std::string& s : a.sets) cosim::applyOverride(r.scenario, s);
-    if (a.uavs_option->count()) r.scenario.uavs = a.uavs;
+    if (a.uavs_option->count()) r.scenario.uav.count = a.uavs;
     if (r.out_dir.empty()) r.out_dir = "out/run-" + std::to_string(r.seed);
     // Checked whether or not a video is asked for: a typo must not pass silently.
     if (!parseSize(a.size, r.video.width, r.video.height))
@@ -143,6 +148,9 @@ Action addRunCommand(CLI::App& app) {
   run->add_option("--config", args->config,
                   "scenario YAML (see config/); default: Table 1 with hard actuator limits");
   run->add_option("--set", args->sets, "override one scenario key, KEY=VALUE (repeatable)");
+  run->add_flag(
+      "--help-scenario", args->help_scenario,
+      "list every scenario key with its default, range or choices and meaning, then exit");
   run->add_option("--out", r.out_dir, "output directory (default out/run-<seed>)");
   args->video_option =
       run->add_option("--video", r.video.path, "write an H.264 mp4 (default DIR/chase.mp4)")

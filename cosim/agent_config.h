@@ -17,7 +17,6 @@ struct AgentConfig {
   int id = 0;  // slot number; slots are numbered counter-clockwise round the circle
   int team_size = 2;
   int timeout_steps = 6;  // a partner silent for more control steps is taken as lost
-  double Ts = 0.5;
   tracking::EkfOptions ekf;
   tracking::RadarOptions radar;
   bool fusion = true;
@@ -26,6 +25,10 @@ struct AgentConfig {
   guidance::AircraftLimits limits;
   guidance::UavDynamics dynamics;
   int truth_substeps = 10;
+
+  // The control period. It has no field of its own: agentConfig() sets every module's period
+  // (the EKF's, the NMPC's) from the scenario's one control.Ts.
+  double Ts() const { return ekf.Ts; }
 };
 
 }  // namespace standoff::cosim

@@ -80,7 +80,7 @@ record::TimeseriesRow makeRow(Law law, double t, const UavAgent& agent, const Ag
     row.est_pyy = d.fused.P(3, 3);
   }
   if (!lost && agent.lastRange()) row.range_m = *agent.lastRange();
-  row.standoff_error_m = std::fabs((x.head<2>() - truth.position).norm() - s.rd);
+  row.standoff_error_m = std::fabs((x.head<2>() - truth.position).norm() - s.standoff.rd);
   row.phase_deg = gap_rad * 180.0 / M_PI;
   row.solve_us = lost ? 0 : d.solve_us;
   row.iterations = lost ? 0 : d.iterations;
@@ -92,7 +92,7 @@ record::TimeseriesRow makeRow(Law law, double t, const UavAgent& agent, const Ag
   row.measured = !lost && agent.measuredThisStep();
   if (!lost) {
     row.team_n = agent.teamView().size();
-    row.partner_age_steps = partnerAges(agent, s.uavs);
+    row.partner_age_steps = partnerAges(agent, s.uav.count);
   }
   return row;
 }
@@ -239,7 +239,7 @@ nlohmann::json summaryJson(const ChaseRequest& r, const ResolvedInputs& in,
   summary["seed"] = r.seed;
   summary["version"] = STANDOFF_VERSION;
   summary["scenario"] = s.name;
-  summary["uavs"] = s.uavs;
+  summary["uavs"] = s.uav.count;
   nlohmann::json net = {{"path", in.net_path}, {"edges", 0}, {"boundary_m", {0, 0, 0, 0}}};
   if (in.network) {
     net["edges"] = in.network->nonInternalEdgeCount();
@@ -255,7 +255,7 @@ nlohmann::json summaryJson(const ChaseRequest& r, const ResolvedInputs& in,
       {"mean_speed_mps", drive.meanSpeed() ? nlohmann::json(*drive.meanSpeed()) : nlohmann::json()},
       {"stops", drive.stops()},
       {"end", loop.end_reason}};
-  summary["warmup_s"] = s.warmup_s;
+  summary["warmup_s"] = s.control.warmup_s;
   nlohmann::json laws = nlohmann::json::object();
   for (size_t l = 0; l < teams.size(); ++l) {
     nlohmann::json law = lawJson(measured.metrics(l).result());
@@ -277,7 +277,7 @@ std::unique_ptr<LiveVideo> startVideo(const PreparedChase& p, const ChaseRequest
   for (Law law : r.laws) names.push_back(lawName(law));
   try {
     return r.renderer.start_video(*p.inputs.network, r.video, folder.staged("chase.mp4").string(),
-                                  names, r.scenario.rd);
+                                  names, r.scenario.standoff.rd);
   } catch (const std::exception& e) {
     throw OutputError(std::string("--video: ") + e.what());
   }
@@ -323,9 +323,14 @@ void writeReplay(const ChaseRequest& r, const ResolvedInputs& in, const TrafficS
   if (source.sourceName() == "trajectory" || in.net_path.empty()) return;
   // A TraCI server ran at its own step, not the configuration's or control.sumo_step_s.
   const double step_s = in.server_step_s > 0 ? in.server_step_s : in.sumo_step_s;
-  ReplaySpec replay{
-      in.net_path, in.user_additionals,           in.user_routes, step_s, in.sumo_begin_s,
-      sumo_end,    r.scenario.time_to_teleport_s, r.seed};
+  ReplaySpec replay{in.net_path,
+                    in.user_additionals,
+                    in.user_routes,
+                    step_s,
+                    in.sumo_begin_s,
+                    sumo_end,
+                    r.scenario.traffic.time_to_teleport_s,
+                    r.seed};
   for (const auto& g : generated_routes) replay.routes.push_back(g);
   if (r.target.empty()) {
     writeTargetRoute(sumo_dir / "target.rou.xml", source);
@@ -392,13 +397,13 @@ nlohmann::json runChase(const ChaseRequest& r) {
   ChaseLoopResult loop;
   {
     ProgressObserver progress(r.progress, r.duration_s);
-    const ChaseLoopOptions options{s.Ts, r.duration_s, runInterrupted};
+    const ChaseLoopOptions options{s.control.Ts, r.duration_s, runInterrupted};
     loop = runChaseLoop(*source, teams, options, {&measured, &record, &drive, &progress});
   }
   timing.traffic += loop.traffic_s;
   timing.guidance += loop.guidance_s;
   timing.render += record.renderSeconds();
-  const double sumo_end = source->targetDepartTime() + loop.last.t + s.Ts;
+  const double sumo_end = source->targetDepartTime() + loop.last.t + s.control.Ts;
   source->close();
   ts.close();
   if (!ts) throw OutputError("timeseries.csv: write failed (disk full?)");

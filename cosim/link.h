@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "cosim/link_options.h"
 #include "guidance/prediction_model.h"
 #include "tracking/types.h"
 
@@ -27,15 +28,6 @@ struct AgentMessage {
   guidance::ControlSequence plan;     // sender's last optimal control sequence (column 0 = u0)
   bool has_track = false;             // false until the sender's EKF has a track
   tracking::Track track;              // sender's local (unfused) target track
-};
-
-struct LinkOptions {
-  int delay_steps = 0;            // a message sent at step k arrives at step k + delay
-  double loss_probability = 0.0;  // long-run fraction of messages lost, per sender and receiver
-  // 0: each message is lost independently. L >= 1: losses come in bursts of mean length L steps
-  // (a two-state Gilbert-Elliott channel per sender and receiver: everything is lost in the bad
-  // state, which ends with probability 1/L per step), with the same long-run loss fraction.
-  double burst_length = 0.0;
 };
 
 class Link {

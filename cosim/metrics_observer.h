@@ -12,13 +12,13 @@ namespace standoff::cosim {
 
 // The metrics' and the fault report's options of a scenario.
 inline MetricsOptions metricsOptions(const Scenario& s) {
-  return {s.warmup_s, s.Ts, s.rd, s.v0, s.vmax, s.wmax};
+  return {s.control.warmup_s, s.control.Ts, s.standoff.rd, s.uav.v0, s.uav.vmax, s.uav.wmax};
 }
 inline FaultOptions faultOptions(const Scenario& s) {
   FaultOptions fo;
-  fo.uav = s.fault_uav;
-  fo.warmup_s = s.warmup_s;
-  fo.rd = s.rd;
+  fo.uav = s.fault.uav;
+  fo.warmup_s = s.control.warmup_s;
+  fo.rd = s.standoff.rd;
   return fo;
 }
 
@@ -26,7 +26,7 @@ class MetricsObserver : public ChaseObserver {
  public:
   MetricsObserver(const Scenario& s, size_t laws) : fault_options_(cosim::faultOptions(s)) {
     for (size_t l = 0; l < laws; ++l) {
-      metrics_.emplace_back(s.uavs, metricsOptions(s));
+      metrics_.emplace_back(s.uav.count, metricsOptions(s));
       faults_.emplace_back(fault_options_);
     }
   }

@@ -41,13 +41,13 @@ std::string shortNumber(double v) {
 // Background traffic per seed, unless the user's configuration or server brings its own, or the
 // trajectory is the only traffic.
 bool generatesBackgroundTraffic(const ChaseRequest& r) {
-  return r.scenario.traffic_period_s > 0 && r.sumocfg.empty() && r.traci.empty() &&
+  return r.scenario.traffic.period_s > 0 && r.sumocfg.empty() && r.traci.empty() &&
          r.trajectory.empty();
 }
 
 // The background trips depart until the end of the warm-up and the chase, with a minute to spare.
 double backgroundTrafficEnd_s(const ChaseRequest& r) {
-  return r.scenario.traffic_warmup_s + r.duration_s + 60;
+  return r.scenario.traffic.warmup_s + r.duration_s + 60;
 }
 
 // The background trips a run would write: bounded before anything is allocated for them.
@@ -55,8 +55,8 @@ void checkBackgroundTripCount(const ChaseRequest& r) {
   const Scenario& s = r.scenario;
   if (!generatesBackgroundTraffic(r)) return;
   const double span_s = backgroundTrafficEnd_s(r);
-  if (span_s / s.traffic_period_s > sumo_net::kMaxTrips)
-    throw InputError("scenario key 'traffic.period_s' = " + shortNumber(s.traffic_period_s) +
+  if (span_s / s.traffic.period_s > sumo_net::kMaxTrips)
+    throw InputError("scenario key 'traffic.period_s' = " + shortNumber(s.traffic.period_s) +
                      " would make more than 1e6 background trips over " + shortNumber(span_s) +
                      " s (traffic.warmup_s + --duration + 60)");
 }
@@ -94,20 +94,21 @@ void applySumocfgTimes(const ChaseRequest& r, const SumoConfigFiles& files, Reso
   const Scenario& s = r.scenario;
   if (files.step_length_s) {
     const double step = *files.step_length_s;
-    const double ratio = s.Ts / step;
+    const double ratio = s.control.Ts / step;
     char text[160];
-    if (s.sumo_step_s != Scenario{}.sumo_step_s && std::fabs(s.sumo_step_s - step) > 1e-12) {
+    if (s.control.sumo_step_s != Scenario{}.control.sumo_step_s &&
+        std::fabs(s.control.sumo_step_s - step) > 1e-12) {
       std::snprintf(text, sizeof text,
                     ": its step-length %g s differs from control.sumo_step_s %g s; set one to "
                     "the other",
-                    step, s.sumo_step_s);
+                    step, s.control.sumo_step_s);
       throw InputError("--sumocfg " + r.sumocfg + text);
     }
     if (ratio < 1 - 1e-9 || std::fabs(ratio - std::round(ratio)) > 1e-6) {
       std::snprintf(text, sizeof text,
                     ": its step-length %g s does not divide control.Ts %g s; make control.Ts a "
                     "whole multiple of it, or change the configuration",
-                    step, s.Ts);
+                    step, s.control.Ts);
       throw InputError("--sumocfg " + r.sumocfg + text);
     }
     in.sumo_step_s = step;
@@ -116,7 +117,7 @@ void applySumocfgTimes(const ChaseRequest& r, const SumoConfigFiles& files, Reso
   if (files.end_s) {
     // The run needs SUMO time up to begin (+ warm-up for a random target) + --duration.
     const double needed =
-        in.sumo_begin_s + (r.target.empty() ? s.traffic_warmup_s : 0) + r.duration_s;
+        in.sumo_begin_s + (r.target.empty() ? s.traffic.warmup_s : 0) + r.duration_s;
     if (*files.end_s < needed) {
       char text[200];
       std::snprintf(text, sizeof text,
@@ -188,9 +189,9 @@ void checkRequestOptions(const ChaseRequest& r) {
   checkBackgroundTripCount(r);
   // Each control step writes timeseries rows: bounded like the duration itself (1e6 s at the
   // default Ts = 0.5 s), so a tiny control.Ts cannot make a run of billions of steps.
-  if (r.duration_s / r.scenario.Ts > kMaxControlSteps)
+  if (r.duration_s / r.scenario.control.Ts > kMaxControlSteps)
     throw InputError("--duration " + shortNumber(r.duration_s) + " at control.Ts = " +
-                     shortNumber(r.scenario.Ts) + " would be more than 2e6 control steps");
+                     shortNumber(r.scenario.control.Ts) + " would be more than 2e6 control steps");
   if (r.laws.empty()) throw InputError("--guidance: no guidance law selected");
   if (!r.osm_typemaps.empty() && r.osm.empty())
     throw InputError("--osm-typemap needs --osm (it applies to the OpenStreetMap conversion)");
@@ -201,7 +202,7 @@ void checkRequestOptions(const ChaseRequest& r) {
 ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache_dir) {
   checkRequestOptions(r);
   ResolvedInputs in;
-  in.sumo_step_s = r.scenario.sumo_step_s;
+  in.sumo_step_s = r.scenario.control.sumo_step_s;
   in.target_vehicle = r.target;
   if (!r.traci.empty()) parseTraci(r.traci, in);
   if (!r.trajectory.empty()) {
@@ -258,7 +259,7 @@ ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache
       double total_m = 0;
       for (const sumo_net::Edge& edge : in.network->edges)
         if (edge.passenger_allowed) total_m += edge.length_m;
-      const double min_m = r.scenario.target_min_route_m;
+      const double min_m = r.scenario.traffic.target_min_route_m;
       if (total_m < min_m)
         throw InputError(networkLabel(r, in) + ": all roads open to passenger cars add up to " +
                          std::to_string(static_cast<long>(total_m)) +
@@ -282,17 +283,17 @@ TrafficRequest makeTrafficRequest(const ChaseRequest& r, const ResolvedInputs& i
   t.duration_s = r.duration_s;
   t.seed = r.seed;
   t.step_s = in.sumo_step_s;
-  t.traffic_warmup_s = s.traffic_warmup_s;
-  t.target_min_route_m = s.target_min_route_m;
-  t.target_continuous = s.target_continuous;
-  t.time_to_teleport_s = s.time_to_teleport_s;
+  t.traffic_warmup_s = s.traffic.warmup_s;
+  t.target_min_route_m = s.traffic.target_min_route_m;
+  t.target_continuous = s.traffic.target_continuous;
+  t.time_to_teleport_s = s.traffic.time_to_teleport_s;
   t.log_path = (sumo_dir / "sumo.log").string();
   t.answer_timeout_s = r.traci_timeout_s;
   if (generatesBackgroundTraffic(r) && in.network) {
     sumo_net::TripOptions trips;
     trips.begin_s = 0;
     trips.end_s = backgroundTrafficEnd_s(r);
-    trips.period_s = s.traffic_period_s;
+    trips.period_s = s.traffic.period_s;
     const std::string path = (sumo_dir / "background.rou.xml").string();
     sumo_net::writeRandomTrips(*in.network, trips, deriveSeed(r.seed, SeedStream::Route, 7), path);
     t.route_files.push_back(path);

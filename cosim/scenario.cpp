@@ -1,15 +1,13 @@
 #include "cosim/scenario.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <limits>
 #include <set>
 #include <sstream>
+#include <type_traits>
 #include <variant>
 
 #include <yaml-cpp/yaml.h>
@@ -17,179 +15,55 @@
 namespace standoff::cosim {
 namespace {
 
-using DoubleField = double Scenario::*;
-using IntField = int Scenario::*;
-using BoolField = bool Scenario::*;
-using StringField = std::string Scenario::*;
-using ListField = std::vector<double> Scenario::*;
-using Field = std::variant<DoubleField, IntField, BoolField, StringField, ListField>;
+using common::formatNumber;
+using common::Key;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// One scenario key: where it lives, and the range (or the choices) it accepts.
-struct Key {
-  const char* name;
-  Field field;
-  double min = -kInf;
-  double max = kInf;
-  bool min_exclusive = false;
-  std::vector<std::string> choices = {};
-  const char* doc = "";
-  bool max_exclusive = false;
-};
-
-const std::vector<Key>& keyTable() {
-  static const std::vector<Key> keys = {
-      {"name", &Scenario::name, -kInf, kInf, false, {}, "scenario name (free text)"},
-      {"control.Ts", &Scenario::Ts, 0, 10, true, {}, "control and radar period, s"},
-      {"control.sumo_step_s",
-       &Scenario::sumo_step_s,
-       0,
-       1,
-       true,
-       {},
-       "SUMO step, s; a whole number of milliseconds (SUMO's clock resolution)"},
-      {"control.warmup_s",
-       &Scenario::warmup_s,
-       0,
-       kInf,
-       false,
-       {},
-       "metrics start at t >= warmup_s"},
-      {"target_model.alpha", &Scenario::alpha, 0, 100, true, {}, "Singer correlation, 1/s"},
-      {"target_model.sigma_a",
-       &Scenario::sigma_a,
-       0,
-       100,
-       true,
-       {},
-       "Singer acceleration sigma, m/s^2"},
-      {"radar.sigma_r_m", &Scenario::radar_sigma_r_m, 0, 1e4, true, {}, "range noise per UAV, m"},
-      {"radar.sigma_phi_deg",
-       &Scenario::radar_sigma_phi_deg,
-       0,
-       90,
-       true,
-       {},
-       "azimuth noise per UAV, deg"},
-      {"radar.max_range_m", &Scenario::radar_max_range_m, 0, kInf, false, {}, "0 = unlimited"},
-      {"radar.detection_probability", &Scenario::radar_detection_probability, 0, 1, true},
-      {"ekf.init_velocity_sigma_mps", &Scenario::ekf_init_velocity_sigma_mps, 0, 1e3, true},
-      {"ekf.init_acceleration_sigma_mps2", &Scenario::ekf_init_acceleration_sigma_mps2, 0, 1e3,
-       true},
-      // 1 would be an infinite chi-square gate: "no gate" is spelt 0.
-      {"ekf.gate_probability",
-       &Scenario::ekf_gate_probability,
-       0,
-       1,
-       false,
-       {},
-       "0 = no gate; else below 1",
-       true},
-      {"fusion.enabled", &Scenario::fusion},
-      {"uav.count", &Scenario::uavs, 2, 16},
-      {"uav.v0", &Scenario::v0, 0, 500, true, {}, "nominal speed, m/s"},
-      {"uav.vmax", &Scenario::vmax, 0, 500, true, {}, "|u_v - v0| limit, m/s; below uav.v0"},
-      {"uav.wmax", &Scenario::wmax, 0, 10, true, {}, "|u_omega| limit, rad/s"},
-      {"uav.tau_v",
-       &Scenario::tau_v,
-       0,
-       100,
-       true,
-       {},
-       "speed lag, s; >= control.Ts / (2 uav.truth_substeps) (RK4 stability)"},
-      {"uav.tau_w",
-       &Scenario::tau_w,
-       0,
-       100,
-       true,
-       {},
-       "turn-rate lag, s; >= control.Ts / (2 uav.truth_substeps) (RK4 stability)"},
-      {"uav.hard_limits",
-       &Scenario::hard_limits,
-       -kInf,
-       kInf,
-       false,
-       {},
-       "the aircraft saturates commands"},
-      {"uav.truth_substeps", &Scenario::truth_substeps, 1, 1000},
-      {"standoff.rd", &Scenario::rd, 0, 1e5, true, {}, "desired standoff distance, m"},
-      {"standoff.rc", &Scenario::rc, 0, 1e4, true, {}, "collision radius, m"},
-      {"nmpc.horizon", &Scenario::nmpc_horizon, 1, 32, false, {}, "N"},
-      {"nmpc.solver", &Scenario::nmpc_solver, -kInf, kInf, false, {"paper", "lm"}},
-      {"nmpc.prediction", &Scenario::nmpc_prediction, -kInf, kInf, false, {"euler", "exact_lag"}},
-      {"nmpc.phase_term",
-       &Scenario::nmpc_phase_term,
-       -kInf,
-       kInf,
-       false,
-       {"paper", "angular"},
-       "paper: eq. 29's inner product (scaled by the ranges); angular: 1 - cos of the gap error"},
-      {"nmpc.orbit_restart",
-       &Scenario::nmpc_orbit_restart,
-       -kInf,
-       kInf,
-       false,
-       {},
-       "also solve from the nominal orbit, keep the better"},
-      {"nmpc.pr", &Scenario::nmpc_pr, 0, kInf},
-      {"nmpc.pd", &Scenario::nmpc_pd, 0, kInf},
-      {"nmpc.qr", &Scenario::nmpc_qr, -1, kInf, false, {}, "-1 = pr/N"},
-      {"nmpc.qd", &Scenario::nmpc_qd, -1, kInf, false, {}, "-1 = pd/N"},
-      {"nmpc.rv", &Scenario::nmpc_rv, 0, kInf},
-      {"nmpc.rw", &Scenario::nmpc_rw, 0, kInf},
-      {"nmpc.mu_v", &Scenario::nmpc_mu_v, 0, kInf},
-      {"nmpc.mu_w", &Scenario::nmpc_mu_w, 0, kInf},
-      {"nmpc.mu_c", &Scenario::nmpc_mu_c, 0, kInf},
-      {"nmpc.max_iterations", &Scenario::nmpc_max_iterations, 1, 100000},
-      {"nmpc.tolerance", &Scenario::nmpc_tolerance, 0, 1, true},
-      {"nmpc.initial_step", &Scenario::nmpc_initial_step, 0, kInf, true},
-      {"nmpc.step_shrink", &Scenario::nmpc_step_shrink, 0, 1, true},
-      {"lvfg.kv", &Scenario::lvfg_kv, 0, kInf},
-      {"lvfg.kw", &Scenario::lvfg_kw, 0, kInf},
-      {"lvfg.exact_heading_rate", &Scenario::lvfg_exact_heading_rate},
-      {"link.delay_steps", &Scenario::link_delay_steps, 0, 1000},
-      {"link.loss_probability", &Scenario::link_loss_probability, 0, 1},
-      {"link.burst_length", &Scenario::link_burst_length, 0, 1e4, false, {}, "mean steps; 0 = off"},
-      {"link.timeout_steps", &Scenario::link_timeout_steps, 1, 1e6, false, {}, "> delay_steps"},
-      {"fault.uav", &Scenario::fault_uav, -1, 15, false, {}, "slot lost; -1 = none"},
-      {"fault.at_s",
-       &Scenario::fault_at_s,
-       0,
-       kInf,
-       false,
-       {},
-       "s since the target departed; after the run's end: never"},
-      {"placement.min_range_factor", &Scenario::placement_min_range_factor, 0, 100, true},
-      {"placement.max_range_factor", &Scenario::placement_max_range_factor, 0, 100, true},
-      {"placement.min_phase_gap_deg", &Scenario::placement_min_phase_gap_deg, 0, 180},
-      {"traffic.period_s",
-       &Scenario::traffic_period_s,
-       0,
-       kInf,
-       false,
-       {},
-       "0 = no background traffic; at most 1e6 trips per run"},
-      // Upper bounds: SUMO steps through the whole warm-up, and the teleport time is passed to
-      // SUMO as an int; neither may be unbounded.
-      {"traffic.warmup_s", &Scenario::traffic_warmup_s, 0, 1e6, false, {}, "s, at most 1e6"},
-      {"traffic.target_min_route_m", &Scenario::target_min_route_m, 0, 1e6},
-      {"traffic.target_continuous", &Scenario::target_continuous},
-      {"traffic.time_to_teleport_s",
-       &Scenario::time_to_teleport_s,
-       -1,
-       1e6,
-       false,
-       {},
-       "-1 = never teleport"},
-  };
-  return keys;
+// Calls visit(keys) for the scenario's own keys and then each section: the one traversal behind
+// the reader, --set, the writer, the checks and the listing.
+template <class Self, class Visit>
+void forEachKeySet(Self& s, Visit&& visit) {
+  visit(s);
+  Scenario::forEachSection(s, visit);
 }
 
-const Key* findKey(const std::string& name) {
-  for (const Key& k : keyTable())
-    if (name == k.name) return &k;
-  return nullptr;
+// Calls act(section, key) for the key called `name` (dotted); false when there is none.
+template <class Self, class Act>
+bool withKey(Self& s, const std::string& name, Act&& act) {
+  bool found = false;
+  forEachKeySet(s, [&](auto& section) {
+    using S = std::decay_t<decltype(section)>;
+    const std::string prefix = S::kSection;
+    if (found) return;
+    std::string leaf = name;
+    if (!prefix.empty()) {
+      if (name.rfind(prefix + ".", 0) != 0) return;
+      leaf = name.substr(prefix.size() + 1);
+    } else if (name.find('.') != std::string::npos) {
+      return;
+    }
+    if (const Key<S>* key = common::findKey<S>(leaf)) {
+      found = true;
+      act(section, *key);
+    }
+  });
+  return found;
+}
+
+bool isKey(const std::string& name) {
+  const Scenario defaults;
+  return withKey(defaults, name, [](const auto&, const auto&) {});
+}
+
+// Free text and enum names: verbatim in --set unless quoted.
+template <class S>
+bool takesText(const Key<S>& key) {
+  return std::holds_alternative<std::string S::*>(key.field) ||
+         std::holds_alternative<common::EnumField<S>>(key.field);
+}
+
+template <class S>
+bool takesList(const Key<S>& key) {
+  return std::holds_alternative<std::vector<double> S::*>(key.field);
 }
 
 std::string trim(const std::string& s) {
@@ -231,10 +105,11 @@ std::vector<double> parseList(const std::string& key, const std::string& text) {
 
 // Sets one key from its YAML value: the one parser behind both a scenario file and --set.
 // Lists take a YAML sequence ([3, 4]) or comma-separated text (3,4).
-void setFromNode(Scenario& s, const Key& key, const YAML::Node& value) {
-  const std::string name = key.name;
+template <class S>
+void setFromNode(S& s, const Key<S>& key, const YAML::Node& value) {
+  const std::string name = common::keyName(key);
   if (value.IsSequence()) {
-    if (!std::holds_alternative<ListField>(key.field))
+    if (!takesList(key))
       throw ScenarioError("scenario key '" + name + "' takes a single value, not a list");
     std::vector<double> values;
     for (const auto& v : value) {
@@ -242,43 +117,46 @@ void setFromNode(Scenario& s, const Key& key, const YAML::Node& value) {
         throw ScenarioError("scenario key '" + name + "': list items must be numbers");
       values.push_back(parseDouble(name, v.Scalar()));
     }
-    s.*std::get<ListField>(key.field) = values;
+    s.*std::get<std::vector<double> S::*>(key.field) = values;
     return;
   }
   if (!value.IsScalar()) throw ScenarioError("scenario key '" + name + "' has no value");
   const std::string text = value.Scalar();
   std::visit(
-      [&](auto field) {
-        using F = decltype(field);
-        if constexpr (std::is_same_v<F, DoubleField>) {
+      [&](const auto& field) {
+        using F = std::decay_t<decltype(field)>;
+        if constexpr (std::is_same_v<F, double S::*>) {
           s.*field = parseDouble(name, text);
-        } else if constexpr (std::is_same_v<F, IntField>) {
+        } else if constexpr (std::is_same_v<F, int S::*>) {
           s.*field = parseInt(name, text);
-        } else if constexpr (std::is_same_v<F, BoolField>) {
+        } else if constexpr (std::is_same_v<F, bool S::*>) {
           s.*field = parseBool(name, text);
-        } else if constexpr (std::is_same_v<F, StringField>) {
+        } else if constexpr (std::is_same_v<F, std::string S::*>) {
           s.*field = text;
-        } else {
+        } else if constexpr (std::is_same_v<F, std::vector<double> S::*>) {
           s.*field = parseList(name, text);
+        } else {
+          try {
+            field.parse(s, name, text);
+          } catch (const common::OptionError& e) {
+            throw ScenarioError(std::string("scenario key ") + e.what());
+          }
         }
       },
       key.field);
 }
 
 // The YAML value of `--set KEY=TEXT`, read as the same text would be in a scenario file.
-YAML::Node overrideValue(const Key& key, const std::string& text) {
+YAML::Node overrideValue(const std::string& name, bool text_key, const std::string& text) {
   const std::string t = trim(text);
   // Free text stays verbatim unless quoted: a name may hold '#', ': ' or '[' without becoming a
   // comment, a mapping or a list.
-  if (std::holds_alternative<StringField>(key.field) &&
-      (t.empty() || (t[0] != '"' && t[0] != '\'')))
-    return YAML::Node(t);
+  if (text_key && (t.empty() || (t[0] != '"' && t[0] != '\''))) return YAML::Node(t);
   YAML::Node node;
   try {
     node = YAML::Load(t);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError("--set " + std::string(key.name) + ": '" + text +
-                        "' is not a YAML value (" + e.msg + ")");
+    throw ScenarioError("--set " + name + ": '" + text + "' is not a YAML value (" + e.msg + ")");
   }
   if (node.IsNull() && !t.empty() && t != "~" && t != "null") return YAML::Node(t);
   return node;
@@ -290,9 +168,8 @@ YAML::Node overrideValue(const Key& key, const std::string& text) {
   const auto dot = name.find('.');
   std::string section = dot == std::string::npos ? "" : name.substr(0, dot + 1);
   std::string near;
-  for (const Key& k : keyTable())
-    if (!section.empty() && std::string(k.name).rfind(section, 0) == 0)
-      near += (near.empty() ? "" : ", ") + std::string(k.name);
+  for (const std::string& k : scenarioKeys())
+    if (!section.empty() && k.rfind(section, 0) == 0) near += (near.empty() ? "" : ", ") + k;
   if (!near.empty()) msg += " (known in this section: " + near + ")";
   throw ScenarioError(msg);
 }
@@ -305,58 +182,42 @@ void applyYamlNode(Scenario& s, const YAML::Node& node, const std::string& prefi
   for (const auto& item : node) {
     const std::string name = prefix + item.first.as<std::string>();
     const YAML::Node& value = item.second;
-    const Key* key = findKey(name);
+    const bool known = isKey(name);
     if (!seen.insert(name).second)
       throw ScenarioError(file + ": scenario key '" + name + "' is given twice");
-    if (value.IsMap() && !key) {
+    if (value.IsMap() && !known) {
       applyYamlNode(s, value, name + ".", file, seen);
       continue;
     }
-    if (!key) unknownKey(name, file + ": ");
+    if (!known) unknownKey(name, file + ": ");
     try {
-      setFromNode(s, *key, value);
+      withKey(s, name, [&](auto& section, const auto& key) { setFromNode(section, key, value); });
     } catch (const ScenarioError& e) {
       throw ScenarioError(file + ": " + e.what());
     }
   }
 }
 
-// Shortest text that reads back to the same double (0.1, not 0.10000000000000001).
-std::string formatDouble(double v) {
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
-void checkRange(const Key& key, double v) {
-  const bool below = key.min_exclusive ? v <= key.min : v < key.min;
-  const bool above = key.max_exclusive ? v >= key.max : v > key.max;
-  if (below || above) {
-    std::string range = std::string(key.min_exclusive ? "(" : "[") + formatDouble(key.min) + ", " +
-                        formatDouble(key.max) + (key.max_exclusive ? ")" : "]");
-    throw ScenarioError("scenario key '" + std::string(key.name) + "' = " + formatDouble(v) +
-                        " is out of range " + range);
-  }
-}
-
-void emitValue(YAML::Emitter& e, const Scenario& s, const Key& key) {
+template <class S>
+void emitValue(YAML::Emitter& e, const S& s, const Key<S>& key) {
   std::visit(
-      [&](auto field) {
-        using F = decltype(field);
-        if constexpr (std::is_same_v<F, DoubleField>) {
-          e << formatDouble(s.*field);
-        } else if constexpr (std::is_same_v<F, IntField>) {
+      [&](const auto& field) {
+        using F = std::decay_t<decltype(field)>;
+        if constexpr (std::is_same_v<F, double S::*>) {
+          e << formatNumber(s.*field);
+        } else if constexpr (std::is_same_v<F, int S::*>) {
           e << s.*field;
-        } else if constexpr (std::is_same_v<F, BoolField>) {
+        } else if constexpr (std::is_same_v<F, bool S::*>) {
           e << (s.*field ? "true" : "false");
-        } else if constexpr (std::is_same_v<F, StringField>) {
+        } else if constexpr (std::is_same_v<F, std::string S::*>) {
           // Always quoted: "null", "true" or "" must stay strings.
           e << YAML::DoubleQuoted << s.*field;
-        } else {
+        } else if constexpr (std::is_same_v<F, std::vector<double> S::*>) {
           e << YAML::Flow << YAML::BeginSeq;
-          for (double v : s.*field) e << formatDouble(v);
+          for (double v : s.*field) e << formatNumber(v);
           e << YAML::EndSeq;
+        } else {
+          e << YAML::DoubleQuoted << field.name(s);
         }
       },
       key.field);
@@ -398,33 +259,38 @@ bool isValidUtf8(const std::string& text) {
   return true;
 }
 
-// SUMO 1.15 keeps time as integer milliseconds and rounds --step-length to them, so a step that
-// is not a whole number of ms would make SUMO's clock and ours drift apart. With both the step and
-// Ts whole ms, Ts / step is an exact integer and every clock is an integer step count.
-void checkClock(const Scenario& s) {
-  const double step_ms = s.sumo_step_s * 1000.0;
-  if (std::fabs(step_ms - std::round(step_ms)) > 1e-6 * std::max(1.0, step_ms) ||
-      std::round(step_ms) < 1)
-    throw ScenarioError("scenario key 'control.sumo_step_s' = " + formatDouble(s.sumo_step_s) +
-                        " is not a whole number of milliseconds (SUMO's time resolution)");
-  const double ts_ms = s.Ts * 1000.0;
-  if (std::fabs(ts_ms - std::round(ts_ms)) > 1e-6 * std::max(1.0, ts_ms) ||
-      static_cast<long long>(std::round(ts_ms)) % static_cast<long long>(std::round(step_ms)) != 0)
-    throw ScenarioError(
-        "scenario key 'control.Ts' must be a whole multiple of control.sumo_step_s");
-}
-
 // The flown aircraft's speed and turn rate are first-order lags integrated by RK4 with step
 // h = Ts / truth_substeps. RK4 on x' = -x / tau is stable only for h / tau < ~2.785; beyond it
 // the truth diverges to inf/NaN. We ask for h / tau <= 2, a margin that also keeps the
 // integration accurate enough to be worth reporting.
 void checkLagStability(const Scenario& s, const char* name, double tau) {
-  const double h = s.Ts / s.truth_substeps;
+  const double h = s.control.Ts / s.uav.truth_substeps;
   if (h / tau > 2.0)
-    throw ScenarioError(std::string("scenario key '") + name + "' = " + formatDouble(tau) +
-                        " is too small for control.Ts / uav.truth_substeps = " + formatDouble(h) +
-                        " s: the RK4 truth integration would diverge (needs " + name +
-                        " >= " + formatDouble(h / 2) + ", or more uav.truth_substeps)");
+    throw common::OptionError(
+        std::string("'") + name + "' = " + formatNumber(tau) +
+        " is too small for control.Ts / uav.truth_substeps = " + formatNumber(h) +
+        " s: the RK4 truth integration would diverge " + "(needs " + name +
+        " >= " + formatNumber(h / 2) + ", or more uav.truth_substeps)");
+}
+
+// The rules between sections; each section's own ranges and rules are its validate().
+void checkAcrossSections(const Scenario& s) {
+  if (s.placement.min_phase_gap_deg * s.uav.count > 360.0 * 0.9)
+    throw common::OptionError("'placement.min_phase_gap_deg' is too large for uav.count");
+  if (s.fault.uav >= s.uav.count)
+    throw common::OptionError(
+        "'fault.uav' = " + std::to_string(s.fault.uav) +
+        " is not a slot of the team (uav.count = " + std::to_string(s.uav.count) + ")");
+  if (!isValidUtf8(s.name)) throw common::OptionError("'name' is not valid UTF-8 text");
+  checkLagStability(s, "uav.tau_v", s.uav.tau_v);
+  checkLagStability(s, "uav.tau_w", s.uav.tau_w);
+}
+
+// A Markdown table cell: a '|' in the text would end it.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
 }
 
 }  // namespace
@@ -471,74 +337,24 @@ void applyOverride(Scenario& s, const std::string& assignment) {
   if (eq == std::string::npos || eq == 0)
     throw ScenarioError("--set '" + assignment + "': expected KEY=VALUE");
   const std::string name = trim(assignment.substr(0, eq));
-  const Key* key = findKey(name);
-  if (!key) unknownKey(name, "--set: ");
+  if (!isKey(name)) unknownKey(name, "--set: ");
   try {
-    setFromNode(s, *key, overrideValue(*key, assignment.substr(eq + 1)));
+    withKey(s, name, [&](auto& section, const auto& key) {
+      setFromNode(section, key, overrideValue(name, takesText(key), assignment.substr(eq + 1)));
+    });
   } catch (const ScenarioError& e) {
     throw ScenarioError(std::string("--set: ") + e.what());
   }
 }
 
 void validateScenario(const Scenario& s) {
-  for (const Key& key : keyTable()) {
-    std::visit(
-        [&](auto field) {
-          using F = decltype(field);
-          if constexpr (std::is_same_v<F, DoubleField> || std::is_same_v<F, IntField>) {
-            checkRange(key, static_cast<double>(s.*field));
-          } else if constexpr (std::is_same_v<F, StringField>) {
-            if (!key.choices.empty()) {
-              bool ok = false;
-              std::string list;
-              for (const auto& c : key.choices) {
-                ok = ok || c == s.*field;
-                list += (list.empty() ? "" : ", ") + c;
-              }
-              if (!ok)
-                throw ScenarioError("scenario key '" + std::string(key.name) + "' = '" + s.*field +
-                                    "' is not one of: " + list);
-            }
-          } else if constexpr (std::is_same_v<F, ListField>) {
-            if ((s.*field).empty())
-              throw ScenarioError("scenario key '" + std::string(key.name) +
-                                  "' needs at least one value");
-            for (double v : s.*field) checkRange(key, v);
-          }
-        },
-        key.field);
+  try {
+    common::checkRanges(s);
+    Scenario::forEachSection(s, [](const auto& section) { section.validate(); });
+    checkAcrossSections(s);
+  } catch (const common::OptionError& e) {
+    throw ScenarioError(std::string("scenario key ") + e.what());
   }
-  if (s.placement_max_range_factor < s.placement_min_range_factor)
-    throw ScenarioError(
-        "scenario key 'placement.max_range_factor' is below placement.min_range_factor");
-  if (s.placement_min_phase_gap_deg * s.uavs > 360.0 * 0.9)
-    throw ScenarioError("scenario key 'placement.min_phase_gap_deg' is too large for uav.count");
-  if (s.fault_uav >= s.uavs)
-    throw ScenarioError("scenario key 'fault.uav' = " + std::to_string(s.fault_uav) +
-                        " is not a slot of the team (uav.count = " + std::to_string(s.uavs) + ")");
-  if (s.link_timeout_steps <= s.link_delay_steps)
-    throw ScenarioError(
-        "scenario key 'link.timeout_steps' must exceed link.delay_steps (else every partner would "
-        "always look lost)");
-  // Gilbert-Elliott: a burst ends with probability 1/L per step, so it lasts at least one step,
-  // and the loss fraction p needs P(good -> bad) = p / ((1 - p) L) <= 1.
-  const double L = s.link_burst_length;
-  if (L > 0 && L < 1)
-    throw ScenarioError("scenario key 'link.burst_length' must be 0 or at least 1 step");
-  if (L > 0 && s.link_loss_probability > L / (L + 1))
-    throw ScenarioError(
-        "scenario key 'link.burst_length' is too short for link.loss_probability (needs "
-        "loss_probability <= L / (L + 1))");
-  if (!isValidUtf8(s.name)) throw ScenarioError("scenario key 'name' is not valid UTF-8 text");
-  checkClock(s);
-  // The aircraft flies at v0 + u_v with |u_v| <= vmax: vmax >= v0 would allow zero or negative
-  // airspeed, which the dynamics and the guidance laws cannot represent.
-  if (s.vmax >= s.v0)
-    throw ScenarioError("scenario key 'uav.vmax' = " + formatDouble(s.vmax) +
-                        " must be below uav.v0 = " + formatDouble(s.v0) +
-                        " (the aircraft would fly at zero or negative speed)");
-  checkLagStability(s, "uav.tau_v", s.tau_v);
-  checkLagStability(s, "uav.tau_w", s.tau_w);
 }
 
 std::string scenarioToYaml(const Scenario& s) {
@@ -546,21 +362,17 @@ std::string scenarioToYaml(const Scenario& s) {
   // newlines, unicode) reads back as itself.
   YAML::Emitter e;
   e << YAML::BeginMap;
-  std::string section;
-  for (const Key& key : keyTable()) {
-    const std::string name = key.name;
-    const auto dot = name.find('.');
-    const std::string sec = dot == std::string::npos ? "" : name.substr(0, dot);
-    if (sec != section) {
-      if (!section.empty()) e << YAML::EndMap;
-      if (!sec.empty()) e << YAML::Key << sec << YAML::Value << YAML::BeginMap;
-      section = sec;
+  forEachKeySet(s, [&](const auto& section) {
+    using S = std::decay_t<decltype(section)>;
+    const std::string name = S::kSection;
+    if (!name.empty()) e << YAML::Key << name << YAML::Value << YAML::BeginMap;
+    for (const Key<S>& key : S::keys()) {
+      e << YAML::Key << key.name << YAML::Value;
+      emitValue(e, section, key);
+      if (*key.doc) e << YAML::Comment(key.doc);
     }
-    e << YAML::Key << (dot == std::string::npos ? name : name.substr(dot + 1)) << YAML::Value;
-    emitValue(e, s, key);
-    if (*key.doc) e << YAML::Comment(key.doc);
-  }
-  if (!section.empty()) e << YAML::EndMap;
+    if (!name.empty()) e << YAML::EndMap;
+  });
   e << YAML::EndMap;
   if (!e.good())
     throw ScenarioError(std::string("scenario.yaml: cannot emit: ") + e.GetLastError());
@@ -571,8 +383,28 @@ std::string scenarioToYaml(const Scenario& s) {
 
 std::vector<std::string> scenarioKeys() {
   std::vector<std::string> names;
-  for (const Key& k : keyTable()) names.push_back(k.name);
+  for (const ScenarioKeyInfo& k : scenarioKeyInfo()) names.push_back(k.name);
   return names;
+}
+
+std::vector<ScenarioKeyInfo> scenarioKeyInfo() {
+  std::vector<ScenarioKeyInfo> keys;
+  const Scenario defaults;
+  forEachKeySet(defaults, [&](const auto& section) {
+    using S = std::decay_t<decltype(section)>;
+    for (const Key<S>& key : S::keys())
+      keys.push_back({common::keyName(key), common::valueText(section, key),
+                      common::acceptedText(key), key.doc});
+  });
+  return keys;
+}
+
+std::string scenarioKeyTable() {
+  std::string table = "| key | default | accepts | meaning |\n|---|---|---|---|\n";
+  for (const ScenarioKeyInfo& k : scenarioKeyInfo())
+    table += "| `" + k.name + "` | " + cell(k.default_value) + " | " + cell(k.accepted) + " | " +
+             cell(k.doc) + " |\n";
+  return table;
 }
 
 }  // namespace standoff::cosim

@@ -8,70 +8,72 @@
 
 namespace standoff::cosim {
 
+// The one place where the scenario's sections become the modules' runtime options: control.Ts
+// is every module's period, and uav/standoff reach the NMPC, the LVFG and the aircraft alike.
 AgentConfig agentConfig(const Scenario& s, Law law, int id) {
   AgentConfig c;
   c.law = law;
   c.id = id;
-  c.team_size = s.uavs;
-  c.timeout_steps = s.link_timeout_steps;
-  c.Ts = s.Ts;
-  c.fusion = s.fusion;
-  c.truth_substeps = s.truth_substeps;
+  c.team_size = s.uav.count;
+  c.timeout_steps = s.link.timeout_steps;
+  c.fusion = s.fusion.enabled;
+  c.truth_substeps = s.uav.truth_substeps;
+  const double Ts = s.control.Ts;
 
-  c.ekf.Ts = s.Ts;
-  c.ekf.alpha = s.alpha;
-  c.ekf.sigma_a = s.sigma_a;
-  c.ekf.init_velocity_sigma_mps = s.ekf_init_velocity_sigma_mps;
-  c.ekf.init_acceleration_sigma_mps2 = s.ekf_init_acceleration_sigma_mps2;
-  c.ekf.gate_probability = s.ekf_gate_probability;
+  c.ekf.Ts = Ts;
+  c.ekf.alpha = s.target_model.alpha;
+  c.ekf.sigma_a = s.target_model.sigma_a;
+  c.ekf.init_velocity_sigma_mps = s.ekf.init_velocity_sigma_mps;
+  c.ekf.init_acceleration_sigma_mps2 = s.ekf.init_acceleration_sigma_mps2;
+  c.ekf.gate_probability = s.ekf.gate_probability;
 
   // Radar noise per UAV; a team larger than the list reuses it cyclically.
-  c.radar.sigma_r_m = s.radar_sigma_r_m[id % s.radar_sigma_r_m.size()];
-  c.radar.sigma_phi_deg = s.radar_sigma_phi_deg[id % s.radar_sigma_phi_deg.size()];
-  if (s.radar_max_range_m > 0) c.radar.max_range_m = s.radar_max_range_m;
-  c.radar.detection_probability = s.radar_detection_probability;
+  const tracking::RadarSection& radar = s.radar;
+  c.radar.sigma_r_m = radar.sigma_r_m[id % radar.sigma_r_m.size()];
+  c.radar.sigma_phi_deg = radar.sigma_phi_deg[id % radar.sigma_phi_deg.size()];
+  if (radar.max_range_m > 0) c.radar.max_range_m = radar.max_range_m;
+  c.radar.detection_probability = radar.detection_probability;
 
-  c.limits = guidance::AircraftLimits{s.v0, s.vmax, s.wmax, s.hard_limits};
-  c.dynamics = guidance::UavDynamics{s.tau_v, s.tau_w};
+  const guidance::UavSection& uav = s.uav;
+  c.limits = guidance::AircraftLimits{uav.v0, uav.vmax, uav.wmax, uav.hard_limits};
+  c.dynamics = guidance::UavDynamics{uav.tau_v, uav.tau_w};
 
+  const guidance::NmpcSection& nmpc = s.nmpc;
   guidance::NmpcOptions& n = c.nmpc;
-  n.ts = s.Ts;
-  n.horizon = s.nmpc_horizon;
-  n.v0 = s.v0;
-  n.rd = s.rd;
-  n.rc = s.rc;
-  n.vmax = s.vmax;
-  n.wmax = s.wmax;
-  n.tau_v = s.tau_v;
-  n.tau_w = s.tau_w;
-  n.pr = s.nmpc_pr;
-  n.pd = s.nmpc_pd;
-  n.qr = s.nmpcQr();
-  n.qd = s.nmpcQd();
-  n.rv = s.nmpc_rv;
-  n.rw = s.nmpc_rw;
-  n.mu_v = s.nmpc_mu_v;
-  n.mu_w = s.nmpc_mu_w;
-  n.mu_c = s.nmpc_mu_c;
-  n.prediction =
-      s.nmpc_prediction == "euler" ? guidance::Prediction::Euler : guidance::Prediction::ExactLag;
-  n.phase_term =
-      s.nmpc_phase_term == "paper" ? guidance::PhaseTerm::Paper : guidance::PhaseTerm::Angular;
-  n.orbit_restart = s.nmpc_orbit_restart;
-  n.solver = s.nmpc_solver == "paper" ? guidance::NmpcSolver::Paper
-                                      : guidance::NmpcSolver::LevenbergMarquardt;
+  n.ts = Ts;
+  n.horizon = nmpc.horizon;
+  n.v0 = uav.v0;
+  n.rd = s.standoff.rd;
+  n.rc = s.standoff.rc;
+  n.vmax = uav.vmax;
+  n.wmax = uav.wmax;
+  n.tau_v = uav.tau_v;
+  n.tau_w = uav.tau_w;
+  n.pr = nmpc.pr;
+  n.pd = nmpc.pd;
+  n.qr = nmpc.stageStandoffWeight();
+  n.qd = nmpc.stagePhaseWeight();
+  n.rv = nmpc.rv;
+  n.rw = nmpc.rw;
+  n.mu_v = nmpc.mu_v;
+  n.mu_w = nmpc.mu_w;
+  n.mu_c = nmpc.mu_c;
+  n.prediction = nmpc.prediction;
+  n.phase_term = nmpc.phase_term;
+  n.orbit_restart = nmpc.orbit_restart;
+  n.solver = nmpc.solver;
   // The solver keeps the plan inside the box exactly when the aircraft cannot fly outside it.
-  n.hard_limits = s.hard_limits;
-  n.max_iterations = s.nmpc_max_iterations;
-  n.tolerance = s.nmpc_tolerance;
-  n.initial_step = s.nmpc_initial_step;
-  n.step_shrink = s.nmpc_step_shrink;
+  n.hard_limits = uav.hard_limits;
+  n.max_iterations = nmpc.max_iterations;
+  n.tolerance = nmpc.tolerance;
+  n.initial_step = nmpc.initial_step;
+  n.step_shrink = nmpc.step_shrink;
 
-  c.lvfg.vd = s.v0;
-  c.lvfg.rd = s.rd;
-  c.lvfg.kv = s.lvfg_kv;
-  c.lvfg.kw = s.lvfg_kw;
-  c.lvfg.exact_heading_rate = s.lvfg_exact_heading_rate;
+  c.lvfg.vd = uav.v0;
+  c.lvfg.rd = s.standoff.rd;
+  c.lvfg.kv = s.lvfg.kv;
+  c.lvfg.kw = s.lvfg.kw;
+  c.lvfg.exact_heading_rate = s.lvfg.exact_heading_rate;
   return c;
 }
 
@@ -88,17 +90,16 @@ int64_t faultStep(double fault_at_s, double Ts) {
 Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& initial,
            uint64_t seed)
     : law_(law),
-      link_(s.uavs, LinkOptions{s.link_delay_steps, s.link_loss_probability, s.link_burst_length},
-            deriveSeed(seed, SeedStream::Link), s.nmpc_horizon),
-      lost_(s.uavs, false),
-      fault_uav_(s.fault_uav),
-      fault_step_(faultStep(s.fault_at_s, s.Ts)) {
-  for (int i = 0; i < s.uavs; ++i)
+      link_(s.uav.count, s.link, deriveSeed(seed, SeedStream::Link), s.nmpc.horizon),
+      lost_(s.uav.count, false),
+      fault_uav_(s.fault.uav),
+      fault_step_(faultStep(s.fault.at_s, s.control.Ts)) {
+  for (int i = 0; i < s.uav.count; ++i)
     // Radar streams depend on the seed and the slot only, so both laws see the same noise.
     agents_.emplace_back(agentConfig(s, law, i), initial[i],
                          deriveSeed(seed, SeedStream::Radar, i));
-  decisions_.resize(s.uavs);
-  outbox_.plan.setZero(2, s.nmpc_horizon);
+  decisions_.resize(s.uav.count);
+  outbox_.plan.setZero(2, s.nmpc.horizon);
 }
 
 const std::vector<AgentDecision>& Team::decide(int step, const Eigen::Vector2d& target_true) {

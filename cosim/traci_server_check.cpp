@@ -82,7 +82,7 @@ int serverStepsPerControlStep(const ServerFacts& server, double control_ts_s) {
 }
 
 void acceptTraciServer(const ChaseRequest& r, const ServerFacts& server, ResolvedInputs& in) {
-  serverStepsPerControlStep(server, r.scenario.Ts);
+  serverStepsPerControlStep(server, r.scenario.control.Ts);
   if (!in.network) {
     loadServerNetwork(r, server, in);
   } else if (!sameNetwork(server, *in.network)) {

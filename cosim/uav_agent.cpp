@@ -99,8 +99,8 @@ AgentDecision UavAgent::decide(int step) {
 }
 
 void UavAgent::fly(const Control& flown) {
-  state_ =
-      guidance::integrateTruth(state_, flown, config_.Ts, config_.truth_substeps, config_.dynamics);
+  state_ = guidance::integrateTruth(state_, flown, config_.Ts(), config_.truth_substeps,
+                                    config_.dynamics);
 }
 
 }  // namespace standoff::cosim

@@ -22,7 +22,8 @@ bool nonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
 
 std::string NmpcOptions::validate() const {
   if (!positive(ts)) return "ts: must be > 0";
-  if (horizon < 1 || horizon > 200) return "horizon: must be in [1, 200]";
+  if (horizon < 1 || horizon > kMaxHorizon)
+    return "horizon: must be in [1, " + std::to_string(kMaxHorizon) + "]";
   if (!positive(v0)) return "v0: must be > 0";
   if (!positive(rd)) return "rd: must be > 0";
   if (!positive(rc)) return "rc: must be > 0";
@@ -47,38 +48,6 @@ std::string NmpcOptions::validate() const {
   if (!positive(min_step)) return "min_step: must be > 0";
   if (!positive(lm_initial_damping)) return "lm_initial_damping: must be > 0";
   return {};
-}
-
-const char* toString(NmpcSolver solver) {
-  switch (solver) {
-    case NmpcSolver::Paper:
-      return "paper";
-    case NmpcSolver::ScaledGradient:
-      return "scaled_gradient";
-    case NmpcSolver::LevenbergMarquardt:
-      return "levenberg_marquardt";
-  }
-  return "?";
-}
-
-const char* toString(Prediction prediction) {
-  switch (prediction) {
-    case Prediction::Euler:
-      return "euler";
-    case Prediction::ExactLag:
-      return "exact_lag";
-  }
-  return "?";
-}
-
-const char* toString(PhaseTerm phase_term) {
-  switch (phase_term) {
-    case PhaseTerm::Paper:
-      return "paper";
-    case PhaseTerm::Angular:
-      return "angular";
-  }
-  return "?";
 }
 
 }  // namespace standoff::guidance

@@ -4,6 +4,7 @@
 // paperScenario() reproduces Table 1 as printed.
 #include <string>
 
+#include "common/enum_names.h"
 #include "guidance/uav_model.h"
 
 namespace standoff::guidance {
@@ -26,6 +27,30 @@ enum class PhaseTerm {
   // 1 - cos(theta_p - theta - phi): the same value on the circle, but purely angular.
   Angular,
 };
+
+// The names of the enums above, declared once: toString, the scenario keys and their parsing all
+// read these tables (common/enum_names.h).
+inline constexpr common::EnumName<NmpcSolver> kNmpcSolverNames[] = {
+    {NmpcSolver::Paper, "paper"},
+    {NmpcSolver::ScaledGradient, "scaled_gradient"},
+    {NmpcSolver::LevenbergMarquardt, "lm"},
+};
+inline constexpr common::EnumName<Prediction> kPredictionNames[] = {
+    {Prediction::Euler, "euler"},
+    {Prediction::ExactLag, "exact_lag"},
+};
+inline constexpr common::EnumName<PhaseTerm> kPhaseTermNames[] = {
+    {PhaseTerm::Paper, "paper"},
+    {PhaseTerm::Angular, "angular"},
+};
+constexpr const auto& enumNames(NmpcSolver) { return kNmpcSolverNames; }
+constexpr const auto& enumNames(Prediction) { return kPredictionNames; }
+constexpr const auto& enumNames(PhaseTerm) { return kPhaseTermNames; }
+
+// The longest horizon, the one limit of NmpcOptions::validate() and of the scenario's
+// nmpc.horizon: the workspaces are sized for it at construction, and beyond 16 s of prediction
+// the guidance only adds solve time.
+inline constexpr int kMaxHorizon = 32;
 
 struct NmpcOptions {
   // --- Timing and horizon.
@@ -80,8 +105,8 @@ struct NmpcOptions {
   std::string validate() const;
 };
 
-const char* toString(NmpcSolver solver);
-const char* toString(Prediction prediction);
-const char* toString(PhaseTerm phase_term);
+inline const char* toString(NmpcSolver solver) { return common::enumToString(solver); }
+inline const char* toString(Prediction prediction) { return common::enumToString(prediction); }
+inline const char* toString(PhaseTerm phase_term) { return common::enumToString(phase_term); }
 
 }  // namespace standoff::guidance

@@ -68,8 +68,8 @@ class OutcomeObserver : public ChaseObserver {
  public:
   OutcomeObserver(const Scenario& s, double late_from_s, StepObserver observe)
       : metrics_(s, 1),
-        late_(s.uavs, lateOptions(s, late_from_s)),
-        limits_{s.v0, s.vmax, s.wmax, true},
+        late_(s.uav.count, lateOptions(s, late_from_s)),
+        limits_{s.uav.v0, s.uav.vmax, s.uav.wmax, true},
         observe_(std::move(observe)) {}
   void onStep(const ChaseStep& step) override {
     const LawStep& law = step.laws.front();
@@ -97,13 +97,13 @@ class OutcomeObserver : public ChaseObserver {
 
 inline Outcome fly(Law law, Scenario s, double duration, uint64_t seed = 3,
                    double late_from_s = 1e9, const StepObserver& observe = {}) {
-  s.warmup_s = 120;
-  ScriptedCar car(s.Ts);
+  s.control.warmup_s = 120;
+  ScriptedCar car(s.control.Ts);
   car.start();
   std::vector<Team> teams;
   teams.emplace_back(s, law, initialPlacement(carAt(0), s, seed), seed);
   OutcomeObserver outcome(s, late_from_s, observe);
-  runChaseLoop(car, teams, ChaseLoopOptions{s.Ts, duration, {}}, {&outcome});
+  runChaseLoop(car, teams, ChaseLoopOptions{s.control.Ts, duration, {}}, {&outcome});
   return outcome.outcome();
 }
 

@@ -14,9 +14,9 @@ constexpr double kLossAt = 200;
 
 Scenario threeLosingOne() {
   Scenario s;
-  s.uavs = 3;
-  s.fault_uav = 1;
-  s.fault_at_s = kLossAt;
+  s.uav.count = 3;
+  s.fault.uav = 1;
+  s.fault.at_s = kLossAt;
   return s;
 }
 
@@ -29,14 +29,14 @@ TEST(Fault, LossOfOneOfThreeLeavesTheOtherTwoAntipodal) {
     EXPECT_TRUE(o.fault->respace_time_s) << lawName(law);
     EXPECT_LT(o.late.mean_phase_error_deg.value(), 10) << lawName(law);
     EXPECT_LT(o.late.mean_standoff_error_m.value(), 30) << lawName(law);
-    EXPECT_GT(o.metrics.min_separation_m.value(), s.rc) << lawName(law);
+    EXPECT_GT(o.metrics.min_separation_m.value(), s.standoff.rc) << lawName(law);
   }
 }
 
 TEST(Fault, LoneSurvivorOfTwoKeepsTheStandoffCircle) {
   Scenario s;
-  s.fault_uav = 0;
-  s.fault_at_s = kLossAt;
+  s.fault.uav = 0;
+  s.fault.at_s = kLossAt;
   for (Law law : {Law::Nmpc, Law::Lvfg}) {
     const Outcome o = fly(law, s, 450, 3, kLossAt + 50);
     ASSERT_TRUE(o.fault) << lawName(law);
@@ -49,15 +49,15 @@ TEST(Fault, LoneSurvivorOfTwoKeepsTheStandoffCircle) {
 TEST(Fault, SurvivorsRespaceOverADelayedLossyLinkWithAndWithoutBursts) {
   for (double burst : {0.0, 3.0}) {
     Scenario s = threeLosingOne();
-    s.link_delay_steps = 2;
-    s.link_loss_probability = 0.2;
-    s.link_burst_length = burst;
+    s.link.delay_steps = 2;
+    s.link.loss_probability = 0.2;
+    s.link.burst_length = burst;
     const Outcome o = fly(Law::Nmpc, s, 500, 3, kLossAt + 150);
     ASSERT_TRUE(o.fault);
     EXPECT_TRUE(o.fault->respace_time_s) << "burst " << burst;
     EXPECT_LT(o.late.mean_phase_error_deg.value(), 15) << "burst " << burst;
     EXPECT_LT(o.late.mean_standoff_error_m.value(), 40) << "burst " << burst;
-    EXPECT_GT(o.metrics.min_separation_m.value(), s.rc) << "burst " << burst;
+    EXPECT_GT(o.metrics.min_separation_m.value(), s.standoff.rc) << "burst " << burst;
   }
 }
 
@@ -66,21 +66,21 @@ int firstStepWithoutTheLostUav(const Scenario& s) {
   int first = -1;
   fly(Law::Nmpc, s, kLossAt + 20, 3, 1e9, [&](int step, double, const Team& team) {
     for (int i = 0; i < team.size(); ++i)
-      if (!team.lost(i) && !team.agent(i).teamView().alive(s.fault_uav) && first < 0) first = step;
+      if (!team.lost(i) && !team.agent(i).teamView().alive(s.fault.uav) && first < 0) first = step;
   });
   return first;
 }
 
 TEST(Fault, SurvivorsNoticeTheLossOnlyAfterTheTimeout) {
   Scenario s = threeLosingOne();
-  const int loss_step = static_cast<int>(kLossAt / s.Ts);
+  const int loss_step = static_cast<int>(kLossAt / s.control.Ts);
   for (int delay : {0, 2}) {
-    s.link_delay_steps = delay;
+    s.link.delay_steps = delay;
     // The lost UAV's last message was sent at loss_step - 1; it is too old after timeout steps.
-    EXPECT_EQ(firstStepWithoutTheLostUav(s), loss_step + s.link_timeout_steps) << "delay " << delay;
+    EXPECT_EQ(firstStepWithoutTheLostUav(s), loss_step + s.link.timeout_steps) << "delay " << delay;
   }
-  s.link_delay_steps = 0;
-  s.link_timeout_steps = 20;
+  s.link.delay_steps = 0;
+  s.link.timeout_steps = 20;
   EXPECT_EQ(firstStepWithoutTheLostUav(s), loss_step + 20);
 }
 
@@ -90,15 +90,15 @@ TEST(Fault, ReportedDetectionTimeIsTheTimeout) {
   ASSERT_TRUE(o.fault);
   EXPECT_DOUBLE_EQ(o.fault->at_s, kLossAt);
   ASSERT_TRUE(o.fault->detected_s);
-  EXPECT_DOUBLE_EQ(*o.fault->detected_s, s.link_timeout_steps * s.Ts);
+  EXPECT_DOUBLE_EQ(*o.fault->detected_s, s.link.timeout_steps * s.control.Ts);
 }
 
 TEST(Fault, APartnerSilentThroughALossBurstIsTakenBackWhenHeardAgain) {
   Scenario s;
-  s.uavs = 3;
-  s.link_delay_steps = 2;
-  s.link_loss_probability = 0.2;
-  s.link_burst_length = 3;  // bursts longer than the timeout are common
+  s.uav.count = 3;
+  s.link.delay_steps = 2;
+  s.link.loss_probability = 0.2;
+  s.link.burst_length = 3;  // bursts longer than the timeout are common
   int dropped = 0, readmitted = 0;
   std::vector<bool> was_alive(9, true);
   const Outcome o = fly(Law::Nmpc, s, 300, 3, 1e9, [&](int, double, const Team& team) {
@@ -113,12 +113,12 @@ TEST(Fault, APartnerSilentThroughALossBurstIsTakenBackWhenHeardAgain) {
   EXPECT_GT(dropped, 0);
   EXPECT_GE(readmitted, dropped - 6);  // every drop but possibly one per link at the very end
   EXPECT_GT(readmitted, 0);
-  EXPECT_GT(o.metrics.min_separation_m.value(), s.rc);
+  EXPECT_GT(o.metrics.min_separation_m.value(), s.standoff.rc);
 }
 
 TEST(Fault, NoFaultNoReportAndNobodyIsEverTakenAsLost) {
   Scenario s;
-  s.uavs = 3;
+  s.uav.count = 3;
   bool dropped = false;
   const Outcome o = fly(Law::Nmpc, s, 300, 3, 1e9, [&](int, double, const Team& team) {
     for (int i = 0; i < team.size(); ++i) dropped = dropped || team.agent(i).teamView().size() != 3;

@@ -29,19 +29,19 @@ std::string errorOf(const std::function<void()>& f) {
 TEST(Scenario, DefaultsAreValidAndMatchTableOne) {
   Scenario s;
   EXPECT_NO_THROW(validateScenario(s));
-  EXPECT_DOUBLE_EQ(s.Ts, 0.5);
-  EXPECT_DOUBLE_EQ(s.rd, 500);
-  EXPECT_DOUBLE_EQ(s.nmpc_pr, 2e5);
-  EXPECT_DOUBLE_EQ(s.nmpcQr(), 2e5 / s.nmpc_horizon);
-  EXPECT_TRUE(s.hard_limits);
+  EXPECT_DOUBLE_EQ(s.control.Ts, 0.5);
+  EXPECT_DOUBLE_EQ(s.standoff.rd, 500);
+  EXPECT_DOUBLE_EQ(s.nmpc.pr, 2e5);
+  EXPECT_DOUBLE_EQ(s.nmpc.stageStandoffWeight(), 2e5 / s.nmpc.horizon);
+  EXPECT_TRUE(s.uav.hard_limits);
 }
 
 TEST(Scenario, YamlRoundTripReproducesEveryKey) {
   Scenario s;
-  s.nmpc_horizon = 7;
-  s.radar_sigma_r_m = {1.5, 2.5, 3.5};
-  s.lvfg_exact_heading_rate = true;
-  s.nmpc_solver = "paper";
+  s.nmpc.horizon = 7;
+  s.radar.sigma_r_m = {1.5, 2.5, 3.5};
+  s.lvfg.exact_heading_rate = true;
+  s.nmpc.solver = guidance::NmpcSolver::Paper;
   const std::string path = writeTemp("roundtrip.yaml", scenarioToYaml(s));
   const Scenario back = loadScenario(path);
   EXPECT_EQ(scenarioToYaml(back), scenarioToYaml(s));
@@ -69,9 +69,9 @@ TEST(Scenario, SetOverridesOneKey) {
   Scenario s;
   applyOverride(s, "nmpc.horizon=16");
   applyOverride(s, "radar.sigma_phi_deg=1,2");
-  EXPECT_EQ(s.nmpc_horizon, 16);
-  ASSERT_EQ(s.radar_sigma_phi_deg.size(), 2u);
-  EXPECT_DOUBLE_EQ(s.radar_sigma_phi_deg[1], 2.0);
+  EXPECT_EQ(s.nmpc.horizon, 16);
+  ASSERT_EQ(s.radar.sigma_phi_deg.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.radar.sigma_phi_deg[1], 2.0);
 }
 
 TEST(Scenario, SetRejectsUnknownKeyMalformedAndNonNumeric) {
@@ -97,7 +97,7 @@ TEST(Scenario, OutOfRangeValuesNameTheKey) {
         Case{"control.Ts=-1", "control.Ts"}, Case{"radar.sigma_r_m=-5", "radar.sigma_r_m"},
         Case{"radar.sigma_phi_deg=1,-2", "radar.sigma_phi_deg"},
         Case{"link.loss_probability=1.5", "link.loss_probability"},
-        Case{"nmpc.solver=ipopt", "nmpc.solver"}, Case{"uav.count=1", "uav.count"}}) {
+        Case{"uav.count=1", "uav.count"}}) {
     Scenario s;
     applyOverride(s, c.set);
     const std::string msg = errorOf([&] { validateScenario(s); });
@@ -107,49 +107,49 @@ TEST(Scenario, OutOfRangeValuesNameTheKey) {
 
 TEST(Scenario, FaultAndLinkKeysAreSetAndChecked) {
   Scenario s;
-  EXPECT_EQ(s.fault_uav, -1);
+  EXPECT_EQ(s.fault.uav, -1);
   applyOverride(s, "fault.uav=1");
   applyOverride(s, "fault.at_s=150");
   applyOverride(s, "link.burst_length=3");
   applyOverride(s, "link.timeout_steps=8");
-  EXPECT_EQ(s.fault_uav, 1);
-  EXPECT_DOUBLE_EQ(s.fault_at_s, 150);
+  EXPECT_EQ(s.fault.uav, 1);
+  EXPECT_DOUBLE_EQ(s.fault.at_s, 150);
   EXPECT_NO_THROW(validateScenario(s));
-  s.fault_uav = 2;  // a team of two has slots 0 and 1
+  s.fault.uav = 2;  // a team of two has slots 0 and 1
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("fault.uav"), std::string::npos);
-  s.uavs = 3;
+  s.uav.count = 3;
   EXPECT_NO_THROW(validateScenario(s));
-  s.fault_uav = -2;
+  s.fault.uav = -2;
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("fault.uav"), std::string::npos);
-  s.fault_uav = 0;
-  s.fault_at_s = -1;
+  s.fault.uav = 0;
+  s.fault.at_s = -1;
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("fault.at_s"), std::string::npos);
 }
 
 TEST(Scenario, TimeoutMustExceedTheDelay) {
   Scenario s;
-  s.link_delay_steps = 6;
-  s.link_timeout_steps = 6;
+  s.link.delay_steps = 6;
+  s.link.timeout_steps = 6;
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("link.timeout_steps"), std::string::npos);
-  s.link_timeout_steps = 7;
+  s.link.timeout_steps = 7;
   EXPECT_NO_THROW(validateScenario(s));
 }
 
 TEST(Scenario, BurstLengthMustBeReachable) {
   Scenario s;
-  s.link_loss_probability = 0.5;
-  s.link_burst_length = 0.5;  // a burst lasts at least one step
+  s.link.loss_probability = 0.5;
+  s.link.burst_length = 0.5;  // a burst lasts at least one step
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("link.burst_length"), std::string::npos);
-  s.link_burst_length = 0.9 / 0.1;  // L / (L + 1) = 0.9: fine
+  s.link.burst_length = 0.9 / 0.1;  // L / (L + 1) = 0.9: fine
   EXPECT_NO_THROW(validateScenario(s));
-  s.link_loss_probability = 0.95;
+  s.link.loss_probability = 0.95;
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("link.burst_length"), std::string::npos);
 }
 
 TEST(Scenario, ControlPeriodMustBeWholeSumoSteps) {
   Scenario s;
-  s.Ts = 0.55;
-  s.sumo_step_s = 0.1;
+  s.control.Ts = 0.55;
+  s.control.sumo_step_s = 0.1;
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("control.Ts"), std::string::npos);
 }
 
@@ -159,11 +159,11 @@ TEST(Scenario, ShippedScenarioFilesLoadAndValidate) {
     EXPECT_NO_THROW(validateScenario(s)) << name;
   }
   const Scenario paper = loadScenario(std::string(STANDOFF_SOURCE_DIR) + "/config/paper.yaml");
-  EXPECT_EQ(paper.nmpc_horizon, 4);
-  EXPECT_FALSE(paper.hard_limits);
-  EXPECT_EQ(paper.nmpc_solver, "paper");
-  EXPECT_DOUBLE_EQ(paper.nmpcQr(), 5e4);  // pr / N, Table 1
-  EXPECT_DOUBLE_EQ(paper.nmpcQd(), 1.25e6);
+  EXPECT_EQ(paper.nmpc.horizon, 4);
+  EXPECT_FALSE(paper.uav.hard_limits);
+  EXPECT_EQ(paper.nmpc.solver, guidance::NmpcSolver::Paper);
+  EXPECT_DOUBLE_EQ(paper.nmpc.stageStandoffWeight(), 5e4);  // pr / N, Table 1
+  EXPECT_DOUBLE_EQ(paper.nmpc.stagePhaseWeight(), 1.25e6);
 }
 
 TEST(Scenario, ShippedDefaultFileEqualsBuiltInDefaults) {
@@ -174,17 +174,17 @@ TEST(Scenario, ShippedDefaultFileEqualsBuiltInDefaults) {
 TEST(Scenario, SumoStepMustBeAWholeNumberOfMilliseconds) {
   // SUMO 1.15 rounds its step to whole ms: 0.0005 s would run at another rate than ours.
   Scenario s;
-  s.sumo_step_s = 0.0005;
-  s.Ts = 0.5;
+  s.control.sumo_step_s = 0.0005;
+  s.control.Ts = 0.5;
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("control.sumo_step_s"), std::string::npos);
-  s.sumo_step_s = 0.0015;
-  s.Ts = 0.003;
+  s.control.sumo_step_s = 0.0015;
+  s.control.Ts = 0.003;
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("control.sumo_step_s"), std::string::npos);
-  s.sumo_step_s = 0.001;
-  s.Ts = 0.5;
+  s.control.sumo_step_s = 0.001;
+  s.control.Ts = 0.5;
   EXPECT_NO_THROW(validateScenario(s));
-  s.sumo_step_s = 0.025;
-  s.Ts = 0.1;
+  s.control.sumo_step_s = 0.025;
+  s.control.Ts = 0.1;
   EXPECT_NO_THROW(validateScenario(s));
 }
 
@@ -201,32 +201,32 @@ TEST(Scenario, TrafficTimesAreBounded) {
 
 TEST(Scenario, GateProbabilityOfOneIsRefused) {
   Scenario s;
-  s.ekf_gate_probability = 1;  // an infinite chi-square gate
+  s.ekf.gate_probability = 1;  // an infinite chi-square gate
   const std::string msg = errorOf([&] { validateScenario(s); });
   EXPECT_NE(msg.find("ekf.gate_probability"), std::string::npos) << msg;
   EXPECT_NE(msg.find("1)"), std::string::npos) << msg;  // the range is shown open at 1
-  s.ekf_gate_probability = 0.9999;
+  s.ekf.gate_probability = 0.9999;
   EXPECT_NO_THROW(validateScenario(s));
 }
 
 TEST(Scenario, SpeedLimitMustBeBelowTheNominalSpeed) {
   Scenario s;
-  s.vmax = s.v0;
+  s.uav.vmax = s.uav.v0;
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("uav.vmax"), std::string::npos);
-  s.vmax = s.v0 + 5;
+  s.uav.vmax = s.uav.v0 + 5;
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("uav.vmax"), std::string::npos);
-  s.vmax = s.v0 - 1;
+  s.uav.vmax = s.uav.v0 - 1;
   EXPECT_NO_THROW(validateScenario(s));
 }
 
 TEST(Scenario, LagsTooShortForTheTruthIntegrationAreRefused) {
   Scenario s;
-  s.tau_v = 1e-4;  // h / tau = 0.05 / 1e-4 = 500: RK4 diverges
+  s.uav.tau_v = 1e-4;  // h / tau = 0.05 / 1e-4 = 500: RK4 diverges
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("uav.tau_v"), std::string::npos);
   s = Scenario{};
-  s.tau_w = 0.02;  // h = 0.05: h / tau = 2.5 > 2
+  s.uav.tau_w = 0.02;  // h = 0.05: h / tau = 2.5 > 2
   EXPECT_NE(errorOf([&] { validateScenario(s); }).find("uav.tau_w"), std::string::npos);
-  s.truth_substeps = 20;  // h = 0.025: h / tau = 1.25, stable
+  s.uav.truth_substeps = 20;  // h = 0.025: h / tau = 1.25, stable
   EXPECT_NO_THROW(validateScenario(s));
 }
 
@@ -234,15 +234,15 @@ TEST(Scenario, SetTakesYamlFlowValuesLikeAFile) {
   for (const char* list : {"[3,4]", "[3, 4]", "3,4", " [3 , 4] "}) {
     Scenario s;
     applyOverride(s, std::string("radar.sigma_r_m=") + list);
-    EXPECT_EQ(s.radar_sigma_r_m, (std::vector<double>{3, 4})) << list;
+    EXPECT_EQ(s.radar.sigma_r_m, (std::vector<double>{3, 4})) << list;
   }
   Scenario s;
   applyOverride(s, "radar.sigma_r_m=[7]");
-  EXPECT_EQ(s.radar_sigma_r_m, std::vector<double>{7});
+  EXPECT_EQ(s.radar.sigma_r_m, std::vector<double>{7});
   applyOverride(s, "uav.hard_limits=false");
-  EXPECT_FALSE(s.hard_limits);
+  EXPECT_FALSE(s.uav.hard_limits);
   applyOverride(s, "uav.hard_limits=true");
-  EXPECT_TRUE(s.hard_limits);
+  EXPECT_TRUE(s.uav.hard_limits);
   applyOverride(s, "name=\"quoted: # name\"");
   EXPECT_EQ(s.name, "quoted: # name");
   applyOverride(s, "name='single'");
@@ -265,7 +265,7 @@ TEST(Scenario, SetAndFileReadTheSameValueTheSameWay) {
     applyOverride(by_set, std::string("radar.sigma_r_m=") + value);
     const Scenario by_file =
         loadScenario(writeTemp("list.yaml", std::string("radar:\n  sigma_r_m: ") + value + "\n"));
-    EXPECT_EQ(by_set.radar_sigma_r_m, by_file.radar_sigma_r_m) << value;
+    EXPECT_EQ(by_set.radar.sigma_r_m, by_file.radar.sigma_r_m) << value;
   }
 }
 

@@ -24,13 +24,13 @@ Eigen::Vector2d targetAt(int step) { return {5.0 * step, 2.0 * step}; }
 
 TEST_P(TeamAllocationTest, ControlStepsAllocateNothing) {
   Scenario s;
-  s.uavs = GetParam().uavs;
-  s.link_delay_steps = 2;
-  s.link_loss_probability = 0.2;
-  s.link_burst_length = 0;
+  s.uav.count = GetParam().uavs;
+  s.link.delay_steps = 2;
+  s.link.loss_probability = 0.2;
+  s.link.burst_length = 0;
   if (GetParam().fault) {
-    s.fault_uav = 1;
-    s.fault_at_s = 30 * s.Ts;
+    s.fault.uav = 1;
+    s.fault.at_s = 30 * s.control.Ts;
   }
   const std::vector<guidance::UavState> placement = initialPlacement(targetAt(0), s, 5);
   Team team(s, GetParam().law, placement, 7);
@@ -53,10 +53,10 @@ TEST_P(TeamAllocationTest, ControlStepsAllocateNothing) {
     team.fly();
   }
   const long allocations = allocationCount() - before;
-  EXPECT_EQ(allocations, 0) << lawName(GetParam().law) << " team of " << s.uavs;
+  EXPECT_EQ(allocations, 0) << lawName(GetParam().law) << " team of " << s.uav.count;
   // The loop did run the law on an estimate (else zero would prove nothing).
   // The fault takes UAV 1 out for the last 25 of the 50 steps.
-  EXPECT_EQ(estimating, GetParam().fault ? 50 * s.uavs - 25 : 50 * s.uavs);
+  EXPECT_EQ(estimating, GetParam().fault ? 50 * s.uav.count - 25 : 50 * s.uav.count);
   if (GetParam().law == Law::Nmpc) {
     EXPECT_GT(iterations, 0);
   } else {

@@ -26,7 +26,7 @@ TEST(Team, BothLawsHoldTheCircleAndAntipodalPhaseWithHardLimits) {
   EXPECT_LT(lvfg.metrics.mean_phase_error_deg.value(), 20);
   EXPECT_TRUE(nmpc.commands_within_limits);
   EXPECT_TRUE(lvfg.commands_within_limits);
-  EXPECT_GT(nmpc.metrics.min_separation_m.value(), s.rc);
+  EXPECT_GT(nmpc.metrics.min_separation_m.value(), s.standoff.rc);
   EXPECT_EQ(nmpc.metrics.limit_violation_frac.value(), 0.0);
 }
 
@@ -50,20 +50,20 @@ TEST(Team, SameSeedGivesTheSameFlight) {
 
 TEST(Team, DelayedLossyLinkStillConverges) {
   Scenario s;
-  s.link_delay_steps = 2;
-  s.link_loss_probability = 0.2;
+  s.link.delay_steps = 2;
+  s.link.loss_probability = 0.2;
   const Outcome nmpc = fly(Law::Nmpc, s, 400);
   EXPECT_LT(nmpc.metrics.mean_standoff_error_m.value(), 40);
   EXPECT_LT(nmpc.metrics.mean_phase_error_deg.value(), 30);
-  EXPECT_GT(nmpc.metrics.min_separation_m.value(), s.rc);
+  EXPECT_GT(nmpc.metrics.min_separation_m.value(), s.standoff.rc);
 }
 
 TEST(Team, ThreeUavsSpreadToEqualSpacing) {
   Scenario s;
-  s.uavs = 3;
+  s.uav.count = 3;
   const Outcome nmpc = fly(Law::Nmpc, s, 400);
   EXPECT_LT(nmpc.metrics.mean_phase_error_deg.value(), 20);
-  EXPECT_GT(nmpc.metrics.min_separation_m.value(), s.rc);
+  EXPECT_GT(nmpc.metrics.min_separation_m.value(), s.standoff.rc);
 }
 
 TEST(Team, FaultStepIsOverflowFree) {
@@ -77,8 +77,8 @@ TEST(Team, FaultStepIsOverflowFree) {
 
 TEST(Team, HugeFaultTimeNeverLosesTheUav) {
   Scenario s;
-  s.fault_uav = 0;
-  s.fault_at_s = 1e300;
+  s.fault.uav = 0;
+  s.fault.at_s = 1e300;
   const std::vector<guidance::UavState> placement = initialPlacement(Eigen::Vector2d(0, 0), s, 42);
   Team team(s, Law::Lvfg, placement, 1);
   for (int step = 0; step < 3; ++step) {

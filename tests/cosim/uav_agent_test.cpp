@@ -24,8 +24,8 @@ std::vector<AgentDecision> decisions(const Scenario& s, Law law, int steps) {
 
 TEST(UavAgent, AnNmpcSolveCutShortIsReportedAsNotConverged) {
   Scenario s;
-  s.nmpc_max_iterations = 1;  // far too few for a solve from the nominal orbit to converge
-  s.nmpc_orbit_restart = false;
+  s.nmpc.max_iterations = 1;  // far too few for a solve from the nominal orbit to converge
+  s.nmpc.orbit_restart = false;
   const std::vector<AgentDecision> d = decisions(s, Law::Nmpc, 6);
   ASSERT_FALSE(d.empty());
   int unconverged = 0;

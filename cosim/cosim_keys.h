@@ -1,0 +1,96 @@
+#pragma once
+// The scenario sections the co-simulation itself reads (control, fault, traffic), each with its
+// keys declared once (common/option_keys.h). control.Ts is the one control period of a run: every
+// module's own period (EkfOptions::Ts, NmpcOptions::ts, MetricsOptions::Ts) is set from it.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "common/option_keys.h"
+
+namespace standoff::cosim {
+
+// Timing.
+struct ControlSection {
+  static constexpr const char* kSection = "control";
+  double Ts = 0.5;           // control and radar period, s (Table 1)
+  double sumo_step_s = 0.1;  // SUMO step length, s
+  double warmup_s = 60;      // metrics ignore control steps with t < warmup_s
+
+  static const std::vector<common::Key<ControlSection>>& keys() {
+    using S = ControlSection;
+    static const std::vector<common::Key<S>> k = {
+        {"Ts", &S::Ts, common::leftOpen(0, 10), "control and radar period, s"},
+        {"sumo_step_s", &S::sumo_step_s, common::leftOpen(0, 1),
+         "SUMO step, s; a whole number of milliseconds (SUMO's clock resolution)"},
+        {"warmup_s", &S::warmup_s, common::atLeast(0), "metrics start at t >= warmup_s"},
+    };
+    return k;
+  }
+  // SUMO 1.15 keeps time as integer milliseconds and rounds --step-length to them, so a step
+  // that is not a whole number of ms would make SUMO's clock and ours drift apart. With both the
+  // step and Ts whole ms, Ts / step is an exact integer and every clock is an integer step count.
+  void validate() const {
+    common::checkRanges(*this);
+    const double step_ms = sumo_step_s * 1000.0;
+    if (std::fabs(step_ms - std::round(step_ms)) > 1e-6 * std::max(1.0, step_ms) ||
+        std::round(step_ms) < 1)
+      throw common::OptionError("'control.sumo_step_s' = " + common::formatNumber(sumo_step_s) +
+                                " is not a whole number of milliseconds (SUMO's time resolution)");
+    const double ts_ms = Ts * 1000.0;
+    if (std::fabs(ts_ms - std::round(ts_ms)) > 1e-6 * std::max(1.0, ts_ms) ||
+        static_cast<long long>(std::round(ts_ms)) % static_cast<long long>(std::round(step_ms)) !=
+            0)
+      throw common::OptionError("'control.Ts' must be a whole multiple of control.sumo_step_s");
+  }
+};
+
+// Fault: one UAV is lost (stops flying and transmitting) at a chase time.
+struct FaultSection {
+  static constexpr const char* kSection = "fault";
+  int uav = -1;     // slot index; -1 = no fault
+  double at_s = 0;  // seconds since the target departed (the time base of the metrics)
+
+  static const std::vector<common::Key<FaultSection>>& keys() {
+    using S = FaultSection;
+    static const std::vector<common::Key<S>> k = {
+        {"uav", &S::uav, common::closed(-1, 15), "slot lost; -1 = none"},
+        {"at_s", &S::at_s, common::atLeast(0),
+         "s since the target departed; after the run's end: never"},
+    };
+    return k;
+  }
+  void validate() const { common::checkRanges(*this); }
+};
+
+// Traffic.
+struct TrafficSection {
+  static constexpr const char* kSection = "traffic";
+  double period_s = 2.0;             // one background trip every period (randomTrips -p)
+  double warmup_s = 120;             // SUMO runs this long before the target departs
+  double target_min_route_m = 2000;  // a random target's first route is at least this long
+  bool target_continuous = true;     // a random target gets new destinations until the end
+  double time_to_teleport_s = 300;   // SUMO --time-to-teleport
+
+  static const std::vector<common::Key<TrafficSection>>& keys() {
+    using S = TrafficSection;
+    using common::closed;
+    static const std::vector<common::Key<S>> k = {
+        {"period_s", &S::period_s, common::atLeast(0),
+         "0 = no background traffic; at most 1e6 trips per run"},
+        // Upper bounds: SUMO steps through the whole warm-up, and the teleport time is passed to
+        // SUMO as an int; neither may be unbounded.
+        {"warmup_s", &S::warmup_s, closed(0, 1e6), "s, at most 1e6"},
+        {"target_min_route_m", &S::target_min_route_m, closed(0, 1e6),
+         "a random target's first route is at least this long, m"},
+        {"target_continuous", &S::target_continuous,
+         "a random target gets new destinations until the run ends"},
+        {"time_to_teleport_s", &S::time_to_teleport_s, closed(-1, 1e6), "-1 = never teleport"},
+    };
+    return k;
+  }
+  void validate() const { common::checkRanges(*this); }
+};
+
+}  // namespace standoff::cosim

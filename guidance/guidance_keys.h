@@ -1,0 +1,147 @@
+#pragma once
+// The scenario sections the guidance reads (uav, standoff, nmpc, lvfg), each with its keys
+// declared once (common/option_keys.h). NmpcOptions and LvfgOptions do not map onto one section
+// each (both also take the speed and the standoff distance, NMPC the period and the limits): they
+// are built from these in one place, cosim's agentConfig().
+#include <string>
+#include <vector>
+
+#include "common/option_keys.h"
+#include "guidance/nmpc_options.h"
+
+namespace standoff::guidance {
+
+// The team and its aircraft (Table 1).
+struct UavSection {
+  static constexpr const char* kSection = "uav";
+  int count = 2;
+  double v0 = 40;     // nominal and LVFG desired speed, m/s
+  double vmax = 10;   // |u_v - v0| <= vmax, m/s
+  double wmax = 0.2;  // |u_omega| <= wmax, rad/s
+  double tau_v = 1.0 / 3.0;
+  double tau_w = 1.0 / 3.0;
+  bool hard_limits = true;  // the aircraft saturates its commands (false: the paper's soft limits)
+  int truth_substeps = 10;  // RK4 sub-steps per Ts for the flown aircraft
+
+  static const std::vector<common::Key<UavSection>>& keys() {
+    using S = UavSection;
+    using common::leftOpen;
+    static const std::vector<common::Key<S>> k = {
+        {"count", &S::count, common::closed(2, 16), "team size"},
+        {"v0", &S::v0, leftOpen(0, 500), "nominal speed, m/s"},
+        {"vmax", &S::vmax, leftOpen(0, 500), "|u_v - v0| limit, m/s; below uav.v0"},
+        {"wmax", &S::wmax, leftOpen(0, 10), "|u_omega| limit, rad/s"},
+        {"tau_v", &S::tau_v, leftOpen(0, 100),
+         "speed lag, s; >= control.Ts / (2 uav.truth_substeps) (RK4 stability)"},
+        {"tau_w", &S::tau_w, leftOpen(0, 100),
+         "turn-rate lag, s; >= control.Ts / (2 uav.truth_substeps) (RK4 stability)"},
+        {"hard_limits", &S::hard_limits, "the aircraft saturates commands"},
+        {"truth_substeps", &S::truth_substeps, common::closed(1, 1000),
+         "RK4 sub-steps per control.Ts for the flown aircraft"},
+    };
+    return k;
+  }
+  void validate() const {
+    common::checkRanges(*this);
+    // The aircraft flies at v0 + u_v with |u_v| <= vmax: vmax >= v0 would allow zero or negative
+    // airspeed, which the dynamics and the guidance laws cannot represent.
+    if (vmax >= v0)
+      throw common::OptionError("'uav.vmax' = " + common::formatNumber(vmax) +
+                                " must be below uav.v0 = " + common::formatNumber(v0) +
+                                " (the aircraft would fly at zero or negative speed)");
+  }
+};
+
+// The standoff geometry (Table 1).
+struct StandoffSection {
+  static constexpr const char* kSection = "standoff";
+  double rd = 500;  // desired standoff distance, m
+  double rc = 30;   // collision radius, m
+
+  static const std::vector<common::Key<StandoffSection>>& keys() {
+    using S = StandoffSection;
+    static const std::vector<common::Key<S>> k = {
+        {"rd", &S::rd, common::leftOpen(0, 1e5), "desired standoff distance, m"},
+        {"rc", &S::rc, common::leftOpen(0, 1e4), "collision radius, m"},
+    };
+    return k;
+  }
+  void validate() const { common::checkRanges(*this); }
+};
+
+// The NMPC (Table 1 weights; qr, qd < 0 mean the paper's pr/N, pd/N).
+struct NmpcSection {
+  static constexpr const char* kSection = "nmpc";
+  int horizon = 16;
+  NmpcSolver solver = NmpcSolver::LevenbergMarquardt;
+  Prediction prediction = Prediction::ExactLag;
+  PhaseTerm phase_term = PhaseTerm::Angular;
+  bool orbit_restart = true;
+  double pr = 2e5, pd = 5e6, qr = -1, qd = -1;
+  double rv = 1e2, rw = 5e1;
+  double mu_v = 1e3, mu_w = 1e3, mu_c = 1e3;
+  int max_iterations = 30;
+  double tolerance = 1e-9;
+  double initial_step = 0.3;  // paper solver: Delta_0 (Table 1)
+  double step_shrink = 0.8;   // paper solver: epsilon (Table 1)
+
+  // The stage weights NmpcOptions takes: the given ones, or pr/N, pd/N for -1.
+  double stageStandoffWeight() const { return qr < 0 ? pr / horizon : qr; }
+  double stagePhaseWeight() const { return qd < 0 ? pd / horizon : qd; }
+
+  static const std::vector<common::Key<NmpcSection>>& keys() {
+    using S = NmpcSection;
+    using common::atLeast;
+    static const std::vector<common::Key<S>> k = {
+        {"horizon", &S::horizon, common::closed(1, kMaxHorizon), "N"},
+        {"solver", &S::solver,
+         "paper: eq. 53's gradient steps; scaled_gradient: the same in u/umax units; lm: "
+         "Levenberg-Marquardt"},
+        {"prediction", &S::prediction,
+         "euler: eq. 4 as printed; exact_lag: the speed and turn-rate lags integrated exactly"},
+        {"phase_term", &S::phase_term,
+         "paper: eq. 29's inner product (scaled by the ranges); angular: 1 - cos of the gap "
+         "error"},
+        {"orbit_restart", &S::orbit_restart, "also solve from the nominal orbit, keep the better"},
+        {"pr", &S::pr, atLeast(0), "terminal standoff weight"},
+        {"pd", &S::pd, atLeast(0), "terminal phase weight"},
+        {"qr", &S::qr, atLeast(-1), "-1 = pr/N"},
+        {"qd", &S::qd, atLeast(-1), "-1 = pd/N"},
+        {"rv", &S::rv, atLeast(0), "speed-command weight"},
+        {"rw", &S::rw, atLeast(0), "turn-rate-command weight"},
+        {"mu_v", &S::mu_v, atLeast(0), "speed-limit penalty"},
+        {"mu_w", &S::mu_w, atLeast(0), "turn-rate-limit penalty"},
+        {"mu_c", &S::mu_c, atLeast(0), "collision penalty"},
+        {"max_iterations", &S::max_iterations, common::closed(1, 100000),
+         "solver iterations per solve"},
+        {"tolerance", &S::tolerance, common::leftOpen(0, 1),
+         "stop when a step lowers the cost by less than this fraction"},
+        {"initial_step", &S::initial_step, common::above(0), "gradient solvers: Delta_0"},
+        {"step_shrink", &S::step_shrink, common::leftOpen(0, 1), "gradient solvers: epsilon"},
+    };
+    return k;
+  }
+  void validate() const { common::checkRanges(*this); }
+};
+
+// The LVFG baseline (Table 1).
+struct LvfgSection {
+  static constexpr const char* kSection = "lvfg";
+  double kv = 0.12;
+  double kw = 2.0;
+  bool exact_heading_rate = false;  // false: eq. 62 as printed
+
+  static const std::vector<common::Key<LvfgSection>>& keys() {
+    using S = LvfgSection;
+    static const std::vector<common::Key<S>> k = {
+        {"kv", &S::kv, common::atLeast(0), "phase-keeping speed gain, 1/s"},
+        {"kw", &S::kw, common::atLeast(0), "heading gain, 1/s"},
+        {"exact_heading_rate", &S::exact_heading_rate,
+         "false: eq. 62 as printed; true: the exact rate of the desired heading"},
+    };
+    return k;
+  }
+  void validate() const { common::checkRanges(*this); }
+};
+
+}  // namespace standoff::guidance
