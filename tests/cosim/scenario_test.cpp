@@ -2,11 +2,18 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
+#include <set>
 
 #include <gtest/gtest.h>
+
+#include "cosim/metrics_observer.h"
+#include "cosim/team.h"
 
 namespace standoff::cosim {
 namespace {
@@ -24,6 +31,19 @@ std::string errorOf(const std::function<void()>& f) {
     return e.what();
   }
   return "";
+}
+
+// Every key's value, read through the sections' member pointers (not through the writer).
+std::map<std::string, std::string> valuesOf(const Scenario& s) {
+  std::map<std::string, std::string> values;
+  auto add = [&](const auto& section) {
+    using S = std::decay_t<decltype(section)>;
+    for (const common::Key<S>& key : S::keys())
+      values[common::keyName(key)] = common::valueText(section, key);
+  };
+  add(s);
+  Scenario::forEachSection(s, add);
+  return values;
 }
 
 TEST(Scenario, DefaultsAreValidAndMatchTableOne) {
@@ -45,6 +65,191 @@ TEST(Scenario, YamlRoundTripReproducesEveryKey) {
   const std::string path = writeTemp("roundtrip.yaml", scenarioToYaml(s));
   const Scenario back = loadScenario(path);
   EXPECT_EQ(scenarioToYaml(back), scenarioToYaml(s));
+}
+
+TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
+  // A value other than the default for every key; a key missing here fails the test.
+  const std::map<std::string, std::string> changed = {
+      {"name", "every key"},
+      {"control.Ts", "0.4"},
+      {"control.sumo_step_s", "0.2"},
+      {"control.warmup_s", "30"},
+      {"target_model.alpha", "0.5"},
+      {"target_model.sigma_a", "0.7"},
+      {"radar.sigma_r_m", "[1, 2, 3]"},
+      {"radar.sigma_phi_deg", "[4]"},
+      {"radar.max_range_m", "900"},
+      {"radar.detection_probability", "0.9"},
+      {"ekf.init_velocity_sigma_mps", "11"},
+      {"ekf.init_acceleration_sigma_mps2", "3"},
+      {"ekf.gate_probability", "0.99"},
+      {"fusion.enabled", "false"},
+      {"uav.count", "3"},
+      {"uav.v0", "35"},
+      {"uav.vmax", "9"},
+      {"uav.wmax", "0.25"},
+      {"uav.tau_v", "0.5"},
+      {"uav.tau_w", "0.25"},
+      {"uav.hard_limits", "false"},
+      {"uav.truth_substeps", "12"},
+      {"standoff.rd", "450"},
+      {"standoff.rc", "25"},
+      {"nmpc.horizon", "8"},
+      {"nmpc.solver", "scaled_gradient"},
+      {"nmpc.prediction", "euler"},
+      {"nmpc.phase_term", "paper"},
+      {"nmpc.orbit_restart", "false"},
+      {"nmpc.pr", "1e5"},
+      {"nmpc.pd", "4e6"},
+      {"nmpc.qr", "3"},
+      {"nmpc.qd", "4"},
+      {"nmpc.rv", "90"},
+      {"nmpc.rw", "40"},
+      {"nmpc.mu_v", "900"},
+      {"nmpc.mu_w", "800"},
+      {"nmpc.mu_c", "700"},
+      {"nmpc.max_iterations", "40"},
+      {"nmpc.tolerance", "1e-8"},
+      {"nmpc.initial_step", "0.2"},
+      {"nmpc.step_shrink", "0.7"},
+      {"lvfg.kv", "0.1"},
+      {"lvfg.kw", "1.5"},
+      {"lvfg.exact_heading_rate", "true"},
+      {"link.delay_steps", "1"},
+      {"link.loss_probability", "0.1"},
+      {"link.burst_length", "2"},
+      {"link.timeout_steps", "7"},
+      {"fault.uav", "1"},
+      {"fault.at_s", "100"},
+      {"placement.min_range_factor", "1.5"},
+      {"placement.max_range_factor", "2.5"},
+      {"placement.min_phase_gap_deg", "50"},
+      {"traffic.period_s", "3"},
+      {"traffic.warmup_s", "100"},
+      {"traffic.target_min_route_m", "1500"},
+      {"traffic.target_continuous", "false"},
+      {"traffic.time_to_teleport_s", "200"},
+  };
+  const std::vector<std::string> keys = scenarioKeys();
+  EXPECT_EQ(changed.size(), keys.size());
+  Scenario s;
+  const std::map<std::string, std::string> defaults = valuesOf(s);
+  for (const std::string& key : keys) {
+    ASSERT_EQ(changed.count(key), 1u) << key << " has no value in this test";
+    applyOverride(s, key + "=" + changed.at(key));
+  }
+  const std::map<std::string, std::string> set = valuesOf(s);
+  for (const std::string& key : keys) EXPECT_NE(set.at(key), defaults.at(key)) << key;
+  EXPECT_NO_THROW(validateScenario(s));
+
+  const Scenario back = loadScenario(writeTemp("every_key.yaml", scenarioToYaml(s)));
+  EXPECT_EQ(valuesOf(back), set);
+  // The same, field by field for a few of each kind.
+  EXPECT_EQ(back.nmpc.solver, guidance::NmpcSolver::ScaledGradient);
+  EXPECT_EQ(back.nmpc.prediction, guidance::Prediction::Euler);
+  EXPECT_EQ(back.radar.sigma_r_m, (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(back.uav.count, 3);
+  EXPECT_DOUBLE_EQ(back.control.Ts, 0.4);
+  EXPECT_FALSE(back.fusion.enabled);
+  EXPECT_EQ(back.name, "every key");
+}
+
+TEST(Scenario, UnknownEnumNameIsRefusedNamingTheKeyAndTheChoices) {
+  struct Case {
+    const char* set;
+    const char* key;
+    const char* choices;
+  };
+  for (const Case& c : {Case{"nmpc.prediction=eulr", "nmpc.prediction", "euler, exact_lag"},
+                        Case{"nmpc.solver=ipopt", "nmpc.solver", "paper, scaled_gradient, lm"},
+                        Case{"nmpc.phase_term=angle", "nmpc.phase_term", "paper, angular"},
+                        Case{"nmpc.solver=", "nmpc.solver", "paper, scaled_gradient, lm"}}) {
+    Scenario s;
+    const std::string msg = errorOf([&] { applyOverride(s, c.set); });
+    EXPECT_NE(msg.find(c.key), std::string::npos) << c.set << " -> " << msg;
+    EXPECT_NE(msg.find(c.choices), std::string::npos) << c.set << " -> " << msg;
+  }
+  const std::string path = writeTemp("bad_enum.yaml", "nmpc:\n  prediction: eulr\n");
+  const std::string msg = errorOf([&] { loadScenario(path); });
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+  EXPECT_NE(msg.find("nmpc.prediction"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("euler, exact_lag"), std::string::npos) << msg;
+}
+
+TEST(Scenario, EveryEnumNameIsAcceptedAndReadsBackAsItself) {
+  Scenario s;
+  for (const auto& n : guidance::kNmpcSolverNames) {
+    applyOverride(s, std::string("nmpc.solver=") + n.name);
+    EXPECT_EQ(s.nmpc.solver, n.value) << n.name;
+    EXPECT_STREQ(guidance::toString(s.nmpc.solver), n.name);
+  }
+  for (const auto& n : guidance::kPredictionNames) {
+    applyOverride(s, std::string("nmpc.prediction=") + n.name);
+    EXPECT_EQ(s.nmpc.prediction, n.value) << n.name;
+    EXPECT_STREQ(guidance::toString(s.nmpc.prediction), n.name);
+  }
+  for (const auto& n : guidance::kPhaseTermNames) {
+    applyOverride(s, std::string("nmpc.phase_term=") + n.name);
+    EXPECT_EQ(s.nmpc.phase_term, n.value) << n.name;
+    EXPECT_STREQ(guidance::toString(s.nmpc.phase_term), n.name);
+  }
+  applyOverride(s, "nmpc.solver='lm'");  // quoted, as in a file
+  EXPECT_EQ(s.nmpc.solver, guidance::NmpcSolver::LevenbergMarquardt);
+}
+
+TEST(Scenario, ScaledGradientSolverCanBeChosenAndReachesTheNmpc) {
+  Scenario s;
+  applyOverride(s, "nmpc.solver=scaled_gradient");
+  EXPECT_NO_THROW(validateScenario(s));
+  EXPECT_EQ(agentConfig(s, Law::Nmpc, 0).nmpc.solver, guidance::NmpcSolver::ScaledGradient);
+  applyOverride(s, "nmpc.solver=paper");
+  EXPECT_EQ(agentConfig(s, Law::Nmpc, 1).nmpc.solver, guidance::NmpcSolver::Paper);
+  applyOverride(s, "nmpc.prediction=euler");
+  applyOverride(s, "nmpc.phase_term=paper");
+  const AgentConfig c = agentConfig(s, Law::Nmpc, 0);
+  EXPECT_EQ(c.nmpc.prediction, guidance::Prediction::Euler);
+  EXPECT_EQ(c.nmpc.phase_term, guidance::PhaseTerm::Paper);
+}
+
+TEST(Scenario, ControlPeriodReachesEveryModuleFromTheOneKey) {
+  Scenario s;
+  applyOverride(s, "control.sumo_step_s=0.2");
+  applyOverride(s, "control.Ts=0.4");
+  ASSERT_NO_THROW(validateScenario(s));
+  const AgentConfig c = agentConfig(s, Law::Nmpc, 0);
+  EXPECT_DOUBLE_EQ(c.Ts(), 0.4);
+  EXPECT_DOUBLE_EQ(c.ekf.Ts, 0.4);
+  EXPECT_DOUBLE_EQ(c.nmpc.ts, 0.4);
+  EXPECT_DOUBLE_EQ(metricsOptions(s).Ts, 0.4);
+}
+
+TEST(Scenario, HorizonHasOneLimitInTheScenarioAndTheNmpc) {
+  Scenario s;
+  s.nmpc.horizon = guidance::kMaxHorizon;
+  EXPECT_NO_THROW(validateScenario(s));
+  EXPECT_EQ(agentConfig(s, Law::Nmpc, 0).nmpc.validate(), "");
+  s.nmpc.horizon = guidance::kMaxHorizon + 1;
+  EXPECT_NE(errorOf([&] { validateScenario(s); }).find("nmpc.horizon"), std::string::npos);
+  EXPECT_EQ(agentConfig(s, Law::Nmpc, 0).nmpc.validate().rfind("horizon", 0), 0u);
+}
+
+TEST(Scenario, EveryKeyIsListedOnceWithItsDefaultRangeAndDoc) {
+  const std::vector<ScenarioKeyInfo> info = scenarioKeyInfo();
+  std::set<std::string> names;
+  for (const ScenarioKeyInfo& k : info) {
+    EXPECT_TRUE(names.insert(k.name).second) << k.name << " is listed twice";
+    EXPECT_FALSE(k.default_value.empty()) << k.name;
+    EXPECT_FALSE(k.accepted.empty()) << k.name;
+    EXPECT_FALSE(k.doc.empty()) << k.name << " has no doc";
+  }
+  const std::string table = scenarioKeyTable();
+  EXPECT_NE(table.find("| `nmpc.horizon` | 16 | [1, 32] | N |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| `nmpc.solver` | lm | one of: paper, scaled_gradient, lm |"),
+            std::string::npos)
+      << table;
+  // A '|' in a doc is escaped, or it would split the Markdown cell.
+  EXPECT_NE(table.find("\\|u_v - v0\\| limit"), std::string::npos) << table;
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), static_cast<long>(info.size()) + 2);
 }
 
 TEST(Scenario, UnknownKeyInFileIsNamed) {
