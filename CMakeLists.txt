@@ -54,6 +54,9 @@ foreach(module tracking guidance)
   install(DIRECTORY ${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/standoff/${module}
           FILES_MATCHING PATTERN "*.h")
 endforeach()
+# The header-only key helpers of common/ that the tracking and guidance headers include.
+install(FILES common/option_error.h common/enum_names.h common/option_keys.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/standoff/common)
 install(EXPORT standoffTargets NAMESPACE standoff::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/standoff)
 include(CMakePackageConfigHelpers)
