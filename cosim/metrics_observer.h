@@ -27,8 +27,8 @@ class MetricsObserver : public ChaseObserver {
  public:
   MetricsObserver(const Scenario& s, size_t laws)
       : fault_options_(cosim::faultOptions(s)),
-        sampler_(s.Ts),
-        tracks_(laws, std::vector<FusedTrackSample>(s.uavs)) {
+        sampler_(s.control.Ts),
+        tracks_(laws, std::vector<FusedTrackSample>(s.uav.count)) {
     for (size_t l = 0; l < laws; ++l) {
       metrics_.emplace_back(s.uav.count, metricsOptions(s));
       faults_.emplace_back(fault_options_);

@@ -29,7 +29,7 @@ TEST(FusedTrackSampler, PredictsTheFusedTrackTheGuidanceUsedAtEachHorizon) {
   std::vector<FusedTrackSample> tracks(team.size());
   tracks[1].predicted[0] = Eigen::Vector2d(-1, -1);
 
-  FusedTrackSampler sampler(s.Ts);
+  FusedTrackSampler sampler(s.control.Ts);
   sampler.fill(LawStep{team, decisions, samples}, tracks);
 
   ASSERT_TRUE(decisions[0].has_estimate);

@@ -82,19 +82,19 @@ TEST(TrackMetricsAllocation, PredictingAndScoringTheFusedTracksAllocatesNothing)
   // keep the predictions in a ring until their truths arrive: both sized once.
   Scenario s;
   Team team(s, Law::Lvfg, initialPlacement(targetAt(0), s, 5), 7);
-  FusedTrackSampler sampler(s.Ts);
-  PredictionAccumulator predictions(s.uavs, s.Ts);
-  std::vector<UavSample> samples(s.uavs);
-  std::vector<FusedTrackSample> tracks(s.uavs);
+  FusedTrackSampler sampler(s.control.Ts);
+  PredictionAccumulator predictions(s.uav.count, s.control.Ts);
+  std::vector<UavSample> samples(s.uav.count);
+  std::vector<FusedTrackSample> tracks(s.uav.count);
   int scored_steps = 0;
   long allocations = 0;
   for (int step = 0; step < 60; ++step) {
     const std::vector<AgentDecision>& d = team.decide(step, targetAt(step));
-    for (int i = 0; i < s.uavs; ++i) samples[i].has_estimate = d[i].has_estimate;
+    for (int i = 0; i < s.uav.count; ++i) samples[i].has_estimate = d[i].has_estimate;
     const long before = allocationCount();
     sampler.fill(LawStep{team, d, samples}, tracks);
     predictions.beginStep(targetAt(step));
-    for (int i = 0; i < s.uavs; ++i)
+    for (int i = 0; i < s.uav.count; ++i)
       if (samples[i].has_estimate) predictions.keep(i, tracks[i].predicted);
     allocations += allocationCount() - before;
     scored_steps += samples[0].has_estimate;
