@@ -6,6 +6,12 @@ add_library(tracking STATIC
   track_fusion.cpp
   target_prediction.cpp
   ekf_tracker.cpp
+  road_index.cpp
+  road_map.cpp
+  road_hypothesis.cpp
+  road_hypotheses.cpp
+  road_prediction.cpp
+  road_tracker.cpp
 )
 add_library(standoff::tracking ALIAS tracking)
 target_include_directories(tracking PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

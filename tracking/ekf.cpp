@@ -73,6 +73,13 @@ void Ekf::reset() {
   last_nis_ = kNaN;
 }
 
+void Ekf::assign(const Track& track) {
+  x_ = track.x;
+  P_ = track.P;
+  symmetrise(P_);
+  initialised_ = true;
+}
+
 void Ekf::predict() {
   if (!initialised_) return;
   x_ = F_ * x_;

@@ -61,6 +61,9 @@ class Ekf {
 
   // Forgets the track; the next update initialises again.
   void reset();
+  // Replaces the estimate (and marks the track initialised): for a multiple-model filter that
+  // mixes this EKF's estimate with its other models' before each step.
+  void assign(const Track& track);
 
   const TargetVector& state() const { return x_; }
   const TargetMatrix& covariance() const { return P_; }

@@ -9,6 +9,8 @@ standoff_test(tracking_tests
     track_fusion_test.cpp
     target_prediction_test.cpp
     ekf_tracker_test.cpp
+    road_map_test.cpp
+    road_tracker_test.cpp
   LIBS tracking)
 
 # Replaces the global operator new, so it must be its own executable.

@@ -1,0 +1,161 @@
+// The road tracker against the Singer EKF on the same radar returns, on synthetic roads: the
+// on-road error must be clearly lower, the off-road error bounded, and the 8 s prediction
+// through a turn better.
+#include "tracking/road_tracker.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "tracking/road_drive_comparison.h"
+
+namespace standoff::tracking {
+namespace {
+
+using test::compareOnDrive;
+using test::DriveComparison;
+using test::PathDrive;
+using test::PathSection;
+
+constexpr int kRuns = 6;
+
+void report(const DriveComparison& c) {
+  ::testing::Test::RecordProperty("road_fused_rmse_m", std::to_string(c.road.fused.rmse()));
+  ::testing::Test::RecordProperty("singer_fused_rmse_m", std::to_string(c.singer.fused.rmse()));
+  ::testing::Test::RecordProperty("road_local_rmse_m", std::to_string(c.road.local.rmse()));
+  ::testing::Test::RecordProperty("singer_local_rmse_m", std::to_string(c.singer.local.rmse()));
+  ::testing::Test::RecordProperty("road_prediction8_rmse_m",
+                                  std::to_string(c.road.predicted.rmse()));
+  ::testing::Test::RecordProperty("singer_prediction8_rmse_m",
+                                  std::to_string(c.singer.predicted.rmse()));
+  std::printf(
+      "    fused %.2f vs %.2f m, local %.2f vs %.2f m, 8 s prediction %.2f vs %.2f m, "
+      "off-road %.2f vs %.2f m (road vs singer)\n",
+      c.road.fused.rmse(), c.singer.fused.rmse(), c.road.local.rmse(), c.singer.local.rmse(),
+      c.road.predicted.rmse(), c.singer.predicted.rmse(), c.road.off_road.rmse(),
+      c.singer.off_road.rmse());
+}
+
+void expectClearlyBetterOnRoad(const DriveComparison& c) {
+  report(c);
+  ASSERT_GT(c.road.fused.n, 100);
+  // The road removes the error across the lane. Along it both filters are limited by the same
+  // radars, so the fused track (two UAVs 90 degrees apart, whose range errors are small along
+  // any direction) gains less than the local one, whose cross-range error it removes.
+  EXPECT_LT(c.road.fused.rmse(), 0.8 * c.singer.fused.rmse());
+  EXPECT_LT(c.road.local.rmse(), 0.7 * c.singer.local.rmse());
+}
+
+TEST(RoadTracker, StraightRoadErrorIsClearlyBelowSinger) {
+  auto map = test::straightMap();
+  PathDrive drive({{test::lanePoints(*map, {"east"})}},
+                  [](double t, double) { return 12.0 + 2.0 * std::sin(0.05 * t); });
+  expectClearlyBetterOnRoad(compareOnDrive(map, drive, 400, kRuns));
+}
+
+TEST(RoadTracker, CurvedRoadErrorIsClearlyBelowSinger) {
+  auto map = test::ringMap();
+  auto loop = test::lanePoints(*map, {"ccw"});
+  auto twice = loop;
+  twice.insert(twice.end(), loop.begin() + 1, loop.end());
+  PathDrive drive({{twice}}, [](double, double) { return 11.0; });
+  expectClearlyBetterOnRoad(compareOnDrive(map, drive, 300, kRuns));
+}
+
+// Approach at 13 m/s, brake for the left turn, accelerate out of it.
+double turnSpeed(double, double d) {
+  if (d < 560) return 13.0;
+  if (d < 600) return 13.0 - 7.0 * (d - 560) / 40;
+  if (d < 620) return 6.0;
+  return std::min(13.0, 6.0 + 0.1 * (d - 620));
+}
+
+TEST(RoadTracker, JunctionWithATurnErrorIsClearlyBelowSinger) {
+  auto map = test::junctionMap();
+  PathDrive drive({{test::lanePoints(*map, {"in", ":j_l", "north"})}}, turnSpeed);
+  expectClearlyBetterOnRoad(compareOnDrive(map, drive, 200, kRuns));
+}
+
+TEST(RoadTracker, PredictionEightSecondsAheadThroughATurnBeatsSinger) {
+  auto map = test::junctionMap();
+  PathDrive drive({{test::lanePoints(*map, {"in", ":j_l", "north"})}}, turnSpeed);
+  const DriveComparison c = compareOnDrive(map, drive, 200, kRuns);
+  report(c);
+  // Before the junction both predict straight on (the car turns); through it and out of it the
+  // road tracker follows the lanes where the Singer model overshoots.
+  EXPECT_LT(c.road.predicted.rmse(), 0.9 * c.singer.predicted.rmse());
+}
+
+TEST(RoadTracker, UTurnErrorIsClearlyBelowSinger) {
+  auto map = test::uTurnMap();
+  PathDrive drive({{test::lanePoints(*map, {"out", ":u", "back"})}}, [](double, double d) {
+    if (d < 560) return 12.0;
+    if (d < 600) return 12.0 - 9.0 * (d - 560) / 40;
+    if (d < 612) return 3.0;
+    return std::min(12.0, 3.0 + 0.15 * (d - 612));
+  });
+  expectClearlyBetterOnRoad(compareOnDrive(map, drive, 200, kRuns));
+}
+
+TEST(RoadTracker, StopAndGoErrorIsClearlyBelowSinger) {
+  auto map = test::straightMap();
+  // 12 m/s, braking at 3 m/s^2 at t = 30 s, standing until t = 60 s, then 2 m/s^2 back to 12.
+  PathDrive drive({{test::lanePoints(*map, {"east"})}}, [](double t, double) {
+    if (t < 30) return 12.0;
+    if (t < 34) return 12.0 - 3.0 * (t - 30);
+    if (t < 60) return 0.0;
+    return std::min(12.0, 2.0 * (t - 60));
+  });
+  expectClearlyBetterOnRoad(compareOnDrive(map, drive, 240, kRuns));
+}
+
+TEST(RoadTracker, CarLeavingTheMapStaysBoundedAndIsTrackedOnTheRoadAgain) {
+  auto map = test::straightMap();
+  // On the road to x = 400, through a car park north of the road and back onto it at x = 520.
+  PathDrive drive({{{{0, 0}, {400, 0}}, true},
+                   {{{400, 0}, {420, 40}, {420, 160}, {500, 160}, {500, 40}, {520, 0}}, false},
+                   {{{520, 0}, {4000, 0}}, true}},
+                  [](double, double d) { return d > 400 && d < 770 ? 5.0 : 12.0; });
+  const DriveComparison c = compareOnDrive(map, drive, 360, kRuns);
+  report(c);
+  ASSERT_GT(c.road.off_road.n, 50);
+  // Off the map the road tracker is the Singer EKF in all but name: bounded, no worse.
+  EXPECT_LT(c.road.off_road.rmse(), 1.25 * c.singer.off_road.rmse());
+  EXPECT_LT(c.max_off_road_error_road, 60.0);
+  // Back on the road it snaps to it again.
+  EXPECT_LT(c.road.fused.rmse(), 0.8 * c.singer.fused.rmse());
+}
+
+TEST(RoadTracker, MissedReturnsKeepTheErrorBelowSinger) {
+  auto map = test::junctionMap();
+  PathDrive drive({{test::lanePoints(*map, {"in", ":j_l", "north"})}}, turnSpeed);
+  expectClearlyBetterOnRoad(compareOnDrive(map, drive, 200, kRuns, 0.7));
+}
+
+TEST(RoadTracker, StartsFromTheFirstReturnAndSnapsToTheRoad) {
+  auto map = test::straightMap();
+  RoadTracker tracker(map, RoadTrackerOptions{}, 1);
+  const Eigen::Matrix2d R = radarNoiseCovariance(RadarOptions{});
+  EXPECT_FALSE(tracker.step(std::nullopt, {500, 500}, R));
+  EXPECT_FALSE(tracker.hasTrack());
+  EXPECT_TRUE(tracker.step(Measurement{500.0, -M_PI / 2}, {100, 500}, R));
+  ASSERT_TRUE(tracker.hasTrack());
+  EXPECT_FALSE(tracker.hypotheses().empty());
+  EXPECT_GT(tracker.roadProbability(), 0.4);
+  EXPECT_NEAR(positionOf(tracker.localTrack().x).y(), 1.6, 2.0);  // between the two lanes
+}
+
+TEST(RoadTracker, OptionsAndMapAreValidated) {
+  RoadTrackerOptions bad;
+  bad.max_hypotheses = 0;
+  EXPECT_NE(bad.validate().find("max_hypotheses"), std::string::npos);
+  EXPECT_THROW(RoadTracker(test::straightMap(), bad, 1), std::invalid_argument);
+  EXPECT_THROW(RoadTracker(nullptr, RoadTrackerOptions{}, 1), std::invalid_argument);
+  RoadTrackerOptions p;
+  p.p_move_to_stop = 1.5;
+  EXPECT_NE(p.validate().find("p_move_to_stop"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace standoff::tracking

@@ -1,0 +1,43 @@
+#pragma once
+// The fixed-capacity set of road hypotheses (a variable-structure multiple model): a hypothesis
+// whose arc position passes its lane's end splits into one child per successor lane (weight
+// shared equally, s carried over), children on the same lane near the same s merge (moment
+// matched, weights added), and the weakest beyond the capacity or below a weight floor are
+// pruned. Storage is inline: nothing here allocates.
+#include <array>
+
+#include "tracking/road_hypothesis.h"
+#include "tracking/road_map.h"
+
+namespace standoff::tracking {
+
+class RoadHypotheses {
+ public:
+  static constexpr int kCapacity = 16;
+
+  int size() const { return count_; }
+  bool empty() const { return count_ == 0; }
+  RoadHypothesis& operator[](int i) { return items_[i]; }
+  const RoadHypothesis& operator[](int i) const { return items_[i]; }
+  void clear() { count_ = 0; }
+  // False (and h dropped) when full.
+  bool add(const RoadHypothesis& h);
+
+  // Splits at lane ends (repeatedly, for short internal lanes), then merges duplicates.
+  void splitAtLaneEnds(const RoadMap& map, double merge_distance_m);
+  // Keeps the max_count heaviest with weight >= min_weight (relative to the heaviest), and
+  // renormalises. Weights must be finite and >= 0.
+  void prune(int max_count, double min_weight);
+  // Index of the heaviest hypothesis (-1 when empty).
+  int heaviest() const;
+
+ private:
+  void mergeDuplicates(double merge_distance_m);
+
+  std::array<RoadHypothesis, kCapacity> items_;
+  int count_ = 0;
+  // Split children before merging and pruning: every successor of every hypothesis fits.
+  std::array<RoadHypothesis, 4 * kCapacity> scratch_;
+};
+
+}  // namespace standoff::tracking

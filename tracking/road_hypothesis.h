@@ -1,0 +1,95 @@
+#pragma once
+// One road hypothesis: the car is on lane `lane` with along-road state (s, v, a) (arc position,
+// speed, acceleration), held by three models that an IMM mixes every step:
+//   cruise:    a quiet Singer process along the lane (steady driving),
+//   manoeuvre: a lively one (braking, pulling away, slowing for a turn),
+//   stopped:   s constant up to a creep noise, v = a = 0 (queues, red lights).
+// The lateral position inside the lane is not state: the radar sees the car anywhere across the
+// lane, so a lateral offset of variance lateral_variance (width^2 / 12, uniform over the lane,
+// plus the map's own error) is added to the measurement noise through the radar's Jacobian.
+#include <Eigen/Core>
+
+#include "tracking/road_map.h"
+#include "tracking/types.h"
+
+namespace standoff::tracking {
+
+using AlongVector = Eigen::Vector3d;  // (s, v, a)
+using AlongMatrix = Eigen::Matrix3d;
+
+enum RoadModel { kCruise = 0, kManoeuvre = 1, kStopped = 2, kRoadModels = 3 };
+
+struct AlongEstimate {
+  AlongVector x = AlongVector::Zero();
+  AlongMatrix P = AlongMatrix::Identity();
+};
+
+struct RoadHypothesis {
+  int lane = -1;
+  double weight = 0;                     // among the road hypotheses, normalised to 1
+  AlongEstimate model[kRoadModels];      // per model, conditioned on that model
+  double probability[kRoadModels] = {};  // model probabilities within the hypothesis, sum 1
+
+  // The moment-matched (s, v, a) of both models.
+  AlongEstimate combined() const;
+};
+
+// The along-road models' matrices for a filter period, computed once.
+struct AlongModels {
+  double stop_speed_mps = 2.0;
+  AlongMatrix F[kRoadModels];
+  AlongMatrix Q[kRoadModels];
+  Eigen::Matrix3d transition;  // transition(i, j) = P(model j at k+1 | model i at k)
+};
+
+struct AlongModelOptions {
+  double Ts = 0.5;
+  double alpha = 0.5;              // manoeuvre rate of both moving models [1/s]
+  double cruise_sigma_a = 0.3;     // [m/s^2]
+  double manoeuvre_sigma_a = 2.0;  // [m/s^2]
+  double creep_sigma_m = 0.05;     // per period
+  double p_cruise_to_manoeuvre = 0.05;
+  double p_manoeuvre_to_cruise = 0.1;
+  double p_move_to_stop = 0.03;  // from either moving model, when slow (below)
+  // A car can only be stopped next period if it is nearly stopped now (braking at ~4.5 m/s^2
+  // takes ~2 m/s off in 0.5 s): the moving-to-stopped probability is p_move_to_stop times the
+  // probability that |v| is below this. Without it the stopped model keeps a share of a fast
+  // car's estimate (its one-step lag is small against the radar's noise) and drags the speed.
+  double stop_speed_mps = 2.0;
+  double p_stop_to_move = 0.05;  // into the manoeuvre model
+};
+
+AlongModels makeAlongModels(const AlongModelOptions& options);
+
+// IMM interaction and prediction of both models of h.
+void predictHypothesis(const AlongModels& models, RoadHypothesis& h);
+
+// Measurement update of both models of h against a range/azimuth return; returns the log
+// likelihood of the return under the hypothesis (its models mixed by their probabilities,
+// times the probability that a car in the moving model does not drive backwards).
+double updateHypothesis(const RoadMap& map, double lateral_variance, const Measurement& z,
+                        const Eigen::Vector2d& uav_pos, const Eigen::Matrix2d& R,
+                        RoadHypothesis& h);
+
+// The planar estimate projected onto a lane at arc position s: the along-lane components of
+// position, velocity and acceleration and their covariance.
+AlongEstimate alongLane(const RoadMap& map, int lane, double s, const Track& planar);
+
+// Probability that the speed of an along-road estimate is not negative. Cars drive with their
+// lane, so the moving models carry this truncation: a hypothesis on the opposite lane fits the
+// positions with a negative speed and fades out once the speed is known.
+double forwardProbability(const AlongEstimate& e);
+
+// Moment-matched (1 - beta) a + beta b.
+AlongEstimate blend(const AlongEstimate& a, const AlongEstimate& b, double beta);
+
+// The Cartesian 6-state (x, vx, ax, y, vy, ay) of an along-road estimate on a lane, with the
+// lateral variance across the lane and floors across it for velocity and acceleration (the
+// lane's heading is not exact and lanes curve), so that the covariance is positive definite.
+Track toCartesian(const RoadMap& map, int lane, const AlongEstimate& e, double lateral_variance);
+
+// The moment-matched Gaussian of n weighted tracks (weights need not be normalised; their sum
+// must be > 0): mean sum w x, covariance sum w (P + (x - mean)(x - mean)^T).
+Track mixtureOf(const Track* tracks, const double* weights, int n);
+
+}  // namespace standoff::tracking

@@ -1,0 +1,139 @@
+#include "tracking/road_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace standoff::tracking {
+namespace {
+
+void fail(const RoadLane& lane, const std::string& problem) {
+  throw std::invalid_argument("road map lane '" + lane.id + "': " + problem);
+}
+
+void prepare(RoadLane& lane, int lane_count, int junction_count) {
+  if (!std::isfinite(lane.speed_limit_mps) || lane.speed_limit_mps <= 0)
+    fail(lane, "speed limit must be finite and > 0");
+  if (!std::isfinite(lane.width_m) || lane.width_m <= 0) fail(lane, "width must be finite and > 0");
+  if (lane.end_junction < -1 || lane.end_junction >= junction_count)
+    fail(lane, "end junction index out of range");
+  for (int next : lane.successors)
+    if (next < 0 || next >= lane_count) fail(lane, "successor index out of range");
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(lane.points.size());
+  for (const Eigen::Vector2d& p : lane.points) {
+    if (!p.allFinite()) fail(lane, "shape has a non-finite point");
+    if (points.empty() || (p - points.back()).norm() > 1e-9) points.push_back(p);
+  }
+  if (points.size() < 2) fail(lane, "shape needs at least two distinct points");
+  lane.points = std::move(points);
+  lane.arc.assign(lane.points.size(), 0.0);
+  for (std::size_t i = 1; i < lane.points.size(); ++i)
+    lane.arc[i] = lane.arc[i - 1] + (lane.points[i] - lane.points[i - 1]).norm();
+  lane.length_m = lane.arc.back();
+}
+
+std::vector<RoadIndex::Segment> segmentsOf(const std::vector<RoadLane>& lanes) {
+  std::vector<RoadIndex::Segment> segments;
+  for (std::size_t l = 0; l < lanes.size(); ++l)
+    for (std::size_t i = 0; i + 1 < lanes[l].points.size(); ++i)
+      segments.push_back({lanes[l].points[i],
+                          lanes[l].points[i + 1],
+                          {static_cast<std::int32_t>(l), static_cast<std::int32_t>(i)}});
+  return segments;
+}
+
+}  // namespace
+
+RoadMap::RoadMap(std::vector<RoadLane> lanes, std::vector<RoadJunction> junctions,
+                 double cell_size_m)
+    : lanes_(std::move(lanes)), junctions_(std::move(junctions)) {
+  for (RoadLane& lane : lanes_) prepare(lane, laneCount(), static_cast<int>(junctions_.size()));
+  index_ = RoadIndex(segmentsOf(lanes_), cell_size_m);
+}
+
+int RoadMap::findLane(const std::string& id) const {
+  for (int i = 0; i < laneCount(); ++i)
+    if (lanes_[i].id == id) return i;
+  return -1;
+}
+
+LanePose RoadMap::pointAt(int lane_index, double s) const {
+  const RoadLane& lane = lanes_[lane_index];
+  // The segment holding s; before the start and past the end the end segments extend.
+  const auto it = std::upper_bound(lane.arc.begin() + 1, lane.arc.end() - 1, s);
+  const std::size_t i = static_cast<std::size_t>(it - lane.arc.begin()) - 1;
+  const Eigen::Vector2d d = lane.points[i + 1] - lane.points[i];
+  const double length = lane.arc[i + 1] - lane.arc[i];
+  LanePose pose;
+  pose.tangent = d / length;
+  pose.position = lane.points[i] + pose.tangent * (s - lane.arc[i]);
+  return pose;
+}
+
+LaneMatch RoadMap::projectOnSegment(int lane_index, int segment, const Eigen::Vector2d& p) const {
+  const RoadLane& lane = lanes_[lane_index];
+  const Eigen::Vector2d a = lane.points[segment];
+  const Eigen::Vector2d d = lane.points[segment + 1] - a;
+  const double length = lane.arc[segment + 1] - lane.arc[segment];
+  const Eigen::Vector2d t = d / length;
+  const Eigen::Vector2d ap = p - a;
+  const double along = std::clamp(ap.dot(t), 0.0, length);
+  LaneMatch m;
+  m.lane = lane_index;
+  m.s = lane.arc[segment] + along;
+  m.lateral = t.x() * ap.y() - t.y() * ap.x();
+  m.distance = (ap - along * t).norm();
+  return m;
+}
+
+LaneMatch RoadMap::project(int lane_index, const Eigen::Vector2d& p) const {
+  LaneMatch best;
+  best.distance = std::numeric_limits<double>::infinity();
+  const int segments = static_cast<int>(lanes_[lane_index].points.size()) - 1;
+  for (int i = 0; i < segments; ++i) {
+    const LaneMatch m = projectOnSegment(lane_index, i, p);
+    if (m.distance < best.distance) best = m;
+  }
+  return best;
+}
+
+LaneMatch RoadMap::nearest(const Eigen::Vector2d& p, double radius) const {
+  LaneMatch best;
+  best.distance = std::numeric_limits<double>::infinity();
+  index_.forEachNear(p, radius, [&](SegmentRef ref) {
+    const LaneMatch m = projectOnSegment(ref.lane, ref.segment, p);
+    if (m.distance <= radius && m.distance < best.distance) best = m;
+  });
+  return best;
+}
+
+int RoadMap::candidates(const Eigen::Vector2d& p, double radius, LaneMatch* out, int max) const {
+  if (max <= 0) return 0;
+  int count = 0;
+  index_.forEachNear(p, radius, [&](SegmentRef ref) {
+    const LaneMatch m = projectOnSegment(ref.lane, ref.segment, p);
+    if (m.distance > radius) return;
+    // Best per lane: a lane already listed keeps its nearer point. When the list is full the
+    // farthest entry gives way; the list's worst only shrinks, so an evicted lane never
+    // returns with a worse point than its best.
+    int worst = 0;
+    for (int i = 0; i < count; ++i) {
+      if (out[i].lane == m.lane) {
+        if (m.distance < out[i].distance) out[i] = m;
+        return;
+      }
+      if (out[i].distance > out[worst].distance) worst = i;
+    }
+    if (count < max)
+      out[count++] = m;
+    else if (m.distance < out[worst].distance)
+      out[worst] = m;
+  });
+  std::sort(out, out + count,
+            [](const LaneMatch& a, const LaneMatch& b) { return a.distance < b.distance; });
+  return count;
+}
+
+}  // namespace standoff::tracking

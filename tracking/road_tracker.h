@@ -1,0 +1,119 @@
+#pragma once
+// Road-map-assisted target tracker (after Oh, Kim & Tsourdos, IEEE TAES 2015, and the
+// variable-structure IMM of Kirubarajan & Bar-Shalom), behind the TargetTracker seam.
+//
+// Model. Two top-level modes, mixed as an IMM with per-period transition probabilities:
+//  - road (probability mu_road): a set of hypotheses (road_hypotheses.h), each a lane and an
+//    along-road state (s, v, a), itself an IMM of two moving models (Singer along the lane,
+//    quiet cruise_sigma_a and lively manoeuvre_sigma_a) and a stopped model (s constant,
+//    v = a = 0), with the p_* switch probabilities below. Hypotheses split at lane ends into the
+//    successor lanes (weight shared equally), merge when on the same lane within merge_distance_m,
+//    and are pruned to max_hypotheses. Their weights follow the radar likelihoods, times the
+//    probability that the moving model's speed is not negative (cars drive with the lane).
+//  - off-road: the paper's Singer EKF in the plane (parking lots, map errors, cars that leave
+//    the mapped roads), transitions p_road_to_off / p_off_to_road.
+// Interaction: before each step the off-road EKF is reset to the mixture of its estimate and the
+// road mixture's moments (IMM mixing); the road hypotheses are re-seeded from the off-road
+// estimate (every lane within candidate_radius_m, at the projected s, v, a) when mu_road drops
+// below reseed_road_probability or no hypothesis is left. The track starts like the EKF, from
+// the first return, and snaps to the candidate lanes at once (mu_road = 0.5).
+// Lateral offset: not state; uniform over the lane, variance width^2 / 12 + map_sigma_m^2, added
+// to the measurement noise and to the Cartesian track's covariance across the lane.
+// Output: localTrack() is the mixture's moments as the 6-state Cartesian Track, so the existing
+// two-track fusion and covariance intersection fuse it. The lateral error is common to all UAVs
+// watching the same car, so fuse() takes it out of the tracks before fusing and adds it back once.
+//
+// step(), fuse() and predictPositions() allocate nothing.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tracking/ekf.h"
+#include "tracking/road_hypotheses.h"
+#include "tracking/road_map.h"
+#include "tracking/road_prediction.h"
+#include "tracking/target_tracker.h"
+
+namespace standoff::tracking {
+
+struct RoadTrackerOptions {
+  // The off-road Singer mode (and the filter period Ts, shared by the road models).
+  EkfOptions off_road;
+  // Along-road Singer models of the two moving modes: manoeuvre rate [1/s] and acceleration
+  // sigmas [m/s^2] of steady driving and of manoeuvres (cars accelerate at ~2.6 and brake at
+  // ~4.5 m/s^2 in SUMO).
+  double along_alpha = 0.5;
+  double cruise_sigma_a = 0.3;
+  double manoeuvre_sigma_a = 2.0;
+  // Stopped mode: creep of the arc position per period [m].
+  double stopped_creep_sigma_m = 0.05;
+  // Mode transition probabilities per filter period.
+  double p_cruise_to_manoeuvre = 0.02;
+  double p_manoeuvre_to_cruise = 0.2;
+  double p_move_to_stop = 0.03;
+  double p_stop_to_move = 0.05;
+  double p_road_to_off = 0.005;
+  double p_off_to_road = 0.02;
+  // Map error across the lane [m], on top of the lane width's uniform spread.
+  double map_sigma_m = 0.3;
+  // Lanes further than this from the estimate are no candidates [m].
+  double candidate_radius_m = 60.0;
+  int max_hypotheses = 12;            // <= RoadHypotheses::kCapacity
+  double min_relative_weight = 1e-4;  // pruned below this times the heaviest
+  double merge_distance_m = 1.0;
+  double reseed_road_probability = 0.2;
+  // The mode probability at which predictions follow the road instead of the Singer model.
+  double predict_on_road_probability = 0.5;
+
+  // Empty when valid, otherwise a message naming the offending field.
+  std::string validate() const;
+};
+
+class RoadTracker : public TargetTracker {
+ public:
+  // Throws std::invalid_argument when the options are invalid or the map is null.
+  RoadTracker(std::shared_ptr<const RoadMap> map, const RoadTrackerOptions& options,
+              int max_partners);
+
+  bool step(const std::optional<Measurement>& z, const Eigen::Vector2d& uav_pos,
+            const Eigen::Matrix2d& R) override;
+  bool hasTrack() const override { return off_road_.initialised(); }
+  Track localTrack() const override { return local_track_; }
+  void clearPartners() override { partners_.clear(); }
+  void addPartner(const Track& track, int age_steps) override;
+  bool fuse(Track& fused) const override;
+  void predictPositions(const TargetVector& x,
+                        Eigen::Ref<Eigen::Matrix2Xd> positions) const override;
+
+  double roadProbability() const { return road_probability_; }
+  const RoadHypotheses& hypotheses() const { return hypotheses_; }
+  const RoadMap& map() const { return *map_; }
+
+ private:
+  void mixIntoOffRoad();
+  void mixIntoRoad(double prior_road);
+  bool nearestLaneIsHypothesised() const;
+  void seedFromOffRoad();
+  void updateMoments();
+  double lateralVariance(int lane) const;
+  // The lane direction across which the common lateral error lies, and its variance (0 when
+  // the track is not on the road).
+  double commonLateral(Eigen::Vector2d& normal) const;
+
+  std::shared_ptr<const RoadMap> map_;
+  RoadTrackerOptions options_;
+  AlongModels along_;
+  RoadPredictionOptions prediction_;
+  Ekf off_road_;
+  RoadHypotheses hypotheses_;
+  double road_probability_ = 0;
+  Track road_track_, local_track_;
+  std::vector<Track> partners_;
+  mutable std::vector<Track> fusion_scratch_;  // partners without the common lateral error
+  std::array<LaneMatch, RoadHypotheses::kCapacity> matches_;
+  std::array<Track, kRoadModels * RoadHypotheses::kCapacity> components_;
+  std::array<double, kRoadModels * RoadHypotheses::kCapacity> component_weights_;
+};
+
+}  // namespace standoff::tracking
