@@ -15,12 +15,13 @@ add_library(sumo_net STATIC
   lane_access.cpp
   shape_text.cpp
   road_network.cpp
+  road_map_builder.cpp
   random_trips.cpp
   osm_import.cpp
   xml_text.cpp)
 add_library(standoff::sumo_net ALIAS sumo_net)
 target_include_directories(sumo_net PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sumo_net PUBLIC common Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 ZLIB::ZLIB)
+target_link_libraries(sumo_net PUBLIC common tracking Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 ZLIB::ZLIB)
 
 # Development tool: background trips for plain `sumo` (used by scripts/build-default-network --verify).
 add_executable(sumo_net_random_trips tools/random_trips_main.cpp)

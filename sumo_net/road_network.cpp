@@ -42,6 +42,8 @@ class NetParser {
         const char* type = child->Attribute("type");
         if (type == nullptr || std::strcmp(type, "internal") != 0)
           net.junctions.push_back(readJunction(*child));
+      } else if (std::strcmp(name, "connection") == 0) {
+        net.connections.push_back(readConnection(*child));
       }
     }
     if (net.edges.empty()) throw error("is a SUMO network without any <edge>");
@@ -89,6 +91,9 @@ class NetParser {
     if (const char* type = element.Attribute("type")) edge.type = type;
     edge.priority = static_cast<int>(number(element, "priority", -1));
     const char* function = element.Attribute("function");
+    if (function != nullptr) edge.function = function;
+    if (const char* from = element.Attribute("from")) edge.from_junction = from;
+    if (const char* to = element.Attribute("to")) edge.to_junction = to;
     // Crossings and walking areas are junction-internal pedestrian areas, also with ':' ids.
     edge.internal = (!edge.id.empty() && edge.id[0] == ':') ||
                     (function != nullptr && (std::strcmp(function, "internal") == 0 ||
@@ -116,6 +121,16 @@ class NetParser {
     lane.passenger_allowed =
         passengerAllowed(element.Attribute("allow"), element.Attribute("disallow"));
     return lane;
+  }
+
+  Connection readConnection(const tinyxml2::XMLElement& element) const {
+    Connection connection;
+    connection.from = required(element, "from");
+    connection.to = required(element, "to");
+    connection.from_lane = static_cast<int>(number(element, "fromLane", 0));
+    connection.to_lane = static_cast<int>(number(element, "toLane", 0));
+    if (const char* via = element.Attribute("via")) connection.via = via;
+    return connection;
   }
 
   Junction readJunction(const tinyxml2::XMLElement& element) const {

@@ -20,7 +20,9 @@ struct Lane {
 
 struct Edge {
   std::string id;
-  std::string type;  // SUMO edge type (may be empty)
+  std::string type;      // SUMO edge type (may be empty)
+  std::string function;  // SUMO's function attribute: empty (normal), internal, crossing, ...
+  std::string from_junction, to_junction;  // empty for internal edges
   int priority = -1;
   double length_m = 0;             // of its first lane
   double speed_mps = 0;            // maximum over its lanes
@@ -36,11 +38,20 @@ struct Junction {
   std::vector<Eigen::Vector2d> shape;  // polygon; may be empty
 };
 
+// A <connection>: lane from_lane of edge `from` continues into lane to_lane of edge `to`,
+// through the internal lane `via` when the network has internal links (empty otherwise).
+struct Connection {
+  std::string from, to;
+  int from_lane = 0, to_lane = 0;
+  std::string via;  // a lane id
+};
+
 struct RoadNetwork {
   std::string path;
   std::array<double, 4> boundary_m{0, 0, 0, 0};  // convBoundary: xmin, ymin, xmax, ymax
   std::vector<Edge> edges;                       // internal edges included (flagged)
   std::vector<Junction> junctions;
+  std::vector<Connection> connections;  // internal edges' own connections included
 
   int nonInternalEdgeCount() const;
   std::vector<const Edge*> passengerEdges() const;  // non-internal, passenger-allowed

@@ -8,4 +8,5 @@ standoff_test(sumo_net_test
     random_trips_test.cpp
     osm_import_test.cpp
     xml_text_test.cpp
+    road_map_builder_test.cpp
   LIBS sumo_net ZLIB::ZLIB GTest::gmock)

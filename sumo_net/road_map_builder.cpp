@@ -1,0 +1,81 @@
+#include "sumo_net/road_map_builder.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace standoff::sumo_net {
+namespace {
+
+// Junction-internal lanes cars drive on; crossings and walking areas are for pedestrians.
+bool drivable(const Edge& edge) {
+  return edge.function.empty() || edge.function == "normal" || edge.function == "internal";
+}
+
+bool hasTwoDistinctPoints(const std::vector<Eigen::Vector2d>& shape) {
+  for (std::size_t i = 1; i < shape.size(); ++i)
+    if ((shape[i] - shape[0]).norm() > 1e-9) return true;
+  return false;
+}
+
+// ":J1_0" -> "J1": SUMO names internal edges after their junction and a link index.
+std::string junctionOfInternal(const std::string& edge_id) {
+  const std::size_t underscore = edge_id.rfind('_');
+  if (edge_id.size() < 2 || edge_id[0] != ':' || underscore == std::string::npos) return {};
+  return edge_id.substr(1, underscore - 1);
+}
+
+}  // namespace
+
+tracking::RoadMap buildRoadMap(const RoadNetwork& net) {
+  std::unordered_map<std::string, int> junction_index;
+  std::vector<tracking::RoadJunction> junctions;
+  for (const Junction& j : net.junctions) {
+    junction_index.emplace(j.id, static_cast<int>(junctions.size()));
+    junctions.push_back({j.position, j.type.find("traffic_light") != std::string::npos});
+  }
+
+  std::unordered_map<std::string, int> lane_index;
+  std::vector<tracking::RoadLane> lanes;
+  for (const Edge& edge : net.edges) {
+    if (!drivable(edge)) continue;
+    const std::string junction = edge.internal ? junctionOfInternal(edge.id) : edge.to_junction;
+    const auto found = junction_index.find(junction);
+    for (const Lane& lane : edge.lanes) {
+      // Zero-length internal lanes exist (coincident junction corners); connections that run
+      // through one skip it (below).
+      if (!lane.passenger_allowed || !hasTwoDistinctPoints(lane.shape)) continue;
+      tracking::RoadLane road;
+      road.id = lane.id;
+      road.points = lane.shape;
+      road.speed_limit_mps = lane.speed_mps;
+      road.width_m = lane.width_m;
+      road.internal = edge.internal;
+      road.end_junction = found != junction_index.end() ? found->second : -1;
+      lane_index.emplace(lane.id, static_cast<int>(lanes.size()));
+      lanes.push_back(std::move(road));
+    }
+  }
+  if (lanes.empty())
+    throw std::runtime_error("road network '" + net.path + "': no lane a passenger car may use");
+
+  auto link = [&](int from, int to) {
+    std::vector<int>& next = lanes[from].successors;
+    if (std::find(next.begin(), next.end(), to) == next.end()) next.push_back(to);
+  };
+  for (const Connection& c : net.connections) {
+    const auto from = lane_index.find(c.from + "_" + std::to_string(c.from_lane));
+    if (from == lane_index.end()) continue;
+    const auto via = c.via.empty() ? lane_index.end() : lane_index.find(c.via);
+    const auto to = lane_index.find(c.to + "_" + std::to_string(c.to_lane));
+    if (via != lane_index.end())
+      link(from->second, via->second);
+    else if (to != lane_index.end())
+      link(from->second, to->second);
+  }
+  return tracking::RoadMap(std::move(lanes), std::move(junctions));
+}
+
+}  // namespace standoff::sumo_net
