@@ -49,12 +49,12 @@ struct RoadTrackerOptions {
   // Stopped mode: creep of the arc position per period [m].
   double stopped_creep_sigma_m = 0.05;
   // Mode transition probabilities per filter period.
-  double p_cruise_to_manoeuvre = 0.02;
+  double p_cruise_to_manoeuvre = 0.01;
   double p_manoeuvre_to_cruise = 0.2;
   double p_move_to_stop = 0.03;
   double p_stop_to_move = 0.05;
-  double p_road_to_off = 0.005;
-  double p_off_to_road = 0.02;
+  double p_road_to_off = 0.0002;
+  double p_off_to_road = 0.05;
   // Map error across the lane [m], on top of the lane width's uniform spread.
   double map_sigma_m = 0.3;
   // Lanes further than this from the estimate are no candidates [m].

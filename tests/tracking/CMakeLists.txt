@@ -11,9 +11,15 @@ standoff_test(tracking_tests
     ekf_tracker_test.cpp
     road_map_test.cpp
     road_tracker_test.cpp
+    road_tracker_consistency_test.cpp
   LIBS tracking)
 
 # Replaces the global operator new, so it must be its own executable.
 standoff_test(tracking_allocation_tests
   SOURCES ekf_allocation_test.cpp
+  LIBS tracking)
+
+# Interposes malloc (tests/support/malloc_counter.h), so it must be its own executable.
+standoff_test(road_tracker_allocation_tests
+  SOURCES road_tracker_allocation_test.cpp
   LIBS tracking)
