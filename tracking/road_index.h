@@ -30,6 +30,30 @@ class RoadIndex {
   double cellSize() const { return cell_; }
   std::size_t cellCount() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
 
+  // True when p lies inside the grid; then ringNear() may be used.
+  bool inside(const Eigen::Vector2d& p) const {
+    return !offsets_.empty() && p.x() >= origin_.x() && p.y() >= origin_.y() &&
+           p.x() < origin_.x() + nx_ * cell_ && p.y() < origin_.y() + ny_ * cell_;
+  }
+
+  // Calls visit(SegmentRef) for every entry of the cells at Chebyshev distance `ring` from the
+  // cell holding p (ring 0 is that cell). Every point of a cell at ring k + 1 or beyond is at
+  // least k cells away from p, which bounds an expanding nearest search.
+  template <typename Visit>
+  void ringNear(const Eigen::Vector2d& p, int ring, Visit&& visit) const {
+    const int cx = clampX(std::floor((p.x() - origin_.x()) / cell_));
+    const int cy = clampY(std::floor((p.y() - origin_.y()) / cell_));
+    for (int y = cy - ring; y <= cy + ring; ++y) {
+      if (y < 0 || y >= ny_) continue;
+      const bool edge_row = y == cy - ring || y == cy + ring;
+      for (int x = cx - ring; x <= cx + ring; x += edge_row || ring == 0 ? 1 : 2 * ring) {
+        if (x < 0 || x >= nx_) continue;
+        const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
+        for (std::uint32_t i = offsets_[c]; i < offsets_[c + 1]; ++i) visit(entries_[i]);
+      }
+    }
+  }
+
   // Calls visit(SegmentRef) for every entry in the cells the square [p - r, p + r] touches.
   template <typename Visit>
   void forEachNear(const Eigen::Vector2d& p, double r, Visit&& visit) const {

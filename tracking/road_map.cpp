@@ -101,11 +101,25 @@ LaneMatch RoadMap::project(int lane_index, const Eigen::Vector2d& p) const {
 
 LaneMatch RoadMap::nearest(const Eigen::Vector2d& p, double radius) const {
   LaneMatch best;
+  best.lane = -1;
   best.distance = std::numeric_limits<double>::infinity();
-  index_.forEachNear(p, radius, [&](SegmentRef ref) {
+  auto consider = [&](SegmentRef ref) {
     const LaneMatch m = projectOnSegment(ref.lane, ref.segment, p);
     if (m.distance <= radius && m.distance < best.distance) best = m;
-  });
+  };
+  if (!index_.inside(p) || !(radius >= 0)) {
+    index_.forEachNear(p, radius, consider);
+    return best;
+  }
+  // Rings outward from p's cell until nothing unvisited can be nearer (or beyond radius): a
+  // query near a road stops after a ring or two whatever the radius.
+  const double cell = index_.cellSize();
+  for (int ring = 0;; ++ring) {
+    index_.ringNear(p, ring, consider);
+    const double unvisited = ring * cell;  // lower bound on the distance to ring + 1
+    if (best.distance <= unvisited || unvisited > radius) break;
+    if (ring > 0 && unvisited > cell * (index_.cellCount() + 1)) break;
+  }
   return best;
 }
 
