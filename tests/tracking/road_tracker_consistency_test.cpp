@@ -25,10 +25,14 @@ constexpr int kSteps = 160;
 // The track starts from one polar return with a zero-mean speed prior of 10 m/s on two lanes
 // of opposite directions; that transient is the initialisation's, not the recursion's.
 constexpr int kSkipSteps = 20;
+#ifndef STANDOFF_ROAD_CONSISTENCY_SEED_BASE
+#define STANDOFF_ROAD_CONSISTENCY_SEED_BASE 4000
+#endif
+// Fixed, so the test is deterministic; overridable at compile time to check other seeds.
+constexpr unsigned kSeedBase = STANDOFF_ROAD_CONSISTENCY_SEED_BASE;
 
-// The tracker is conservative here by construction (the truth never manoeuvres, stops or leaves
-// the road, but the tracker keeps a share of those modes), so the NEES sits in the lower half
-// of the band.
+// The tracker keeps a small share of its off-road mode (whose cross-range variance is large) on
+// the road, so it is slightly conservative: the NEES sits in the lower half of the band.
 using test::averageChiSquareInterval;
 using test::Interval;
 
@@ -41,6 +45,7 @@ double positionNees(const Track& t, const Eigen::Vector2d& truth) {
 
 struct NeesResult {
   double local = 0, fused = 0;  // mean over kept steps of the run-average
+  double local2 = 0;            // UAV 2's local track (the other radar)
   double fraction_local_inside = 0, fraction_fused_inside = 0;
 };
 
@@ -48,24 +53,37 @@ NeesResult runMonteCarlo(double detection_probability) {
   const RoadTrackerOptions options;
   const auto map = test::straightMap();
   const Eigen::Matrix3d F = singerAxisTransition(options.off_road.Ts, options.along_alpha);
-  const Eigen::Matrix3d L =
+  // The truth switches between the cruise and manoeuvre models with the tracker's own
+  // probabilities (it is never slow enough for the stopped one), as an IMM's consistency test
+  // requires: against a truth that never manoeuvres the IMM would be conservative by design.
+  const Eigen::Matrix3d L[2] = {
       Eigen::LLT<Eigen::Matrix3d>(
           singerAxisProcessNoise(options.off_road.Ts, options.along_alpha, options.cruise_sigma_a))
-          .matrixL();
-  std::vector<double> local(kSteps, 0.0), fused(kSteps, 0.0);
+          .matrixL(),
+      Eigen::LLT<Eigen::Matrix3d>(singerAxisProcessNoise(options.off_road.Ts, options.along_alpha,
+                                                         options.manoeuvre_sigma_a))
+          .matrixL()};
+  std::vector<double> local(kSteps, 0.0), fused(kSteps, 0.0), local2(kSteps, 0.0);
   for (int run = 0; run < kRuns; ++run) {
-    std::mt19937_64 rng(4000 + run);
+    std::mt19937_64 rng(kSeedBase + run);
     std::normal_distribution<double> normal(0.0, 1.0);
     std::uniform_real_distribution<double> across(-1.6, 1.6);
     const double offset = across(rng) + options.map_sigma_m * normal(rng);
     Eigen::Vector3d truth(100.0, 14.0 + normal(rng), 0.0);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    int mode = 0;
     RadarOptions o1 = test::paperRadar(0), o2 = test::paperRadar(1);
     o1.detection_probability = o2.detection_probability = detection_probability;
-    Radar radar1(o1, 6000 + 2 * run), radar2(o2, 6001 + 2 * run);
+    Radar radar1(o1, kSeedBase + 2000 + 2 * run), radar2(o2, kSeedBase + 2001 + 2 * run);
     RoadTracker uav1_tracker(map, options, 1), uav2_tracker(map, options, 1);
     const double theta0 = 2.0 * M_PI * run / kRuns;
     for (int k = 0; k < kSteps; ++k) {
-      if (k > 0) truth = F * truth + L * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+      if (k > 0) {
+        const double p_switch =
+            mode == 0 ? options.p_cruise_to_manoeuvre : options.p_manoeuvre_to_cruise;
+        if (uniform(rng) < p_switch) mode = 1 - mode;
+        truth = F * truth + L[mode] * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+      }
       const Eigen::Vector2d target(truth(0), -offset);  // "east" at y = 0, left is +y
       const double theta = theta0 + 0.08 * options.off_road.Ts * k;
       const Eigen::Vector2d uav1 =
@@ -80,6 +98,7 @@ NeesResult runMonteCarlo(double detection_probability) {
       Track f;
       uav1_tracker.fuse(f);
       local[k] += positionNees(uav1_tracker.localTrack(), target) / kRuns;
+      local2[k] += positionNees(uav2_tracker.localTrack(), target) / kRuns;
       fused[k] += positionNees(f, target) / kRuns;
     }
   }
@@ -87,6 +106,7 @@ NeesResult runMonteCarlo(double detection_probability) {
   NeesResult r;
   for (int k = kSkipSteps; k < kSteps; ++k) {
     r.local += local[k] / (kSteps - kSkipSteps);
+    r.local2 += local2[k] / (kSteps - kSkipSteps);
     r.fused += fused[k] / (kSteps - kSkipSteps);
     r.fraction_local_inside += band.contains(local[k]) ? 1.0 / (kSteps - kSkipSteps) : 0.0;
     r.fraction_fused_inside += band.contains(fused[k]) ? 1.0 / (kSteps - kSkipSteps) : 0.0;
@@ -103,14 +123,20 @@ void expectConsistent(const NeesResult& r) {
       "%%\n",
       r.local, r.fused, band.lo, band.hi, 100 * r.fraction_local_inside,
       100 * r.fraction_fused_inside);
+  ::testing::Test::RecordProperty("mean_nees_local_radar2", std::to_string(r.local2));
+  std::printf("    position NEES local with the other radar %.2f\n", r.local2);
+  EXPECT_TRUE(band.contains(r.local2))
+      << r.local2 << " not in [" << band.lo << ", " << band.hi << "]";
   EXPECT_TRUE(band.contains(r.local))
       << r.local << " not in [" << band.lo << ", " << band.hi << "]";
   EXPECT_TRUE(band.contains(r.fused))
       << r.fused << " not in [" << band.lo << ", " << band.hi << "]";
-  // Each step's run-average is itself a 95 % test. The local track sits near the band's lower
-  // end (see above), so more of its steps fall just below it; the fused one sits in the middle.
+  // Each step's run-average is itself a 95 % test, and the steps of one run are correlated
+  // (the lateral offset is drawn once per run). The local track sits in the band's lower half
+  // (see above), so more of its steps fall just below it. Checked on seed bases 4000, 11000,
+  // 23000 and 37000: local 66-89 %, fused 79-96 % of the steps inside.
   EXPECT_GT(r.fraction_local_inside, 0.5);
-  EXPECT_GT(r.fraction_fused_inside, 0.8);
+  EXPECT_GT(r.fraction_fused_inside, 0.7);
 }
 
 TEST(RoadTrackerConsistency, LocalAndFusedPositionNeesLieInTheirBand) {

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tracking/ekf_tracker.h"
+#include "tracking/radar.h"
 #include "tracking/road_drive_comparison.h"
 
 namespace standoff::tracking {
@@ -145,6 +147,28 @@ TEST(RoadTracker, StartsFromTheFirstReturnAndSnapsToTheRoad) {
   EXPECT_FALSE(tracker.hypotheses().empty());
   EXPECT_GT(tracker.roadProbability(), 0.4);
   EXPECT_NEAR(positionOf(tracker.localTrack().x).y(), 1.6, 2.0);  // between the two lanes
+}
+
+TEST(RoadTracker, FarFromEveryLaneItIsTheSingerTrackerExactly) {
+  // One lane 10 km away: no candidate ever, so the off-road EKF is all there is.
+  auto map = test::buildMap({test::makeLane("far", {{10000, 10000}, {10100, 10000}})}, {});
+  RoadTracker road(map, RoadTrackerOptions{}, 1);
+  EkfTracker singer(EkfOptions{}, 1);
+  Radar radar(RadarOptions{}, 5);
+  Eigen::Matrix2Xd road_positions(2, 17), singer_positions(2, 17);
+  for (int k = 0; k < 100; ++k) {
+    const Eigen::Vector2d target(8.0 * 0.5 * k, 0.0), uav(target.x(), 500.0);
+    const auto z = radar.sample(target, uav);
+    road.step(z, uav, radar.noiseCovariance());
+    singer.step(z, uav, radar.noiseCovariance());
+  }
+  EXPECT_TRUE(road.hypotheses().empty());
+  EXPECT_EQ(road.roadProbability(), 0.0);
+  EXPECT_TRUE(road.localTrack().x.isApprox(singer.localTrack().x, 1e-12));
+  EXPECT_TRUE(road.localTrack().P.isApprox(singer.localTrack().P, 1e-12));
+  road.predictPositions(road.localTrack().x, road_positions);
+  singer.predictPositions(singer.localTrack().x, singer_positions);
+  EXPECT_TRUE(road_positions.isApprox(singer_positions, 1e-12));
 }
 
 TEST(RoadTracker, OptionsAndMapAreValidated) {
