@@ -19,6 +19,9 @@
 // the first return, and snaps to the candidate lanes at once (mu_road = 0.5).
 // Lateral offset: not state; uniform over the lane, variance width^2 / 12 + map_sigma_m^2, added
 // to the measurement noise and to the Cartesian track's covariance across the lane.
+// Prediction (road_prediction.h): the fused estimate projected onto the likeliest hypothesis
+// lane near it, carried along the lanes as a mixture over the branches at the junctions ahead,
+// speeds capped by the lane limits, a stopped car staying; the Singer prediction off the road.
 // Output: localTrack() is the mixture's moments as the 6-state Cartesian Track, so the existing
 // two-track fusion and covariance intersection fuse it. The lateral error is common to all UAVs
 // watching the same car, so fuse() takes it out of the tracks before fusing and adds it back once.

@@ -54,6 +54,44 @@ TEST(RoadPrediction, FollowsTheTurnAndItsSlowerLane) {
   EXPECT_LT(positions(1, 16), 12.0 + 8 * 12.0 - 10.0);
 }
 
+TEST(RoadPrediction, HeadingPriorPrefersStraightOnAndSumsToOne) {
+  auto map = test::junctionMap();
+  RoadHypotheses none;
+  int next[8];
+  double weight[8];
+  const int n = successorWeights(*map, none, map->findLane("in"), 1.0, 8, next, weight);
+  ASSERT_EQ(n, 3);
+  double total = 0, straight = 0, turn = 0;
+  for (int i = 0; i < n; ++i) {
+    total += weight[i];
+    (next[i] == map->findLane(":j_s") ? straight : turn) += weight[i];
+  }
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  EXPECT_GT(straight, 0.5);
+  // The polyline arcs end a few degrees short of a right angle.
+  EXPECT_NEAR(turn / 2 / straight, std::exp(-0.5 * M_PI * M_PI / 4), 0.05);
+}
+
+TEST(RoadPrediction, BranchMixtureAveragesTheUnknownTurn) {
+  auto map = test::junctionMap();
+  RoadHypotheses none;
+  RoadPredictionStart start;
+  start.lane = map->findLane("in");
+  start.s = 560;
+  start.v = 10;
+  RoadPredictionOptions mixture, straight;
+  straight.branch_mixture = false;
+  Eigen::Matrix2Xd mixed(2, 17), single(2, 17);
+  predictAlongRoad(*map, none, start, mixture, mixed);
+  predictAlongRoad(*map, none, start, straight, single);
+  EXPECT_NEAR(single(1, 16), 0.0, 1e-9);          // straight on, east
+  EXPECT_NEAR(single(0, 16), 40.0, 1e-6);         // 80 m on: 40 to the stop line, 12 across, 28 on
+  EXPECT_NEAR(mixed(1, 16), 0.0, 1e-6);           // left and right cancel
+  EXPECT_LT(mixed(0, 16), single(0, 16) - 10.0);  // the turns pull it back west
+  // Before the junction both agree.
+  EXPECT_TRUE(mixed.col(2).isApprox(single.col(2), 1e-12));
+}
+
 TEST(RoadPrediction, StoppedCarStays) {
   auto map = test::straightMap();
   RoadHypotheses hypotheses;
