@@ -354,6 +354,13 @@ void RoadTracker::predictPositions(const TargetVector& x,
     if (score > best_score) best = i, best_score = score, best_match = m;
   }
   const RoadHypothesis& h = hypotheses_[best];
+  // The projection stops at the lane's ends; an estimate beyond them (past a dead end, or not
+  // yet split) lies on the straight extension that pointAt() and the hypotheses use.
+  const RoadLane& lane = map_->lane(h.lane);
+  if (best_match.s >= lane.length_m)
+    best_match.s += (p - lane.points.back()).dot(map_->pointAt(h.lane, lane.length_m).tangent);
+  else if (best_match.s <= 0)
+    best_match.s += (p - lane.points.front()).dot(map_->pointAt(h.lane, 0).tangent);
   const LanePose pose = map_->pointAt(h.lane, best_match.s);
   RoadPredictionStart start;
   start.lane = h.lane;

@@ -130,6 +130,16 @@ TEST(RoadTracker, CarLeavingTheMapStaysBoundedAndIsTrackedOnTheRoadAgain) {
   EXPECT_LT(c.road.fused.rmse(), 0.8 * c.singer.fused.rmse());
 }
 
+TEST(RoadTracker, PastADeadEndThePredictionFollowsTheCar) {
+  // A map error: the lane ends at x = 300, the car drives on to x = 1500.
+  auto map = test::buildMap({test::makeLane("short", {{0, 0}, {300, 0}})}, {});
+  PathDrive drive({{{{0, 0}, {300, 0}, {1500, 0}}}}, [](double, double) { return 12.0; });
+  const DriveComparison c = compareOnDrive(map, drive, 200, kRuns);
+  report(c);
+  EXPECT_LT(c.road.predicted.rmse(), 1.2 * c.singer.predicted.rmse());
+  EXPECT_LT(c.road.fused.rmse(), 1.2 * c.singer.fused.rmse());
+}
+
 TEST(RoadTracker, MissedReturnsKeepTheErrorBelowSinger) {
   auto map = test::junctionMap();
   PathDrive drive({{test::lanePoints(*map, {"in", ":j_l", "north"})}}, turnSpeed);
