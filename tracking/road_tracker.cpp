@@ -47,7 +47,7 @@ double offRoadLogLikelihood(const Track& t, const Measurement& z, const Eigen::V
   return -0.5 * nu.dot(llt.solve(nu)) - kLog2Pi - std::log(L(0, 0) * L(1, 1));
 }
 
-// Subtracts (or adds, sign > 0) variance across `normal` from a track's position block.
+// Adds variance across `normal` to a track's position block (a negative one takes it out).
 void shiftLateral(Track& t, const Eigen::Vector2d& normal, double variance) {
   t.P(kPosX, kPosX) += variance * normal.x() * normal.x();
   t.P(kPosX, kPosY) += variance * normal.x() * normal.y();

@@ -6,17 +6,21 @@
 //  - road (probability mu_road): a set of hypotheses (road_hypotheses.h), each a lane and an
 //    along-road state (s, v, a), itself an IMM of two moving models (Singer along the lane,
 //    quiet cruise_sigma_a and lively manoeuvre_sigma_a) and a stopped model (s constant,
-//    v = a = 0), with the p_* switch probabilities below. Hypotheses split at lane ends into the
-//    successor lanes (weight shared equally), merge when on the same lane within merge_distance_m,
-//    and are pruned to max_hypotheses. Their weights follow the radar likelihoods, times the
-//    probability that the moving model's speed is not negative (cars drive with the lane).
+//    v = a = 0), with the p_* switch probabilities below (moving -> stopped only when the speed
+//    is nearly zero, road_hypothesis.h). Hypotheses split at lane ends into the successor lanes
+//    (weight shared equally), merge when on the same lane within merge_distance_m, and are
+//    pruned to max_hypotheses. Their weights follow the radar likelihoods; the moving models'
+//    prior is truncated to v >= 0 (cars drive with the lane), which removes the hypotheses on
+//    the opposite lane once the speed is known.
 //  - off-road: the paper's Singer EKF in the plane (parking lots, map errors, cars that leave
 //    the mapped roads), transitions p_road_to_off / p_off_to_road.
 // Interaction: before each step the off-road EKF is reset to the mixture of its estimate and the
-// road mixture's moments (IMM mixing); the road hypotheses are re-seeded from the off-road
-// estimate (every lane within candidate_radius_m, at the projected s, v, a) when mu_road drops
-// below reseed_road_probability or no hypothesis is left. The track starts like the EKF, from
-// the first return, and snaps to the candidate lanes at once (mu_road = 0.5).
+// road mixture's moments, and each hypothesis takes the off-road estimate projected onto its
+// lane, both with the IMM's mixing weights. The hypotheses are re-seeded from the off-road
+// estimate (the lanes within 3 sigma + 10 m, at most candidate_radius_m, at the projected s, v, a)
+// when none is left, or when mu_road is below reseed_road_probability and the lane nearest the
+// off-road estimate carries no hypothesis. The track starts like the EKF, from the first
+// return, and snaps to the candidate lanes at once (mu_road = 0.5).
 // Lateral offset: not state; uniform over the lane, variance width^2 / 12 + map_sigma_m^2, added
 // to the measurement noise and to the Cartesian track's covariance across the lane.
 // Prediction (road_prediction.h): the fused estimate projected onto the likeliest hypothesis
