@@ -1,0 +1,138 @@
+// Road-aware prediction and the hypothesis set's split / merge / prune, on the synthetic
+// junction (approach "in", internal lanes straight / left / right, exits east / north / south).
+#include "tracking/road_prediction.h"
+
+#include <gtest/gtest.h>
+
+#include "tracking/road_hypotheses.h"
+#include "tracking/road_scenarios.h"
+
+namespace standoff::tracking {
+namespace {
+
+RoadHypothesis movingOn(const RoadMap& map, const std::string& lane, double s, double v,
+                        double weight = 1.0) {
+  RoadHypothesis h;
+  h.lane = map.findLane(lane);
+  h.weight = weight;
+  for (AlongEstimate& e : h.model) {
+    e.x = AlongVector(s, v, 0);
+    e.P = AlongVector(1, 0.1, 0.01).asDiagonal();
+  }
+  h.probability[kCruise] = 1.0;
+  return h;
+}
+
+TEST(RoadPrediction, WithoutEvidenceTheCarGoesStraightOn) {
+  auto map = test::junctionMap();
+  RoadHypotheses none;
+  EXPECT_EQ(likelySuccessor(*map, none, map->findLane("in")), map->findLane(":j_s"));
+}
+
+TEST(RoadPrediction, AfterASplitTheHeaviestBranchIsTaken) {
+  auto map = test::junctionMap();
+  RoadHypotheses hypotheses;
+  hypotheses.add(movingOn(*map, ":j_l", 2, 6, 0.7));
+  hypotheses.add(movingOn(*map, ":j_s", 2, 6, 0.3));
+  EXPECT_EQ(likelySuccessor(*map, hypotheses, map->findLane("in")), map->findLane(":j_l"));
+}
+
+TEST(RoadPrediction, FollowsTheTurnAndItsSlowerLane) {
+  auto map = test::junctionMap();
+  RoadHypotheses hypotheses;
+  hypotheses.add(movingOn(*map, ":j_l", 1, 6));
+  RoadPredictionStart start;
+  start.lane = map->findLane(":j_l");
+  start.s = 1;
+  start.v = 12;  // too fast for the turn's 6.5 m/s
+  Eigen::Matrix2Xd positions(2, 17);
+  predictAlongRoad(*map, hypotheses, start, RoadPredictionOptions{}, positions);
+  // 8 s later the car is on the northern exit, not east of the junction.
+  EXPECT_NEAR(positions(0, 16), 12.0, 1e-6);
+  EXPECT_GT(positions(1, 16), 12.0);
+  // And it slowed for the turn: less than 8 s at 12 m/s.
+  EXPECT_LT(positions(1, 16), 12.0 + 8 * 12.0 - 10.0);
+}
+
+TEST(RoadPrediction, HeadingPriorPrefersStraightOnAndSumsToOne) {
+  auto map = test::junctionMap();
+  RoadHypotheses none;
+  int next[8];
+  double weight[8];
+  const int n = successorWeights(*map, none, map->findLane("in"), 1.0, 8, next, weight);
+  ASSERT_EQ(n, 3);
+  double total = 0, straight = 0, turn = 0;
+  for (int i = 0; i < n; ++i) {
+    total += weight[i];
+    (next[i] == map->findLane(":j_s") ? straight : turn) += weight[i];
+  }
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  EXPECT_GT(straight, 0.5);
+  // The polyline arcs end a few degrees short of a right angle.
+  EXPECT_NEAR(turn / 2 / straight, std::exp(-0.5 * M_PI * M_PI / 4), 0.05);
+}
+
+TEST(RoadPrediction, BranchMixtureAveragesTheUnknownTurn) {
+  auto map = test::junctionMap();
+  RoadHypotheses none;
+  RoadPredictionStart start;
+  start.lane = map->findLane("in");
+  start.s = 560;
+  start.v = 10;
+  RoadPredictionOptions mixture, straight;
+  straight.branch_mixture = false;
+  Eigen::Matrix2Xd mixed(2, 17), single(2, 17);
+  predictAlongRoad(*map, none, start, mixture, mixed);
+  predictAlongRoad(*map, none, start, straight, single);
+  EXPECT_NEAR(single(1, 16), 0.0, 1e-9);          // straight on, east
+  EXPECT_NEAR(single(0, 16), 40.0, 1e-6);         // 80 m on: 40 to the stop line, 12 across, 28 on
+  EXPECT_NEAR(mixed(1, 16), 0.0, 1e-6);           // left and right cancel
+  EXPECT_LT(mixed(0, 16), single(0, 16) - 10.0);  // the turns pull it back west
+  // Before the junction both agree.
+  EXPECT_TRUE(mixed.col(2).isApprox(single.col(2), 1e-12));
+}
+
+TEST(RoadPrediction, StoppedCarStays) {
+  auto map = test::straightMap();
+  RoadHypotheses hypotheses;
+  RoadPredictionStart start;
+  start.lane = map->findLane("east");
+  start.s = 100;
+  start.v = 3;
+  start.stopped = true;
+  Eigen::Matrix2Xd positions(2, 9);
+  predictAlongRoad(*map, hypotheses, start, RoadPredictionOptions{}, positions);
+  EXPECT_NEAR((positions.col(8) - positions.col(0)).norm(), 0.0, 1e-9);
+}
+
+TEST(RoadHypothesesSet, SplitsAtTheLaneEndIntoEverySuccessor) {
+  auto map = test::junctionMap();
+  RoadHypotheses set;
+  set.add(movingOn(*map, "in", 603, 10));  // 3 m past the approach's end
+  set.splitAtLaneEnds(*map, 1.0);
+  ASSERT_EQ(set.size(), 3);
+  double total = 0;
+  for (int i = 0; i < set.size(); ++i) {
+    EXPECT_TRUE(map->lane(set[i].lane).internal);
+    EXPECT_NEAR(set[i].combined().x(0), 3.0, 1e-9);
+    total += set[i].weight;
+  }
+  EXPECT_NEAR(total, 1.0, 1e-12);
+}
+
+TEST(RoadHypothesesSet, MergesTwinsAndPrunesTheWeakest) {
+  auto map = test::straightMap();
+  RoadHypotheses set;
+  set.add(movingOn(*map, "east", 100.0, 10, 0.5));
+  set.add(movingOn(*map, "east", 100.4, 10, 0.3));
+  set.add(movingOn(*map, "west", 3900, -10, 1e-9));
+  set.splitAtLaneEnds(*map, 1.0);  // no split, but the twins on "east" merge
+  ASSERT_EQ(set.size(), 2);
+  set.prune(4, 1e-4);
+  ASSERT_EQ(set.size(), 1);
+  EXPECT_NEAR(set[0].weight, 1.0, 1e-12);
+  EXPECT_NEAR(set[0].combined().x(0), 100.15, 1e-9);
+}
+
+}  // namespace
+}  // namespace standoff::tracking
