@@ -57,6 +57,8 @@ const char* toString(NmpcSolver solver) {
       return "scaled_gradient";
     case NmpcSolver::LevenbergMarquardt:
       return "levenberg_marquardt";
+    case NmpcSolver::Riccati:
+      return "riccati";
   }
   return "?";
 }

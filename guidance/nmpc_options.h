@@ -12,6 +12,10 @@ enum class NmpcSolver {
   Paper,               // gradient iterations of eq. 53 on the raw gradient, step 0.3 shrunk by 0.8
   ScaledGradient,      // the same iterations with the step taken in u/umax units
   LevenbergMarquardt,  // Gauss-Newton/LM on the residual form, projected onto the box when hard
+  // The same LM iterations (same damping, box handling and stopping rules), but each step from a
+  // backward Riccati recursion over the stages instead of the dense 2N x 2N normal equations:
+  // O(N) per iteration instead of O(N^3). Same optimum as LevenbergMarquardt.
+  Riccati,
 };
 
 enum class Prediction {

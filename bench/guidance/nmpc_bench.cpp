@@ -1,5 +1,6 @@
-// NMPC solve and LVFG step timings. Each NMPC benchmark cycles through 64 random problems
-// (tests/guidance/random_problems.h) starting from the same warm starts every time.
+// NMPC solve and LVFG step timings. BM_NmpcSolve and BM_NmpcIteration cycle through 64 random
+// problems (tests/guidance/random_problems.h) starting from the same warm starts every time;
+// BM_NmpcDefaultScenario replays problems recorded in the middle of a synthetic chase.
 #include <random>
 #include <vector>
 
@@ -7,15 +8,18 @@
 
 #include "guidance/lvfg.h"
 #include "guidance/nmpc_controller.h"
+#include "tests/guidance/closed_loop_harness.h"
 #include "tests/guidance/random_problems.h"
 
 namespace standoff::guidance {
 namespace {
 
+NmpcSolver solverArg(int64_t arg) { return static_cast<NmpcSolver>(arg); }
+
 void BM_NmpcSolve(benchmark::State& state) {
   NmpcOptions options = state.range(2) ? NmpcOptions{} : NmpcOptions::paperScenario();
   options.horizon = static_cast<int>(state.range(0));
-  options.solver = static_cast<NmpcSolver>(state.range(1));
+  options.solver = solverArg(state.range(1));
   NmpcController controller(options);
   std::mt19937 rng(7);
   std::vector<RandomProblem> problems;
@@ -36,6 +40,10 @@ void BM_NmpcSolve(benchmark::State& state) {
   }
   state.counters["iterations"] = double(iterations) / double(solves);
   state.counters["evaluations"] = double(evaluations) / double(solves);
+  // Wall time per outer LM/gradient iteration (both starts pooled): the cost of one step.
+  state.counters["per_iteration"] =
+      benchmark::Counter(double(iterations), benchmark::Counter::kIsRate |
+                                                 benchmark::Counter::kInvert);
   state.SetLabel(toString(options.solver));
 }
 
@@ -47,6 +55,91 @@ BENCHMARK(BM_NmpcSolve)
     ->Args({4, 2, 1})
     ->Args({16, 2, 1})
     ->Args({20, 2, 1})
+    ->Args({4, 3, 1})
+    ->Args({16, 3, 1})
+    ->Args({20, 3, 1})
+    ->Unit(benchmark::kMicrosecond);
+
+// How one iteration's cost grows with the horizon: the dense LM (solver 2) vs the Riccati LM
+// (solver 3) on the default scenario's options; read the per_iteration counter.
+BENCHMARK(BM_NmpcSolve)
+    ->Name("BM_NmpcIteration")
+    ->ArgNames({"N", "solver", "hard"})
+    ->ArgsProduct({{16, 32, 64}, {2, 3}, {1}})
+    ->Unit(benchmark::kMicrosecond);
+
+// The default scenario's NMPC options exactly as cosim/team.cpp's agentConfig builds them from
+// the default Scenario (cosim is not linked here: it brings SUMO): N = 16, exact-lag prediction,
+// angular phase term, orbit restart, hard limits, qr = pr / N, qd = pd / N, 30 iterations,
+// tolerance 1e-9.
+NmpcOptions defaultScenarioNmpc(NmpcSolver solver) {
+  NmpcOptions n;
+  n.horizon = 16;
+  n.qr = n.pr / n.horizon;
+  n.qd = n.pd / n.horizon;
+  n.prediction = Prediction::ExactLag;
+  n.phase_term = PhaseTerm::Angular;
+  n.orbit_restart = true;
+  n.hard_limits = true;
+  n.max_iterations = 30;
+  n.tolerance = 1e-9;
+  n.solver = solver;
+  return n;
+}
+
+struct RecordedSolve {
+  NmpcProblem problem;
+  ControlSequence warm_start;  // the previous plan, shifted (eq. 58)
+};
+
+// Every solve of both UAVs between t = 120 s (end of the warm-up) and 220 s of the synthetic
+// chase (closed_loop_harness: stop-and-go and four turns, target estimates with ~10 m errors as
+// the fused EKF track has), flown by the dense LM. The same problems serve every solver.
+const std::vector<RecordedSolve>& midChaseProblems() {
+  static const std::vector<RecordedSolve> recorded = [] {
+    std::vector<RecordedSolve> out;
+    sim::ClosedLoopConfig config;
+    config.nmpc = defaultScenarioNmpc(NmpcSolver::LevenbergMarquardt);
+    config.n_uavs = 2;
+    config.duration_s = 220.0;
+    config.estimate_position_sigma_m = 10.0;
+    config.estimate_velocity_sigma_mps = 1.5;
+    long call = 0;
+    config.before_solve = [&](int, const NmpcProblem& problem, const ControlSequence& warm) {
+      const double t = static_cast<double>(call++ / config.n_uavs) * config.nmpc.ts;
+      if (t >= 120.0) out.push_back(RecordedSolve{problem, warm});
+    };
+    sim::runClosedLoop(config);
+    return out;
+  }();
+  return recorded;
+}
+
+// One control step of one UAV of the default scenario, as the chase runs it: the shifted warm
+// start solved, then the orbit restart, the lower optimum kept.
+void BM_NmpcDefaultScenario(benchmark::State& state) {
+  const NmpcOptions options = defaultScenarioNmpc(solverArg(state.range(0)));
+  NmpcController controller(options);
+  const std::vector<RecordedSolve>& problems = midChaseProblems();
+  ControlSequence u;
+  size_t i = 0;
+  long iterations = 0, solves = 0;
+  for (auto _ : state) {
+    const RecordedSolve& s = problems[i++ % problems.size()];
+    u = s.warm_start;
+    const NmpcResult r = controller.solve(s.problem, u);
+    iterations += r.iterations;
+    ++solves;
+    benchmark::DoNotOptimize(r.cost);
+  }
+  state.counters["iterations"] = double(iterations) / double(solves);
+  state.counters["problems"] = double(problems.size());
+  state.SetLabel(toString(options.solver));
+}
+BENCHMARK(BM_NmpcDefaultScenario)
+    ->ArgName("solver")
+    ->Arg(static_cast<int>(NmpcSolver::LevenbergMarquardt))
+    ->Arg(static_cast<int>(NmpcSolver::Riccati))
     ->Unit(benchmark::kMicrosecond);
 
 void BM_LvfgStep(benchmark::State& state) {

@@ -213,6 +213,7 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config) {
           controller.predictPartner(states[j], shifted, problem.partners[p++].positions);
         }
         if (step > 0) NmpcController::shiftWarmStart(plans[i]);
+        if (config.before_solve) config.before_solve(i, problem, plans[i]);
         const NmpcResult r = controller.solve(problem, plans[i]);
         if (r.status != SolveStatus::Converged) ++result.not_converged;
         command = plans[i].col(0);

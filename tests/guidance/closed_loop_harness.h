@@ -10,6 +10,8 @@
 
 #include "guidance/lvfg.h"
 #include "guidance/nmpc_options.h"
+#include "guidance/nmpc_problem.h"
+#include "guidance/prediction_model.h"
 
 namespace standoff::guidance::sim {
 
@@ -53,6 +55,9 @@ struct ClosedLoopConfig {
   std::function<void(double, const TargetSample&, const std::vector<UavState>&,
                      const std::vector<Control>&)>
       observer;
+  // Optional: sees every NMPC solve's input just before it runs (UAV index, the problem, the
+  // shifted warm start), e.g. to collect representative problems for a benchmark.
+  std::function<void(int, const NmpcProblem&, const ControlSequence&)> before_solve;
 };
 
 struct ClosedLoopResult {
