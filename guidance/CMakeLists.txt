@@ -4,6 +4,7 @@ add_library(guidance STATIC
   nmpc_options.cpp
   prediction_model.cpp
   nmpc_objective.cpp
+  riccati_step.cpp
   nmpc_controller.cpp
   lvfg.cpp
 )

@@ -47,7 +47,12 @@ NmpcController::NmpcController(const NmpcOptions& options)
       rhs_(2 * options.horizon),
       step_(2 * options.horizon),
       hessian_step_(2 * options.horizon),
-      ldlt_(2 * options.horizon) {}
+      ldlt_(2 * options.horizon),
+      stages_(options.horizon),
+      riccati_(objective_.model(), options.horizon),
+      held_(2, options.horizon),
+      damping_(2, options.horizon),
+      riccati_step_(2, options.horizon) {}
 
 void NmpcController::initialGuess(ControlSequence& controls) const {
   nominalControls(options_, controls);
@@ -111,6 +116,7 @@ NmpcResult NmpcController::solveFrom(const NmpcProblem& problem, ControlSequence
   if (options_.solver == NmpcSolver::LevenbergMarquardt) {
     return solveLevenbergMarquardt(problem, controls);
   }
+  if (options_.solver == NmpcSolver::Riccati) return solveRiccati(problem, controls);
   return solveGradient(problem, controls, options_.solver == NmpcSolver::ScaledGradient);
 }
 
@@ -262,6 +268,98 @@ NmpcResult NmpcController::solveLevenbergMarquardt(const NmpcProblem& problem,
       break;
     }
     cost = objective_.gaussNewton(problem, controls, gn_gradient_, gn_hessian_);
+    ++result.cost_evaluations;
+  }
+  result.cost = cost;
+  return result;
+}
+
+bool NmpcController::held(const ControlSequence& controls, const ControlSequence& gradient, int c,
+                          int k) const {
+  const double u = controls(c, k), g = gradient(c, k);
+  return options_.hard_limits && ((u <= lower_(c) && g > 0.0) || (u >= upper_(c) && g < 0.0));
+}
+
+// Deliberately the dense LM's loop line by line (same damping rule, box handling, acceptance and
+// stopping tests), so that the two differ only in how the step is computed.
+NmpcResult NmpcController::solveRiccati(const NmpcProblem& problem, ControlSequence& controls) {
+  NmpcResult result;
+  const int n = options_.horizon;
+  double cost = objective_.stageModel(problem, controls, stages_);
+  riccati_.linearise(stages_);
+  result.initial_cost = cost;
+  result.cost_evaluations = 1;
+  double damping = options_.lm_initial_damping;
+  double growth = 2.0;
+  result.status = SolveStatus::MaxIterations;
+
+  for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
+    const ControlSequence& gradient = riccati_.gradient();
+    if (projectedGradientNorm(controls, gradient.data()) <=
+        options_.gradient_tolerance * std::max(1.0, cost)) {
+      result.status = SolveStatus::Converged;
+      break;
+    }
+    result.iterations = iteration + 1;
+    for (int k = 0; k < n; ++k) {
+      for (int c = 0; c < 2; ++c) held_(c, k) = held(controls, gradient, c, k);
+    }
+    bool accepted = false;
+    bool negligible_step = false;
+    double trial_cost = cost;
+    while (damping <= kMaxDamping) {
+      for (int k = 0; k < n; ++k) {
+        for (int c = 0; c < 2; ++c) {
+          const double floor = 1e-9 / (scale_(c) * scale_(c));
+          damping_(c, k) = damping * std::max(riccati_.hessianDiagonal()(c, k), floor);
+        }
+      }
+      riccati_.solve(stages_, damping_, held_, riccati_step_);
+      candidate_ = controls + riccati_step_;
+      project(candidate_);
+      double scaled_step = 0.0;
+      for (int k = 0; k < n; ++k) {
+        for (int c = 0; c < 2; ++c) {
+          scaled_step =
+              std::max(scaled_step, std::abs(candidate_(c, k) - controls(c, k)) / scale_(c));
+        }
+      }
+      if (scaled_step < kTinyScaledStep) {
+        negligible_step = true;
+        break;
+      }
+      trial_cost = objective_.cost(problem, candidate_);
+      ++result.cost_evaluations;
+      if (trial_cost < cost) {
+        riccati_step_ = candidate_ - controls;  // the projected step
+        const double predicted = riccati_.predictedDecrease(stages_, riccati_step_);
+        const double ratio = predicted > 0.0 ? (cost - trial_cost) / predicted : 1.0;
+        const double t = 2.0 * ratio - 1.0;
+        damping = std::max(damping * std::max(1.0 / 3.0, 1.0 - t * t * t), kMinDamping);
+        growth = 2.0;
+        accepted = true;
+        break;
+      }
+      damping *= growth;
+      growth *= 2.0;
+    }
+    if (negligible_step) {
+      result.status = SolveStatus::Converged;
+      break;
+    }
+    if (!accepted) {
+      result.status = SolveStatus::StepTooSmall;
+      break;
+    }
+    const double decrease = cost - trial_cost;
+    controls = candidate_;
+    cost = trial_cost;
+    if (decrease <= options_.tolerance * std::max(1.0, cost)) {
+      result.status = SolveStatus::Converged;
+      break;
+    }
+    cost = objective_.stageModel(problem, controls, stages_);
+    riccati_.linearise(stages_);
     ++result.cost_evaluations;
   }
   result.cost = cost;

@@ -1,33 +1,19 @@
 #pragma once
 // The decentralised NMPC of one UAV: minimises the objective of nmpc_objective.h over its own
-// control sequence, with the paper's gradient iterations (eq. 53) or Levenberg-Marquardt, inside
-// the actuator box when the limits are hard. solve() does not allocate.
+// control sequence, with the paper's gradient iterations (eq. 53) or Levenberg-Marquardt (dense, or
+// structured by a Riccati recursion), inside the actuator box when the limits are hard. solve() does not allocate.
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "guidance/nmpc_objective.h"
 #include "guidance/nmpc_options.h"
 #include "guidance/nmpc_problem.h"
+#include "guidance/nmpc_result.h"
 #include "guidance/prediction_model.h"
+#include "guidance/riccati_step.h"
+#include "guidance/stage_model.h"
 
 namespace standoff::guidance {
-
-enum class SolveStatus {
-  Converged,       // gradient (projected on the box) or cost decrease below tolerance
-  MaxIterations,   // iteration cap reached; the result is the best point found
-  StepTooSmall,    // no decrease found any more (step or damping limit); best point returned
-  InvalidProblem,  // sizes do not match the horizon; controls left untouched
-};
-
-const char* toString(SolveStatus status);
-
-struct NmpcResult {
-  SolveStatus status = SolveStatus::InvalidProblem;
-  double cost = 0.0;          // J at the returned controls
-  double initial_cost = 0.0;  // J at the (projected) warm start
-  int iterations = 0;         // outer iterations
-  int cost_evaluations = 0;   // rollouts, including rejected trial steps
-};
 
 class NmpcController {
  public:
@@ -73,6 +59,9 @@ class NmpcController {
   double projectedGradientNorm(const ControlSequence& controls, const double* gradient) const;
   NmpcResult solveGradient(const NmpcProblem& problem, ControlSequence& controls, bool scaled);
   NmpcResult solveLevenbergMarquardt(const NmpcProblem& problem, ControlSequence& controls);
+  // The same iterations as solveLevenbergMarquardt, each step from RiccatiStep in O(N).
+  NmpcResult solveRiccati(const NmpcProblem& problem, ControlSequence& controls);
+  bool held(const ControlSequence& controls, const ControlSequence& gradient, int c, int k) const;
   NmpcResult solveFrom(const NmpcProblem& problem, ControlSequence& controls);
 
   NmpcOptions options_;
@@ -89,6 +78,12 @@ class NmpcController {
   Eigen::VectorXd step_;
   Eigen::VectorXd hessian_step_;
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  // Riccati workspace.
+  StageModel stages_;
+  RiccatiStep riccati_;
+  RiccatiStep::HeldMask held_;
+  ControlSequence damping_;
+  ControlSequence riccati_step_;
 };
 
 }  // namespace standoff::guidance

@@ -230,4 +230,29 @@ double NmpcObjective::gaussNewton(const NmpcProblem& problem, const ControlSeque
   return total;
 }
 
+double NmpcObjective::stageModel(const NmpcProblem& problem, const ControlSequence& controls,
+                                 StageModel& stages) {
+  cachePartnerRotations(problem);
+  rollout(problem.x0, controls);
+  double total = positionTerms(problem, 0, nullptr, nullptr);  // independent of U
+  stages.position_gradient.col(0).setZero();
+  stages.position_curvature.col(0).setZero();
+  for (int k = 0; k < horizon_; ++k) {
+    Eigen::Vector2d du = Eigen::Vector2d::Zero();
+    Eigen::Vector2d ddu = Eigen::Vector2d::Zero();
+    total += controlTerms(controls.col(k), &du, &ddu);
+    stages.control_gradient.col(k) = du;
+    stages.control_curvature.col(k) = ddu;
+    stages.linearisation.col(k) << trajectory_(kV, k), heading_cos_sin_(0, k),
+        heading_cos_sin_(1, k);
+
+    Eigen::Vector2d m = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d curvature = Eigen::Matrix2d::Zero();
+    total += positionTerms(problem, k + 1, &m, &curvature);
+    stages.position_gradient.col(k + 1) = m;
+    stages.position_curvature.col(k + 1) = Eigen::Map<const Eigen::Vector4d>(curvature.data());
+  }
+  return total;
+}
+
 }  // namespace standoff::guidance

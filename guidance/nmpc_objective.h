@@ -10,6 +10,7 @@
 #include "guidance/nmpc_options.h"
 #include "guidance/nmpc_problem.h"
 #include "guidance/prediction_model.h"
+#include "guidance/stage_model.h"
 
 namespace standoff::guidance {
 
@@ -31,6 +32,10 @@ class NmpcObjective {
   // from forward sensitivities dx_k/dU. g equals the adjoint gradient.
   double gaussNewton(const NmpcProblem& problem, const ControlSequence& controls,
                      Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian);
+  // J(U) and the same Gauss-Newton model left stage by stage (stage_model.h), in O(N); `stages`
+  // must be sized for this horizon.
+  double stageModel(const NmpcProblem& problem, const ControlSequence& controls,
+                    StageModel& stages);
 
   const StateTrajectory& trajectory() const { return trajectory_; }
 

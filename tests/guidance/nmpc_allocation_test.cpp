@@ -42,7 +42,7 @@ TEST_P(NmpcAllocationTest, RepeatedSolvesAllocateNothing) {
 
 INSTANTIATE_TEST_SUITE_P(AllSolvers, NmpcAllocationTest,
                          ::testing::Values(NmpcSolver::Paper, NmpcSolver::ScaledGradient,
-                                           NmpcSolver::LevenbergMarquardt));
+                                           NmpcSolver::LevenbergMarquardt, NmpcSolver::Riccati));
 
 TEST(NmpcAllocationCounterTest, CounterSeesAnEigenAllocation) {
   const long before = standoff::test::allocationCount();
