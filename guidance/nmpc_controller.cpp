@@ -49,6 +49,7 @@ NmpcController::NmpcController(const NmpcOptions& options)
       hessian_step_(2 * options.horizon),
       ldlt_(2 * options.horizon),
       stages_(options.horizon),
+      trial_stages_(options.horizon),
       riccati_(objective_.model(), options.horizon),
       held_(2, options.horizon),
       damping_(2, options.horizon),
@@ -281,7 +282,8 @@ bool NmpcController::held(const ControlSequence& controls, const ControlSequence
 }
 
 // Deliberately the dense LM's loop line by line (same damping rule, box handling, acceptance and
-// stopping tests), so that the two differ only in how the step is computed.
+// stopping tests), so that the two differ only in how the step is computed (and in keeping the
+// trial point's linearisation).
 NmpcResult NmpcController::solveRiccati(const NmpcProblem& problem, ControlSequence& controls) {
   NmpcResult result;
   const int n = options_.horizon;
@@ -328,7 +330,9 @@ NmpcResult NmpcController::solveRiccati(const NmpcProblem& problem, ControlSeque
         negligible_step = true;
         break;
       }
-      trial_cost = objective_.cost(problem, candidate_);
+      // The trial point's whole stage model, not J alone: an accepted step (most are) then
+      // needs no second rollout for the next linearisation.
+      trial_cost = objective_.stageModel(problem, candidate_, trial_stages_);
       ++result.cost_evaluations;
       if (trial_cost < cost) {
         riccati_step_ = candidate_ - controls;  // the projected step
@@ -358,9 +362,8 @@ NmpcResult NmpcController::solveRiccati(const NmpcProblem& problem, ControlSeque
       result.status = SolveStatus::Converged;
       break;
     }
-    cost = objective_.stageModel(problem, controls, stages_);
+    stages_.swap(trial_stages_);
     riccati_.linearise(stages_);
-    ++result.cost_evaluations;
   }
   result.cost = cost;
   return result;

@@ -80,6 +80,7 @@ class NmpcController {
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
   // Riccati workspace.
   StageModel stages_;
+  StageModel trial_stages_;  // the model at the trial point, kept when the step is accepted
   RiccatiStep riccati_;
   RiccatiStep::HeldMask held_;
   ControlSequence damping_;

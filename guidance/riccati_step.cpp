@@ -28,7 +28,7 @@ struct StageJacobian {
   }
 
   // A^T p (column j of A combines the rows of p).
-  Vector5d transposeTimes(const Vector5d& p) const {
+  EIGEN_ALWAYS_INLINE Vector5d transposeTimes(const Vector5d& p) const {
     Vector5d out;
     out(kX) = p(kX);
     out(kY) = p(kY);
@@ -38,7 +38,7 @@ struct StageJacobian {
     return out;
   }
   // A dx (without the input).
-  Vector5d times(const Vector5d& dx) const {
+  EIGEN_ALWAYS_INLINE Vector5d times(const Vector5d& dx) const {
     Vector5d out;
     out(kX) = dx(kX) + x_psi * dx(kPsi) + x_v * dx(kV);
     out(kY) = dx(kY) + y_psi * dx(kPsi) + y_v * dx(kV);
@@ -47,25 +47,33 @@ struct StageJacobian {
     out(kOmega) = omega_omega * dx(kOmega);
     return out;
   }
-  // P A (column j of P A combines P's columns with A's column j).
-  Matrix5d rightTimes(const Matrix5d& p) const {
-    Matrix5d out;
-    out.col(kX) = p.col(kX);
-    out.col(kY) = p.col(kY);
-    out.col(kPsi) = x_psi * p.col(kX) + y_psi * p.col(kY) + p.col(kPsi);
-    out.col(kV) = x_v * p.col(kX) + y_v * p.col(kY) + v_v * p.col(kV);
-    out.col(kOmega) = psi_omega * p.col(kPsi) + omega_omega * p.col(kOmega);
-    return out;
+  // P <- A^T P A for a symmetric P, leaving P A (before the update) in `pa`: its rows v and
+  // omega are B^T P A. Only the lower triangle of A^T P A is formed (the columns of A that are
+  // not unit vectors combine at most three rows), then mirrored.
+  EIGEN_ALWAYS_INLINE void congruence(Matrix5d& p, Matrix5d& pa) const {
+    pa.col(kX) = p.col(kX);
+    pa.col(kY) = p.col(kY);
+    pa.col(kPsi) = x_psi * p.col(kX) + y_psi * p.col(kY) + p.col(kPsi);
+    pa.col(kV) = x_v * p.col(kX) + y_v * p.col(kY) + v_v * p.col(kV);
+    pa.col(kOmega) = psi_omega * p.col(kPsi) + omega_omega * p.col(kOmega);
+    for (int j = 0; j < 5; ++j) {
+      p(kX, j) = pa(kX, j);
+      p(kY, j) = pa(kY, j);
+    }
+    for (int j = 0; j <= kPsi; ++j) {
+      p(kPsi, j) = x_psi * pa(kX, j) + y_psi * pa(kY, j) + pa(kPsi, j);
+    }
+    for (int j = 0; j <= kV; ++j) p(kV, j) = x_v * pa(kX, j) + y_v * pa(kY, j) + v_v * pa(kV, j);
+    for (int j = 0; j <= kOmega; ++j) {
+      p(kOmega, j) = psi_omega * pa(kPsi, j) + omega_omega * pa(kOmega, j);
+    }
+    mirrorLower(p);
   }
-  // A^T M (row j of the result combines M's rows with A's column j).
-  Matrix5d leftTransposeTimes(const Matrix5d& m) const {
-    Matrix5d out;
-    out.row(kX) = m.row(kX);
-    out.row(kY) = m.row(kY);
-    out.row(kPsi) = x_psi * m.row(kX) + y_psi * m.row(kY) + m.row(kPsi);
-    out.row(kV) = x_v * m.row(kX) + y_v * m.row(kY) + v_v * m.row(kV);
-    out.row(kOmega) = psi_omega * m.row(kPsi) + omega_omega * m.row(kOmega);
-    return out;
+
+  static EIGEN_ALWAYS_INLINE void mirrorLower(Matrix5d& p) {
+    for (int j = 1; j < 5; ++j) {
+      for (int i = 0; i < j; ++i) p(i, j) = p(j, i);
+    }
   }
 };
 
@@ -95,6 +103,7 @@ void RiccatiStep::linearise(const StageModel& stages) {
   Vector5d lambda = Vector5d::Zero();
   addPositionGradient(stages, horizon_, lambda);
   Matrix5d future = Matrix5d::Zero();
+  Matrix5d scratch;
   addPositionCurvature(stages, horizon_, future);
   for (int k = horizon_ - 1; k >= 0; --k) {
     gradient_(0, k) = stages.control_gradient(0, k) + bv * lambda(kV);
@@ -105,7 +114,7 @@ void RiccatiStep::linearise(const StageModel& stages) {
     const StageJacobian a(model_, stages, k);
     lambda = a.transposeTimes(lambda);
     addPositionGradient(stages, k, lambda);
-    future = a.leftTransposeTimes(a.rightTimes(future));
+    a.congruence(future, scratch);
     addPositionCurvature(stages, k, future);
   }
 }
@@ -120,14 +129,16 @@ void RiccatiStep::solve(const StageModel& stages, const ControlSequence& damping
   addPositionGradient(stages, horizon_, p);
   for (int k = horizon_ - 1; k >= 0; --k) {
     const StageJacobian a(model_, stages, k);
-    const Matrix5d PA = a.rightTimes(P);
+    // B^T P B, read before P becomes A^T P A.
+    const double p_vv = P(kV, kV), p_vw = P(kV, kOmega), p_ww = P(kOmega, kOmega);
+    Matrix5d PA;
+    a.congruence(P, PA);
     Gain Qux;  // B^T P A
     Qux.row(0) = bv * PA.row(kV);
     Qux.row(1) = bw * PA.row(kOmega);
     Eigen::Matrix2d Quu;  // R + B^T P B + damping
-    Quu << stages.control_curvature(0, k) + bv * bv * P(kV, kV) + damping(0, k),
-        bv * bw * P(kV, kOmega), bv * bw * P(kOmega, kV),
-        stages.control_curvature(1, k) + bw * bw * P(kOmega, kOmega) + damping(1, k);
+    Quu << stages.control_curvature(0, k) + bv * bv * p_vv + damping(0, k), bv * bw * p_vw,
+        bv * bw * p_vw, stages.control_curvature(1, k) + bw * bw * p_ww + damping(1, k);
     // qu = r_k + B^T p, with the gradient of stage k's own control terms.
     const Eigen::Vector2d qu(stages.control_gradient(0, k) + bv * p(kV),
                              stages.control_gradient(1, k) + bw * p(kOmega));
@@ -154,9 +165,11 @@ void RiccatiStep::solve(const StageModel& stages, const ControlSequence& damping
     if (k == 0) break;  // x_0 is fixed: its cost-to-go is never needed
 
     // P_k = Q_k + A^T P A + Qux^T K, p_k = q_k + A^T p + Qux^T d (the free channels' optimum).
-    Matrix5d next = a.leftTransposeTimes(PA);
-    next.noalias() += Qux.transpose() * K;
-    P = 0.5 * (next + next.transpose());  // keep it symmetric against rounding
+    // Qux^T K = -Qux^T Quu^-1 Qux is symmetric: its lower triangle, mirrored.
+    for (int j = 0; j < 5; ++j) {
+      for (int i = j; i < 5; ++i) P(i, j) += Qux(0, i) * K(0, j) + Qux(1, i) * K(1, j);
+    }
+    StageJacobian::mirrorLower(P);
     addPositionCurvature(stages, k, P);
     p = a.transposeTimes(p);
     p.noalias() += Qux.transpose() * d;

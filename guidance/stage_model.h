@@ -15,6 +15,15 @@ struct StageModel {
         control_curvature(2, horizon),
         linearisation(3, horizon) {}
 
+  // O(1), no allocation: the buffers trade places.
+  void swap(StageModel& other) {
+    position_gradient.swap(other.position_gradient);
+    position_curvature.swap(other.position_curvature);
+    control_gradient.swap(other.control_gradient);
+    control_curvature.swap(other.control_curvature);
+    linearisation.swap(other.linearisation);
+  }
+
   int horizon() const { return static_cast<int>(control_gradient.cols()); }
   Eigen::Map<const Eigen::Matrix2d> curvature(int k) const {
     return Eigen::Map<const Eigen::Matrix2d>(position_curvature.col(k).data());

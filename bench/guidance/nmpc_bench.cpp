@@ -123,16 +123,18 @@ void BM_NmpcDefaultScenario(benchmark::State& state) {
   const std::vector<RecordedSolve>& problems = midChaseProblems();
   ControlSequence u;
   size_t i = 0;
-  long iterations = 0, solves = 0;
+  long iterations = 0, evaluations = 0, solves = 0;
   for (auto _ : state) {
     const RecordedSolve& s = problems[i++ % problems.size()];
     u = s.warm_start;
     const NmpcResult r = controller.solve(s.problem, u);
     iterations += r.iterations;
+    evaluations += r.cost_evaluations;
     ++solves;
     benchmark::DoNotOptimize(r.cost);
   }
   state.counters["iterations"] = double(iterations) / double(solves);
+  state.counters["evaluations"] = double(evaluations) / double(solves);
   state.counters["problems"] = double(problems.size());
   state.SetLabel(toString(options.solver));
 }
