@@ -110,7 +110,8 @@ TEST(NmpcControllerTest, LevenbergMarquardtReachesTheOptimumInsideHardLimits) {
 
 TEST(NmpcControllerTest, HardLimitsKeepEveryControlInsideTheBox) {
   for (NmpcSolver solver :
-       {NmpcSolver::Paper, NmpcSolver::ScaledGradient, NmpcSolver::LevenbergMarquardt}) {
+       {NmpcSolver::Paper, NmpcSolver::ScaledGradient, NmpcSolver::LevenbergMarquardt,
+        NmpcSolver::Riccati}) {
     NmpcOptions options;
     options.solver = solver;
     NmpcController controller(options);
