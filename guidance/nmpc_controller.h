@@ -1,7 +1,8 @@
 #pragma once
 // The decentralised NMPC of one UAV: minimises the objective of nmpc_objective.h over its own
 // control sequence, with the paper's gradient iterations (eq. 53) or Levenberg-Marquardt (dense, or
-// structured by a Riccati recursion), inside the actuator box when the limits are hard. solve() does not allocate.
+// structured by a Riccati recursion), inside the actuator box when the limits are hard. solve()
+// does not allocate.
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 

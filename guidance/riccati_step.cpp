@@ -188,8 +188,7 @@ void RiccatiStep::solve(const StageModel& stages, const ControlSequence& damping
   }
 }
 
-double RiccatiStep::predictedDecrease(const StageModel& stages,
-                                      const ControlSequence& step) const {
+double RiccatiStep::predictedDecrease(const StageModel& stages, const ControlSequence& step) const {
   const double bv = 1.0 - model_.a_v, bw = 1.0 - model_.a_w;
   double model_change = 0.0;  // g^T s + 1/2 s^T H s, with H s split over the stages
   Vector5d dx = Vector5d::Zero();

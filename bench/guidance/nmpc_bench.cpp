@@ -41,9 +41,8 @@ void BM_NmpcSolve(benchmark::State& state) {
   state.counters["iterations"] = double(iterations) / double(solves);
   state.counters["evaluations"] = double(evaluations) / double(solves);
   // Wall time per outer LM/gradient iteration (both starts pooled): the cost of one step.
-  state.counters["per_iteration"] =
-      benchmark::Counter(double(iterations), benchmark::Counter::kIsRate |
-                                                 benchmark::Counter::kInvert);
+  state.counters["per_iteration"] = benchmark::Counter(
+      double(iterations), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.SetLabel(toString(options.solver));
 }
 

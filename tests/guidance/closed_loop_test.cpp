@@ -50,8 +50,7 @@ TEST_P(ClosedLoopNmpcTest, DefaultNmpcBeatsLvfgWithNoisyTargetEstimates) {
     noisy.estimate_velocity_sigma_mps = 1.5;
     ClosedLoopConfig lvfg = noisy;
     lvfg.law = Law::Lvfg;
-    EXPECT_LT(runClosedLoop(noisy).mean_standoff_error_m,
-              runClosedLoop(lvfg).mean_standoff_error_m)
+    EXPECT_LT(runClosedLoop(noisy).mean_standoff_error_m, runClosedLoop(lvfg).mean_standoff_error_m)
         << "seed " << seed;
   }
 }

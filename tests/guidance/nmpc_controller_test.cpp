@@ -109,9 +109,8 @@ TEST(NmpcControllerTest, LevenbergMarquardtReachesTheOptimumInsideHardLimits) {
 }
 
 TEST(NmpcControllerTest, HardLimitsKeepEveryControlInsideTheBox) {
-  for (NmpcSolver solver :
-       {NmpcSolver::Paper, NmpcSolver::ScaledGradient, NmpcSolver::LevenbergMarquardt,
-        NmpcSolver::Riccati}) {
+  for (NmpcSolver solver : {NmpcSolver::Paper, NmpcSolver::ScaledGradient,
+                            NmpcSolver::LevenbergMarquardt, NmpcSolver::Riccati}) {
     NmpcOptions options;
     options.solver = solver;
     NmpcController controller(options);

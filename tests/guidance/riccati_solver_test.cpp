@@ -15,8 +15,8 @@ namespace standoff::guidance {
 namespace {
 
 struct Agreement {
-  double median_gap = 0.0;  // (J_riccati - J_dense) / J_dense
-  double max_gap = 0.0;     // largest |relative gap|
+  double median_gap = 0.0;   // (J_riccati - J_dense) / J_dense
+  double max_gap = 0.0;      // largest |relative gap|
   double median_plan = 0.0;  // max_k |u_riccati - u_dense| in u/umax units
   double max_plan = 0.0;
   bool feasible = true;  // every Riccati control inside the box (checked when hard)

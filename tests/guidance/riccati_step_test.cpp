@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 
 #include "guidance/nmpc_objective.h"
 #include "guidance/random_problems.h"
