@@ -114,6 +114,33 @@ double NmpcObjective::positionTerms(const NmpcProblem& problem, int k, Eigen::Ve
   return acc.cost;
 }
 
+double NmpcObjective::terminalTerms(const NmpcProblem& problem,
+                                    Eigen::Matrix<double, 5, 1>* gradient,
+                                    Eigen::Matrix<double, 5, 5>* curvature) const {
+  if (options_.terminal_cost == TerminalCost::None) return 0.0;
+  // Residual rho = h - t (2-vector), h = (cos psi, sin psi), t = the CCW unit tangent
+  // (-r_y, r_x) / |r|: 1/2 pt |rho|^2 = pt (1 - cos(psi - theta - pi/2)).
+  const auto x = trajectory_.col(horizon_);
+  const Eigen::Vector2d r = x.head<2>() - problem.target_positions.col(horizon_);
+  const double r_norm = std::max(r.norm(), kMinDistance);
+  const Eigen::Vector2d radial = r / r_norm;
+  const Eigen::Vector2d tangent(-radial.y(), radial.x());
+  const Eigen::Vector2d heading(std::cos(x(kPsi)), std::sin(x(kPsi)));
+  const Eigen::Vector2d rho = heading - tangent;
+  // d rho / d x (2 x 5): d h / d psi = (-sin, cos); d t / d p = R90 (I - radial radial^T) / |r|.
+  Eigen::Matrix<double, 2, 5> jacobian = Eigen::Matrix<double, 2, 5>::Zero();
+  const Eigen::Matrix2d projector =
+      (Eigen::Matrix2d::Identity() - radial * radial.transpose()) / r_norm;
+  Eigen::Matrix2d rotate90;
+  rotate90 << 0.0, -1.0, 1.0, 0.0;
+  jacobian.leftCols<2>() = -rotate90 * projector;
+  jacobian.col(kPsi) = Eigen::Vector2d(-heading.y(), heading.x());
+  const double w = options_.pt;
+  if (gradient) gradient->noalias() += w * jacobian.transpose() * rho;
+  if (curvature) curvature->noalias() += w * jacobian.transpose() * jacobian;
+  return 0.5 * w * rho.squaredNorm();
+}
+
 double NmpcObjective::controlTerms(const Control& u, Eigen::Vector2d* gradient,
                                    Eigen::Vector2d* curvature) const {
   double cost = 0.0;
@@ -139,6 +166,7 @@ double NmpcObjective::cost(const NmpcProblem& problem, const ControlSequence& co
   double total = 0.0;
   for (int k = 0; k <= horizon_; ++k) total += positionTerms(problem, k, nullptr, nullptr);
   for (int k = 0; k < horizon_; ++k) total += controlTerms(controls.col(k), nullptr, nullptr);
+  if (options_.terminal_cost != TerminalCost::None) total += terminalTerms(problem, nullptr, nullptr);
   return total;
 }
 
@@ -154,6 +182,9 @@ double NmpcObjective::costAndGradient(const NmpcProblem& problem, const ControlS
     total += positionTerms(problem, k, &dpos, nullptr);
     Eigen::Matrix<double, 5, 1> lambda = Eigen::Matrix<double, 5, 1>::Zero();
     lambda.head<2>() = dpos;
+    if (k == horizon_ && options_.terminal_cost != TerminalCost::None) {
+      total += terminalTerms(problem, &lambda, nullptr);
+    }
     if (k < horizon_) {
       const auto next = costate_.col(k + 1);
       const double c = heading_cos_sin_(0, k), s = heading_cos_sin_(1, k);
@@ -225,6 +256,17 @@ double NmpcObjective::gaussNewton(const NmpcProblem& problem, const ControlSeque
       }
     }
   }
+  if (options_.terminal_cost != TerminalCost::None) {
+    // sensitivity_ now holds dx_N/dU: the terminal term over the whole state.
+    Eigen::Matrix<double, 5, 1> g5 = Eigen::Matrix<double, 5, 1>::Zero();
+    Eigen::Matrix<double, 5, 5> w5 = Eigen::Matrix<double, 5, 5>::Zero();
+    total += terminalTerms(problem, &g5, &w5);
+    for (int i = 0; i < n; ++i) {
+      gradient(i) += sensitivity_.col(i).dot(g5);
+      const Eigen::Matrix<double, 5, 1> wi = w5 * sensitivity_.col(i);
+      for (int j = 0; j <= i; ++j) hessian(i, j) += sensitivity_.col(j).dot(wi);
+    }
+  }
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) hessian(i, j) = hessian(j, i);
   return total;
@@ -251,6 +293,11 @@ double NmpcObjective::stageModel(const NmpcProblem& problem, const ControlSequen
     total += positionTerms(problem, k + 1, &m, &curvature);
     stages.position_gradient.col(k + 1) = m;
     stages.position_curvature.col(k + 1) = Eigen::Map<const Eigen::Vector4d>(curvature.data());
+  }
+  stages.terminal_gradient.setZero();
+  stages.terminal_curvature.setZero();
+  if (options_.terminal_cost != TerminalCost::None) {
+    total += terminalTerms(problem, &stages.terminal_gradient, &stages.terminal_curvature);
   }
   return total;
 }

@@ -45,6 +45,10 @@ class NmpcObjective {
   // Gauss-Newton curvature (2x2) when the pointers are non-null.
   double positionTerms(const NmpcProblem& problem, int k, Eigen::Vector2d* gradient,
                        Eigen::Matrix2d* curvature) const;
+  // Cost of the terminal cost-to-go at x_N (NmpcOptions::terminal_cost; 0 without one), with its
+  // gradient (added) and Gauss-Newton curvature (added) over the whole state when non-null.
+  double terminalTerms(const NmpcProblem& problem, Eigen::Matrix<double, 5, 1>* gradient,
+                       Eigen::Matrix<double, 5, 5>* curvature) const;
   // Cost of the control terms of u_k, with gradient and diagonal curvature when non-null.
   double controlTerms(const Control& u, Eigen::Vector2d* gradient,
                       Eigen::Vector2d* curvature) const;

@@ -39,6 +39,7 @@ std::string NmpcOptions::validate() const {
   if (!nonNegative(mu_v)) return "mu_v: must be >= 0";
   if (!nonNegative(mu_w)) return "mu_w: must be >= 0";
   if (!nonNegative(mu_c)) return "mu_c: must be >= 0";
+  if (!nonNegative(pt)) return "pt: must be >= 0";
   if (max_iterations < 1) return "max_iterations: must be >= 1";
   if (!nonNegative(tolerance)) return "tolerance: must be >= 0";
   if (!nonNegative(gradient_tolerance)) return "gradient_tolerance: must be >= 0";
@@ -79,6 +80,16 @@ const char* toString(PhaseTerm phase_term) {
       return "paper";
     case PhaseTerm::Angular:
       return "angular";
+  }
+  return "?";
+}
+
+const char* toString(TerminalCost terminal_cost) {
+  switch (terminal_cost) {
+    case TerminalCost::None:
+      return "none";
+    case TerminalCost::OrbitTangent:
+      return "orbit_tangent";
   }
   return "?";
 }

@@ -31,6 +31,15 @@ enum class PhaseTerm {
   Angular,
 };
 
+// A cost-to-go beyond the horizon (issue 13): the horizon (8 s at the default N) is far shorter
+// than a loop at the turn-rate bound (~31 s), so the plan cannot see the value of turning round.
+enum class TerminalCost {
+  None,  // the paper's terminal standoff and phase terms only
+  // pt (1 - cos(psi_N - theta_N - pi/2)): the heading at the last predicted state against the
+  // counter-clockwise tangent of the orbit (theta_N the UAV's bearing from the target).
+  OrbitTangent,
+};
+
 struct NmpcOptions {
   // --- Timing and horizon.
   double ts = 0.5;   // sampling period Ts [s] (Table 1)
@@ -55,11 +64,13 @@ struct NmpcOptions {
   double mu_v = 1e3;   // speed-limit penalty
   double mu_w = 1e3;   // turn-rate-limit penalty
   double mu_c = 1e3;   // collision penalty
+  double pt = 5e4;     // terminal orbit-tangent weight (terminal_cost = OrbitTangent)
 
   // --- Model and solver.
   Prediction prediction = Prediction::ExactLag;
   PhaseTerm phase_term = PhaseTerm::Angular;  // measured: Paper traps a stationary-target orbit
   NmpcSolver solver = NmpcSolver::LevenbergMarquardt;
+  TerminalCost terminal_cost = TerminalCost::None;
   bool hard_limits = true;   // true: box constraints inside the solver, plan always feasible
   int max_iterations = 100;  // outer iterations per solve (each with its own step search)
   double tolerance = 1e-10;  // stop when an accepted step lowers J by less than tolerance * J
@@ -87,5 +98,6 @@ struct NmpcOptions {
 const char* toString(NmpcSolver solver);
 const char* toString(Prediction prediction);
 const char* toString(PhaseTerm phase_term);
+const char* toString(TerminalCost terminal_cost);
 
 }  // namespace standoff::guidance

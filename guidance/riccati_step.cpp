@@ -100,9 +100,9 @@ void RiccatiStep::linearise(const StageModel& stages) {
   // Costate lambda_k = q_k + A_k^T lambda_{k+1}; g_k = r_k + B^T lambda_{k+1}. The Hessian's
   // diagonal comes from L_k = Q_k + A_k^T L_{k+1} A_k (the curvature of the future positions
   // seen from x_k): H_kk = R_k + diag(B^T L_{k+1} B).
-  Vector5d lambda = Vector5d::Zero();
+  Vector5d lambda = stages.terminal_gradient;
   addPositionGradient(stages, horizon_, lambda);
-  Matrix5d future = Matrix5d::Zero();
+  Matrix5d future = stages.terminal_curvature;
   Matrix5d scratch;
   addPositionCurvature(stages, horizon_, future);
   for (int k = horizon_ - 1; k >= 0; --k) {
@@ -123,8 +123,8 @@ void RiccatiStep::solve(const StageModel& stages, const ControlSequence& damping
                         const HeldMask& held, ControlSequence& step) {
   const double bv = 1.0 - model_.a_v, bw = 1.0 - model_.a_w;
   // Cost-to-go V_k(dx) = 1/2 dx^T P dx + p^T dx of the LQ model, from the last stage back.
-  Matrix5d P = Matrix5d::Zero();
-  Vector5d p = Vector5d::Zero();
+  Matrix5d P = stages.terminal_curvature;
+  Vector5d p = stages.terminal_gradient;
   addPositionCurvature(stages, horizon_, P);
   addPositionGradient(stages, horizon_, p);
   for (int k = horizon_ - 1; k >= 0; --k) {
@@ -203,6 +203,7 @@ double RiccatiStep::predictedDecrease(const StageModel& stages, const ControlSeq
     const Eigen::Vector2d dp = dx.head<2>();
     model_change += 0.5 * dp.dot(stages.curvature(k + 1) * dp);
   }
+  model_change += 0.5 * dx.dot(stages.terminal_curvature * dx);  // dx is dx_N here
   return -model_change;
 }
 

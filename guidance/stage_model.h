@@ -13,7 +13,9 @@ struct StageModel {
         position_curvature(4, horizon + 1),
         control_gradient(2, horizon),
         control_curvature(2, horizon),
-        linearisation(3, horizon) {}
+        linearisation(3, horizon),
+        terminal_gradient(Eigen::Matrix<double, 5, 1>::Zero()),
+        terminal_curvature(Eigen::Matrix<double, 5, 5>::Zero()) {}
 
   // O(1), no allocation: the buffers trade places.
   void swap(StageModel& other) {
@@ -22,6 +24,8 @@ struct StageModel {
     control_gradient.swap(other.control_gradient);
     control_curvature.swap(other.control_curvature);
     linearisation.swap(other.linearisation);
+    terminal_gradient.swap(other.terminal_gradient);
+    terminal_curvature.swap(other.terminal_curvature);
   }
 
   int horizon() const { return static_cast<int>(control_gradient.cols()); }
@@ -38,6 +42,10 @@ struct StageModel {
   Eigen::Matrix<double, 2, Eigen::Dynamic> control_curvature;
   // Column k < N: (v_k, cos psi_k, sin psi_k), all the dynamics' Jacobian A_k depends on.
   Eigen::Matrix<double, 3, Eigen::Dynamic> linearisation;
+  // The terminal cost-to-go (NmpcOptions::terminal_cost) at x_N, over the whole state: gradient
+  // and Gauss-Newton curvature; zero without one.
+  Eigen::Matrix<double, 5, 1> terminal_gradient;
+  Eigen::Matrix<double, 5, 5> terminal_curvature;
 };
 
 }  // namespace standoff::guidance

@@ -6,5 +6,6 @@ standoff_test(guidance_riccati_test SOURCES riccati_step_test.cpp riccati_solver
 standoff_test(guidance_nmpc_allocation_test SOURCES nmpc_allocation_test.cpp LIBS guidance)
 standoff_test(guidance_lvfg_test SOURCES lvfg_test.cpp LIBS guidance)
 standoff_test(guidance_uav_model_test SOURCES uav_model_test.cpp LIBS guidance)
-standoff_test(guidance_closed_loop_test SOURCES closed_loop_test.cpp closed_loop_harness.cpp
+standoff_test(guidance_closed_loop_test SOURCES closed_loop_test.cpp excursion_test.cpp
+              closed_loop_harness.cpp
               LIBS guidance)

@@ -67,15 +67,24 @@ double boxExcess(const Control& u, const AircraftLimits& limits) {
 
 }  // namespace
 
-SyntheticTarget::SyntheticTarget(TargetDrive drive, double duration_s) {
+// The Braking drive's speed: 17 m/s, then -4 m/s^2 from brake_at_s down to 0 (the excursion of
+// issue 13: a car that stops dead while the UAVs orbit it).
+double brakingSpeed(double t, double brake_at_s) {
+  constexpr double kCruise = 17.0, kDeceleration = 4.0;
+  return std::max(0.0, kCruise - kDeceleration * std::max(0.0, t - brake_at_s));
+}
+
+SyntheticTarget::SyntheticTarget(TargetDrive drive, double duration_s, double brake_at_s) {
   const int n = static_cast<int>(duration_s / dt_) + 2;
   samples_.resize(n);
   double heading = 0.3;
   Eigen::Vector2d p = Eigen::Vector2d::Zero();
   for (int i = 0; i < n; ++i) {
     const double t = i * dt_;
-    const double v = drive == TargetDrive::Stationary ? 0.0 : lapSpeed(t);
-    const double rate = drive == TargetDrive::Stationary ? 0.0 : lapYawRate(t);
+    const double v = drive == TargetDrive::Stationary ? 0.0
+                     : drive == TargetDrive::Braking  ? brakingSpeed(t, brake_at_s)
+                                                      : lapSpeed(t);
+    const double rate = drive == TargetDrive::Mixed ? lapYawRate(t) : 0.0;
     samples_[i].position = p;
     samples_[i].velocity = v * Eigen::Vector2d(std::cos(heading), std::sin(heading));
     // Midpoint step of the unicycle.
@@ -104,7 +113,8 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config) {
   const double ts = nmpc_options.ts;
   const int n_uavs = config.n_uavs;
   const int horizon = nmpc_options.horizon;
-  const SyntheticTarget target(config.drive, config.duration_s + horizon * ts + 1.0);
+  const SyntheticTarget target(config.drive, config.duration_s + horizon * ts + 1.0,
+                               config.brake_at_s);
 
   // Initial placement: off the circle, unequally spaced (all within a half circle), flying
   // roughly tangentially.

@@ -16,7 +16,11 @@
 namespace standoff::guidance::sim {
 
 enum class Law { Nmpc, Lvfg };
-enum class TargetDrive { Mixed, Stationary };
+enum class TargetDrive {
+  Mixed,       // straight, turns, stop-and-go between 0 and 14 m/s, a 200 s lap
+  Stationary,  // parked at the origin
+  Braking,     // straight at 17 m/s, then braking at 4 m/s^2 to a dead stop at brake_at_s
+};
 
 struct TargetSample {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
@@ -26,7 +30,7 @@ struct TargetSample {
 // Target truth sampled finely once; at(t) interpolates linearly.
 class SyntheticTarget {
  public:
-  SyntheticTarget(TargetDrive drive, double duration_s);
+  SyntheticTarget(TargetDrive drive, double duration_s, double brake_at_s = 150.0);
   TargetSample at(double t) const;
 
  private:
@@ -44,6 +48,7 @@ struct ClosedLoopConfig {
   double warmup_s = 120.0;
   int substeps = 10;  // RK4 substeps per Ts for the truth
   TargetDrive drive = TargetDrive::Mixed;
+  double brake_at_s = 150.0;  // Braking: when the car starts to brake
   double initial_radius_m = 750.0;  // UAVs start off the circle and badly phased
   // Target estimate = truth + first-order Gauss-Markov errors (a stand-in for the fused EKF
   // track: the co-simulation measured ~10 m RMSE). Zero sigmas: perfect knowledge.

@@ -151,6 +151,34 @@ TEST(NmpcObjectiveTest, PaperPhaseGradientMatchesFiniteDifferencesForThreeUavs) 
   EXPECT_LT(worstGradientError(options, RandomProblemKind::NearOrbit, 3, 100, 8), 1e-6);
 }
 
+TEST(NmpcObjectiveTest, OrbitTangentTerminalCostGradientMatchesFiniteDifferences) {
+  NmpcOptions options;
+  options.terminal_cost = TerminalCost::OrbitTangent;
+  options.pt = 1e6;  // large enough to dominate the other terms
+  EXPECT_LT(worstGradientError(options, RandomProblemKind::NearOrbit, 2, 100, 9), 1e-6);
+  EXPECT_LT(worstGradientError(options, RandomProblemKind::PenaltiesActive, 3, 100, 10), 1e-6);
+}
+
+// On the orbit, flying its CCW tangent: the terminal term is 0; flying the CW way it is 2 pt.
+TEST(NmpcObjectiveTest, OrbitTangentTerminalCostIsZeroAlongTheCounterClockwiseTangent) {
+  NmpcOptions options;
+  options.horizon = 1;
+  options.qr = options.pr = options.rv = options.rw = options.qd = options.pd = 0.0;
+  options.terminal_cost = TerminalCost::OrbitTangent;
+  options.pt = 3.0;
+  NmpcProblem problem;
+  problem.target_positions = PositionSequence::Zero(2, 2);
+  problem.x0 << 500.0, -20.0, kPi / 2, 40.0, 0.0;  // x_1 = (500, 0), heading north
+  ControlSequence u(2, 1);
+  u << 40.0, 0.0;
+  NmpcObjective objective(options);
+  EXPECT_NEAR(objective.cost(problem, u), 0.0, 1e-12);
+  problem.x0 << 500.0, 20.0, -kPi / 2, 40.0, 0.0;  // x_1 = (500, 0), heading south
+  EXPECT_NEAR(objective.cost(problem, u), 2.0 * 3.0, 1e-12);
+  options.terminal_cost = TerminalCost::None;
+  EXPECT_NEAR(NmpcObjective(options).cost(problem, u), 0.0, 1e-12);
+}
+
 // Both phase terms are 1 - cos(gap - phi) times (|r||rp| / rd^2) for Paper and times 1 for
 // Angular: equal on the standoff circle, but only Paper shrinks with the own radius.
 TEST(NmpcObjectiveTest, AngularPhaseTermIsThePaperTermWithoutTheRadii) {
@@ -183,8 +211,12 @@ TEST(NmpcObjectiveTest, AngularPhaseTermIsThePaperTermWithoutTheRadii) {
   EXPECT_NEAR(objective_angular.cost(problem, u), one_minus_cos * one_minus_cos, 1e-12);
 }
 
-TEST(NmpcObjectiveTest, GaussNewtonGradientEqualsAdjointGradient) {
+class NmpcGaussNewtonTest : public ::testing::TestWithParam<TerminalCost> {};
+
+TEST_P(NmpcGaussNewtonTest, GaussNewtonGradientEqualsAdjointGradient) {
   NmpcOptions options;
+  options.terminal_cost = GetParam();
+  options.pt = 1e6;
   std::mt19937 rng(6);
   NmpcObjective objective(options);
   const int n = 2 * options.horizon;
@@ -200,6 +232,9 @@ TEST(NmpcObjectiveTest, GaussNewtonGradientEqualsAdjointGradient) {
     EXPECT_LT((gn - flat).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, flat.cwiseAbs().maxCoeff()));
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(TerminalCosts, NmpcGaussNewtonTest,
+                         ::testing::Values(TerminalCost::None, TerminalCost::OrbitTangent));
 
 TEST(NmpcObjectiveTest, PhaseTermOfTwoUavsIsThePapersInnerProduct) {
   NmpcOptions options = NmpcOptions::paperScenario();

@@ -4,6 +4,7 @@
 #include "guidance/riccati_step.h"
 
 #include <random>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <Eigen/Cholesky>
@@ -19,11 +20,13 @@ struct DenseModel {
   Eigen::MatrixXd hessian;
 };
 
-class RiccatiStepTest : public ::testing::TestWithParam<int> {};
+class RiccatiStepTest : public ::testing::TestWithParam<std::tuple<int, TerminalCost>> {};
 
 TEST_P(RiccatiStepTest, MatchesTheDenseGaussNewtonSystem) {
   NmpcOptions options;
-  options.horizon = GetParam();
+  options.horizon = std::get<0>(GetParam());
+  options.terminal_cost = std::get<1>(GetParam());
+  options.pt = 1e6;
   const int n = options.horizon;
   NmpcObjective objective(options);
   std::mt19937 rng(31);
@@ -83,7 +86,10 @@ TEST_P(RiccatiStepTest, MatchesTheDenseGaussNewtonSystem) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Horizons, RiccatiStepTest, ::testing::Values(1, 4, 16, 32, 64));
+INSTANTIATE_TEST_SUITE_P(HorizonsAndTerminalCosts, RiccatiStepTest,
+                         ::testing::Combine(::testing::Values(1, 4, 16, 32, 64),
+                                            ::testing::Values(TerminalCost::None,
+                                                              TerminalCost::OrbitTangent)));
 
 }  // namespace
 }  // namespace standoff::guidance
