@@ -166,7 +166,8 @@ double NmpcObjective::cost(const NmpcProblem& problem, const ControlSequence& co
   double total = 0.0;
   for (int k = 0; k <= horizon_; ++k) total += positionTerms(problem, k, nullptr, nullptr);
   for (int k = 0; k < horizon_; ++k) total += controlTerms(controls.col(k), nullptr, nullptr);
-  if (options_.terminal_cost != TerminalCost::None) total += terminalTerms(problem, nullptr, nullptr);
+  if (options_.terminal_cost != TerminalCost::None)
+    total += terminalTerms(problem, nullptr, nullptr);
   return total;
 }
 

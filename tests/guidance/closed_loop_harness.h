@@ -48,7 +48,7 @@ struct ClosedLoopConfig {
   double warmup_s = 120.0;
   int substeps = 10;  // RK4 substeps per Ts for the truth
   TargetDrive drive = TargetDrive::Mixed;
-  double brake_at_s = 150.0;  // Braking: when the car starts to brake
+  double brake_at_s = 150.0;        // Braking: when the car starts to brake
   double initial_radius_m = 750.0;  // UAVs start off the circle and badly phased
   // Target estimate = truth + first-order Gauss-Markov errors (a stand-in for the fused EKF
   // track: the co-simulation measured ~10 m RMSE). Zero sigmas: perfect knowledge.

@@ -1,7 +1,10 @@
 // Issue 13's excursion without SUMO: a car at 17 m/s stops dead while the two UAVs orbit it, at
 // braking times spread over half an orbit so that each relative placement (one UAV ahead of
 // the car, on the far side of its orbit) occurs. The standoff error after the stop is measured
-// with and without the orbit-tangent terminal cost; the default NMPC must not stray far.
+// with and without the orbit-tangent terminal cost; neither may stray 80 m from the circle.
+// (With perfect target knowledge and no link delay this harness does not reproduce the
+// 230-345 m excursions seen on SUMO: the test guards against regressions, it does not yet
+// demonstrate a fix.)
 #include <algorithm>
 #include <cstdio>
 
@@ -37,9 +40,10 @@ TEST_P(ExcursionTest, BothUavsStayNearTheCircleWhenTheCarStopsDead) {
   tangent.terminal_cost = TerminalCost::OrbitTangent;
   const double without = worstExcursion(plain);
   const double with = worstExcursion(tangent);
-  std::printf("[excursion] %s: max |r - rd| after the stop: %.1f m without, %.1f m with the "
-              "orbit-tangent terminal cost (pt %.0f)\n",
-              toString(GetParam()), without, with, tangent.pt);
+  std::printf(
+      "[excursion] %s: max |r - rd| after the stop: %.1f m without, %.1f m with the "
+      "orbit-tangent terminal cost (pt %.0f)\n",
+      toString(GetParam()), without, with, tangent.pt);
   EXPECT_LT(without, 80.0);
   EXPECT_LT(with, 80.0);
 }
