@@ -20,6 +20,7 @@ TEST_P(NmpcAllocationTest, RepeatedSolvesAllocateNothing) {
     NmpcOptions options;
     options.solver = GetParam();
     options.hard_limits = hard;
+    options.terminal_cost = hard ? TerminalCost::OrbitTangent : TerminalCost::None;
     NmpcController controller(options);
     std::mt19937 rng(21);
     std::vector<RandomProblem> problems;
