@@ -1,7 +1,7 @@
 // Closed-loop sweep used to choose the NMPC defaults: each benchmark runs one full synthetic
 // drive (tests/guidance/closed_loop_harness) and reports the tracking metrics as counters.
 // Args: law (0 NMPC, 1 LVFG), horizon N, prediction (0 Euler, 1 ExactLag), solver
-// (0 Paper, 1 ScaledGradient, 2 LM), hard limits (0/1), n UAVs, estimate noise (0 perfect,
+// (0 Paper, 1 ScaledGradient, 2 LM, 3 Riccati LM), hard limits (0/1), n UAVs, estimate noise (0 perfect,
 // 1 Gauss-Markov 10 m / 1.5 m/s, 5 s), phase term (0 Paper, 1 Angular). Metrics are averaged
 // over kSeeds initial placements. Soft rows (hard = 0) start from NmpcOptions::paperScenario().
 #include <algorithm>
@@ -20,9 +20,7 @@ void BM_ClosedLoop(benchmark::State& state) {
   config.law = state.range(0) == 0 ? Law::Nmpc : Law::Lvfg;
   config.nmpc.horizon = static_cast<int>(state.range(1));
   config.nmpc.prediction = state.range(2) == 0 ? Prediction::Euler : Prediction::ExactLag;
-  config.nmpc.solver = state.range(3) == 0   ? NmpcSolver::Paper
-                       : state.range(3) == 1 ? NmpcSolver::ScaledGradient
-                                             : NmpcSolver::LevenbergMarquardt;
+  config.nmpc.solver = static_cast<NmpcSolver>(state.range(3));
   config.hard_limits = state.range(4) != 0;
   config.n_uavs = static_cast<int>(state.range(5));
   if (state.range(6) != 0) {
