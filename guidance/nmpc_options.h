@@ -67,9 +67,10 @@ constexpr const auto& enumNames(PhaseTerm) { return kPhaseTermNames; }
 constexpr const auto& enumNames(TerminalCost) { return kTerminalCostNames; }
 
 // The longest horizon, the one limit of NmpcOptions::validate() and of the scenario's
-// nmpc.horizon: the workspaces are sized for it at construction, and beyond 16 s of prediction
-// the guidance only adds solve time.
-inline constexpr int kMaxHorizon = 32;
+// nmpc.horizon: the workspaces are sized for it at construction. 64 steps (32 s at Ts = 0.5 s)
+// span a whole loop at the turn-rate bound (~31 s, issue 13); with the Riccati LM an iteration
+// there costs ~11 us, with the dense LM ~0.7 ms.
+inline constexpr int kMaxHorizon = 64;
 
 struct NmpcOptions {
   // --- Timing and horizon.
