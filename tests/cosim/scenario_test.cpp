@@ -243,8 +243,8 @@ TEST(Scenario, EveryKeyIsListedOnceWithItsDefaultRangeAndDoc) {
     EXPECT_FALSE(k.doc.empty()) << k.name << " has no doc";
   }
   const std::string table = scenarioKeyTable();
-  EXPECT_NE(table.find("| `nmpc.horizon` | 16 | [1, 32] | N |"), std::string::npos) << table;
-  EXPECT_NE(table.find("| `nmpc.solver` | lm | one of: paper, scaled_gradient, lm |"),
+  EXPECT_NE(table.find("| `nmpc.horizon` | 16 | [1, 64] | N |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| `nmpc.solver` | lm | one of: paper, scaled_gradient, lm, riccati |"),
             std::string::npos)
       << table;
   // A '|' in a doc is escaped, or it would split the Markdown cell.
