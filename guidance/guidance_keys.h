@@ -96,7 +96,7 @@ struct NmpcSection {
         {"horizon", &S::horizon, common::closed(1, kMaxHorizon), "N"},
         {"solver", &S::solver,
          "paper: eq. 53's gradient steps; scaled_gradient: the same in u/umax units; lm: "
-         "Levenberg-Marquardt"},
+         "Levenberg-Marquardt; riccati: the same LM steps, each by a Riccati recursion (O(N))"},
         {"prediction", &S::prediction,
          "euler: eq. 4 as printed; exact_lag: the speed and turn-rate lags integrated exactly"},
         {"phase_term", &S::phase_term,

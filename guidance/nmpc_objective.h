@@ -10,6 +10,7 @@
 #include "guidance/nmpc_options.h"
 #include "guidance/nmpc_problem.h"
 #include "guidance/prediction_model.h"
+#include "guidance/stage_model.h"
 
 namespace standoff::guidance {
 
@@ -31,6 +32,10 @@ class NmpcObjective {
   // from forward sensitivities dx_k/dU. g equals the adjoint gradient.
   double gaussNewton(const NmpcProblem& problem, const ControlSequence& controls,
                      Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian);
+  // J(U) and the same Gauss-Newton model left stage by stage (stage_model.h), in O(N); `stages`
+  // must be sized for this horizon.
+  double stageModel(const NmpcProblem& problem, const ControlSequence& controls,
+                    StageModel& stages);
 
   const StateTrajectory& trajectory() const { return trajectory_; }
 
@@ -40,6 +45,10 @@ class NmpcObjective {
   // Gauss-Newton curvature (2x2) when the pointers are non-null.
   double positionTerms(const NmpcProblem& problem, int k, Eigen::Vector2d* gradient,
                        Eigen::Matrix2d* curvature) const;
+  // Cost of the terminal cost-to-go at x_N (NmpcOptions::terminal_cost; 0 without one), with its
+  // gradient (added) and Gauss-Newton curvature (added) over the whole state when non-null.
+  double terminalTerms(const NmpcProblem& problem, Eigen::Matrix<double, 5, 1>* gradient,
+                       Eigen::Matrix<double, 5, 5>* curvature) const;
   // Cost of the control terms of u_k, with gradient and diagonal curvature when non-null.
   double controlTerms(const Control& u, Eigen::Vector2d* gradient,
                       Eigen::Vector2d* curvature) const;

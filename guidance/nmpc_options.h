@@ -13,6 +13,10 @@ enum class NmpcSolver {
   Paper,               // gradient iterations of eq. 53 on the raw gradient, step 0.3 shrunk by 0.8
   ScaledGradient,      // the same iterations with the step taken in u/umax units
   LevenbergMarquardt,  // Gauss-Newton/LM on the residual form, projected onto the box when hard
+  // The same LM iterations (same damping, box handling and stopping rules), but each step from a
+  // backward Riccati recursion over the stages instead of the dense 2N x 2N normal equations:
+  // O(N) per iteration instead of O(N^3). Same optimum as LevenbergMarquardt.
+  Riccati,
 };
 
 enum class Prediction {
@@ -28,12 +32,22 @@ enum class PhaseTerm {
   Angular,
 };
 
+// A cost-to-go beyond the horizon (issue 13): the horizon (8 s at the default N) is far shorter
+// than a loop at the turn-rate bound (~31 s), so the plan cannot see the value of turning round.
+enum class TerminalCost {
+  None,  // the paper's terminal standoff and phase terms only
+  // pt (1 - cos(psi_N - theta_N - pi/2)): the heading at the last predicted state against the
+  // counter-clockwise tangent of the orbit (theta_N the UAV's bearing from the target).
+  OrbitTangent,
+};
+
 // The names of the enums above, declared once: toString, the scenario keys and their parsing all
 // read these tables (common/enum_names.h).
 inline constexpr common::EnumName<NmpcSolver> kNmpcSolverNames[] = {
     {NmpcSolver::Paper, "paper"},
     {NmpcSolver::ScaledGradient, "scaled_gradient"},
     {NmpcSolver::LevenbergMarquardt, "lm"},
+    {NmpcSolver::Riccati, "riccati"},
 };
 inline constexpr common::EnumName<Prediction> kPredictionNames[] = {
     {Prediction::Euler, "euler"},
@@ -43,14 +57,20 @@ inline constexpr common::EnumName<PhaseTerm> kPhaseTermNames[] = {
     {PhaseTerm::Paper, "paper"},
     {PhaseTerm::Angular, "angular"},
 };
+inline constexpr common::EnumName<TerminalCost> kTerminalCostNames[] = {
+    {TerminalCost::None, "none"},
+    {TerminalCost::OrbitTangent, "orbit_tangent"},
+};
 constexpr const auto& enumNames(NmpcSolver) { return kNmpcSolverNames; }
 constexpr const auto& enumNames(Prediction) { return kPredictionNames; }
 constexpr const auto& enumNames(PhaseTerm) { return kPhaseTermNames; }
+constexpr const auto& enumNames(TerminalCost) { return kTerminalCostNames; }
 
 // The longest horizon, the one limit of NmpcOptions::validate() and of the scenario's
-// nmpc.horizon: the workspaces are sized for it at construction, and beyond 16 s of prediction
-// the guidance only adds solve time.
-inline constexpr int kMaxHorizon = 32;
+// nmpc.horizon: the workspaces are sized for it at construction. 64 steps (32 s at Ts = 0.5 s)
+// span a whole loop at the turn-rate bound (~31 s, issue 13); with the Riccati LM an iteration
+// there costs ~11 us, with the dense LM ~0.7 ms.
+inline constexpr int kMaxHorizon = 64;
 
 struct NmpcOptions {
   // --- Timing and horizon.
@@ -76,11 +96,13 @@ struct NmpcOptions {
   double mu_v = 1e3;   // speed-limit penalty
   double mu_w = 1e3;   // turn-rate-limit penalty
   double mu_c = 1e3;   // collision penalty
+  double pt = 5e4;     // terminal orbit-tangent weight (terminal_cost = OrbitTangent)
 
   // --- Model and solver.
   Prediction prediction = Prediction::ExactLag;
   PhaseTerm phase_term = PhaseTerm::Angular;  // measured: Paper traps a stationary-target orbit
   NmpcSolver solver = NmpcSolver::LevenbergMarquardt;
+  TerminalCost terminal_cost = TerminalCost::None;
   bool hard_limits = true;   // true: box constraints inside the solver, plan always feasible
   int max_iterations = 100;  // outer iterations per solve (each with its own step search)
   double tolerance = 1e-10;  // stop when an accepted step lowers J by less than tolerance * J
@@ -108,5 +130,8 @@ struct NmpcOptions {
 inline const char* toString(NmpcSolver solver) { return common::enumToString(solver); }
 inline const char* toString(Prediction prediction) { return common::enumToString(prediction); }
 inline const char* toString(PhaseTerm phase_term) { return common::enumToString(phase_term); }
+inline const char* toString(TerminalCost terminal_cost) {
+  return common::enumToString(terminal_cost);
+}
 
 }  // namespace standoff::guidance

@@ -20,6 +20,7 @@ TEST_P(NmpcAllocationTest, RepeatedSolvesAllocateNothing) {
     NmpcOptions options;
     options.solver = GetParam();
     options.hard_limits = hard;
+    options.terminal_cost = hard ? TerminalCost::OrbitTangent : TerminalCost::None;
     NmpcController controller(options);
     std::mt19937 rng(21);
     std::vector<RandomProblem> problems;
@@ -42,7 +43,7 @@ TEST_P(NmpcAllocationTest, RepeatedSolvesAllocateNothing) {
 
 INSTANTIATE_TEST_SUITE_P(AllSolvers, NmpcAllocationTest,
                          ::testing::Values(NmpcSolver::Paper, NmpcSolver::ScaledGradient,
-                                           NmpcSolver::LevenbergMarquardt));
+                                           NmpcSolver::LevenbergMarquardt, NmpcSolver::Riccati));
 
 TEST(NmpcAllocationCounterTest, CounterSeesAnEigenAllocation) {
   const long before = standoff::test::allocationCount();
