@@ -8,7 +8,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-add_compile_options(-Wall -Wextra)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+# CI (scripts/test) turns this on so that a new warning fails the build instead of scrolling by.
+option(STANDOFF_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+if(STANDOFF_WARNINGS_AS_ERRORS)
+  add_compile_options(-Werror)
+endif()
 # __FILE__ (in assertions) names files relative to the source tree: an installed binary must not
 # carry the path of the tree it was built from.
 add_compile_options(-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
