@@ -18,4 +18,4 @@ add_library(batch STATIC
 )
 add_library(standoff::batch ALIAS batch)
 target_include_directories(batch PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(batch PUBLIC common nlohmann_json::nlohmann_json PRIVATE cosim render)
+target_link_libraries(batch PUBLIC nlohmann_json::nlohmann_json PRIVATE common cosim render)

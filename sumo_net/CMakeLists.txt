@@ -20,7 +20,7 @@ add_library(sumo_net STATIC
   xml_text.cpp)
 add_library(standoff::sumo_net ALIAS sumo_net)
 target_include_directories(sumo_net PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sumo_net PUBLIC common Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 ZLIB::ZLIB)
+target_link_libraries(sumo_net PUBLIC Eigen3::Eigen PRIVATE common tinyxml2::tinyxml2 ZLIB::ZLIB)
 
 # Development tool: background trips for plain `sumo` (used by scripts/build-default-network --verify).
 add_executable(sumo_net_random_trips tools/random_trips_main.cpp)
