@@ -33,6 +33,7 @@ add_library(cosim STATIC
   traci_relay.cpp
   traci_server_check.cpp
   traci_source.cpp
+  tracker_registry.cpp
   trajectory_source.cpp
   uav_agent.cpp
 )

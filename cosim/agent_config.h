@@ -1,5 +1,6 @@
 #pragma once
 // The options of one UAV agent: its slot, its team, and the options of each module it runs.
+#include "cosim/tracker_model.h"
 #include "guidance/lvfg.h"
 #include "guidance/nmpc_options.h"
 #include "guidance/uav_model.h"
@@ -14,6 +15,7 @@ const char* lawName(Law law);
 
 struct AgentConfig {
   Law law = Law::Nmpc;
+  TrackerModel tracker = TrackerModel::Singer;  // the target estimator (cosim/tracker_registry.h)
   int id = 0;  // slot number; slots are numbered counter-clockwise round the circle
   int team_size = 2;
   int timeout_steps = 6;  // a partner silent for more control steps is taken as lost

@@ -20,7 +20,8 @@ void checkFinite(const Team& team, const TargetTruth& truth) {
     if (team.lost(i)) continue;
     const UavAgent& a = team.agent(i);
     if (!a.state().allFinite()) what = "the aircraft state";
-    if (a.ekf().initialised() && !a.ekf().state().allFinite()) what = "the target estimate";
+    const tracking::TargetTracker& tracker = a.tracker();
+    if (tracker.hasTrack() && !tracker.localTrack().x.allFinite()) what = "the target estimate";
     uav = i;
   }
   if (what)
@@ -45,8 +46,9 @@ void fillSamples(const Team& team, const std::vector<AgentDecision>& decisions,
     u.command = d.command;
     u.flown = d.flown;
     u.fused_estimate = tracking::positionOf(d.fused.x);
-    u.own_estimate = tracking::positionOf(a.ekf().state());
-    u.has_estimate = d.has_estimate && a.ekf().initialised();
+    const tracking::TargetTracker& tracker = a.tracker();
+    u.own_estimate = tracking::positionOf(tracker.localTrack().x);
+    u.has_estimate = d.has_estimate && tracker.hasTrack();
     u.solve_us = d.solve_us;
     u.converged = d.converged();
     u.lost = team.lost(i);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cosim/law_registry.h"
+#include "cosim/tracker_registry.h"
 
 namespace standoff::cosim {
 namespace {
@@ -30,7 +31,7 @@ UavAgent::UavAgent(const AgentConfig& config, const guidance::UavState& initial,
     : config_(config),
       state_(initial),
       radar_(config.radar, radar_seed),
-      tracker_(config.ekf, config.team_size - 1),
+      tracker_(makeTargetTracker(config)),
       law_(makeGuidanceLaw(config)),
       latest_(config.team_size, presizedMessage(config.nmpc.horizon)),
       has_latest_(config.team_size, 0),
@@ -41,7 +42,7 @@ UavAgent::UavAgent(const AgentConfig& config, const guidance::UavState& initial,
 void UavAgent::sense(const Eigen::Vector2d& target_true) {
   const Eigen::Vector2d own(state_(guidance::kX), state_(guidance::kY));
   const std::optional<tracking::Measurement> z = radar_.sample(target_true, own);
-  measured_ = tracker_.step(z, own, radar_.noiseCovariance());
+  measured_ = tracker_->step(z, own, radar_.noiseCovariance());
   last_range_.reset();
   if (z) last_range_ = z->range_m;
 }
@@ -51,8 +52,8 @@ void UavAgent::writeMessage(int step, AgentMessage& out) const {
   out.sent_step = step;
   out.state = state_;
   out.plan = law_->plan();
-  out.has_track = tracker_.hasTrack();
-  if (out.has_track) out.track = tracker_.localTrack();
+  out.has_track = tracker_->hasTrack();
+  if (out.has_track) out.track = tracker_->localTrack();
 }
 
 void UavAgent::receive(const std::vector<const AgentMessage*>& messages) {
@@ -74,20 +75,20 @@ AgentDecision UavAgent::decide(int step) {
   view_.update(step);
   for (int j = 0; j < config_.team_size; ++j) heard_[j] = heard(j) ? &latest_[j] : nullptr;
   // Fusion: own track with what the partners still heard last said about theirs.
-  tracker_.clearPartners();
+  tracker_->clearPartners();
   if (config_.fusion)
     for (const AgentMessage* m : heard_)
-      if (m && m->has_track) tracker_.addPartner(m->track, step - m->sent_step);
+      if (m && m->has_track) tracker_->addPartner(m->track, step - m->sent_step);
 
   AgentDecision d;
-  d.has_estimate = tracker_.fuse(d.fused);
+  d.has_estimate = tracker_->fuse(d.fused);
 
   if (!d.has_estimate) {
     // Nothing known of the target yet: hold a nominal orbit until a detection arrives.
     d.command = Control(config_.limits.v0, config_.limits.v0 / config_.nmpc.rd);
   } else {
     const auto start = std::chrono::steady_clock::now();
-    tracker_.predictPositions(d.fused.x, target_positions_);
+    tracker_->predictPositions(d.fused.x, target_positions_);
     const LawOutput out = law_->decide({step, state_, d.fused, target_positions_, view_, heard_});
     d.command = out.command;
     d.iterations = out.iterations;

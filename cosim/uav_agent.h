@@ -12,9 +12,8 @@
 #include "cosim/link.h"
 #include "cosim/team_view.h"
 #include "guidance/uav_model.h"
-#include "tracking/ekf.h"
-#include "tracking/ekf_tracker.h"
 #include "tracking/radar.h"
+#include "tracking/target_tracker.h"
 
 namespace standoff::cosim {
 
@@ -37,7 +36,7 @@ class UavAgent {
  public:
   UavAgent(const AgentConfig& config, const guidance::UavState& initial, uint64_t radar_seed);
 
-  // Radar sample of the true target and the EKF cycle (predict, then update if detected).
+  // Radar sample of the true target and the estimator's cycle (predict, then update if detected).
   void sense(const Eigen::Vector2d& target_true);
   // What this agent sends at `step` (its state, its last plan, its local track), into `out`; no
   // allocation once out's plan has the horizon's size.
@@ -50,9 +49,8 @@ class UavAgent {
   void fly(const guidance::Control& flown);
 
   const guidance::UavState& state() const { return state_; }
-  const tracking::Ekf& ekf() const { return tracker_.ekf(); }
-  // The target estimator (EKF, fusion, prediction) as decide() uses it.
-  const tracking::TargetTracker& tracker() const { return tracker_; }
+  // The target estimator (local track, fusion, prediction) as decide() uses it.
+  const tracking::TargetTracker& tracker() const { return *tracker_; }
   bool measuredThisStep() const { return measured_; }
   std::optional<double> lastRange() const { return last_range_; }
   int id() const { return config_.id; }
@@ -66,9 +64,8 @@ class UavAgent {
   AgentConfig config_;
   guidance::UavState state_;
   tracking::Radar radar_;
-  // Used only through the TargetTracker interface; a concrete EkfTracker because ekf() (read by
-  // the chase loop) must stay until that loop reads tracker() instead.
-  tracking::EkfTracker tracker_;
+  // The estimator config.tracker names, from the registry (cosim/tracker_registry.h).
+  std::unique_ptr<tracking::TargetTracker> tracker_;
   std::unique_ptr<GuidanceLaw> law_;
   std::vector<AgentMessage> latest_;  // by sender, the newest message; valid where has_latest_
   std::vector<char> has_latest_;

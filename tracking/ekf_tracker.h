@@ -18,12 +18,14 @@ class EkfTracker : public TargetTracker {
             const Eigen::Matrix2d& R) override;
   bool hasTrack() const override { return ekf_.initialised(); }
   Track localTrack() const override { return ekf_.track(); }
+  double lastNis() const override { return ekf_.lastNis(); }
   void clearPartners() override { partners_.clear(); }
   void addPartner(const Track& track, int age_steps) override;
   bool fuse(Track& fused) const override;
   void predictPositions(const TargetVector& x,
                         Eigen::Ref<Eigen::Matrix2Xd> positions) const override;
 
+  // The filter itself, for its own tests; the agent sees only the TargetTracker interface.
   const Ekf& ekf() const { return ekf_; }
 
  private:

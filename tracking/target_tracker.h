@@ -21,8 +21,11 @@ class TargetTracker {
                     const Eigen::Matrix2d& R) = 0;
   // True once the local estimate exists (from this agent's own radar).
   virtual bool hasTrack() const = 0;
-  // The local (unfused) track, for the partners.
+  // The local (unfused) track, for the partners. Meaningful only once hasTrack().
   virtual Track localTrack() const = 0;
+  // The normalised innovation squared of the last radar return tested against the local track
+  // (for consistency checks); NaN before the first one, or for an estimator without innovations.
+  virtual double lastNis() const = 0;
 
   // One fusion per control step: clearPartners(), addPartner() for each partner's track as it
   // arrived, age_steps old, then fuse(). Must not allocate.

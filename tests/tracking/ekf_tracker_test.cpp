@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tracking/radar.h"
 #include "tracking/target_prediction.h"
 #include "tracking/track_fusion.h"
@@ -90,6 +92,18 @@ TEST(EkfTracker, SeveralPartnersAreFusedByCovarianceIntersection) {
   tracker.clearPartners();
   ASSERT_TRUE(tracker.fuse(fused));
   EXPECT_EQ(fused.x, tracker.localTrack().x);
+}
+
+TEST(EkfTracker, ReportsTheNisOfItsFiltersLastUpdate) {
+  EkfTracker tracker(EkfOptions{}, 1);
+  Radar radar(RadarOptions{}, 5);
+  EXPECT_TRUE(std::isnan(tracker.lastNis()));
+  tracker.step(radar.sample(kTarget, kUav), kUav, radar.noiseCovariance());
+  EXPECT_TRUE(std::isnan(tracker.lastNis()));  // the first return starts the track: no innovation
+  tracker.step(radar.sample(kTarget, kUav), kUav, radar.noiseCovariance());
+  EXPECT_TRUE(std::isfinite(tracker.lastNis()));
+  EXPECT_GE(tracker.lastNis(), 0.0);
+  EXPECT_EQ(tracker.lastNis(), tracker.ekf().lastNis());
 }
 
 TEST(EkfTracker, PredictsWithTheSingerModel) {
