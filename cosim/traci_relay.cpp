@@ -13,8 +13,10 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -98,6 +100,178 @@ int connectWithTimeout(const std::string& host, int port, double timeout_s) {
 
 std::string bytesText(uint32_t n) { return std::to_string(n) + " bytes"; }
 
+std::chrono::milliseconds durationMs(double seconds) {
+  return std::chrono::milliseconds(static_cast<long long>(seconds * 1000));
+}
+
+bool readable(const pollfd& p) { return p.revents & (POLLIN | POLLHUP | POLLERR); }
+
+// Cuts the server's byte stream into TraCI messages (a 4-byte big-endian length that counts
+// itself, then the body) and refuses a length libtraci would choke on, before libtraci sees it.
+// A message may arrive split anywhere, even inside its length prefix, so the state carries over
+// from one chunk to the next.
+class AnswerFraming {
+ public:
+  explicit AnswerFraming(uint32_t max_message_bytes) : max_message_bytes_(max_message_bytes) {}
+
+  // Appends to `out` the bytes of data[0, n) that passed; returns why the first bad message is
+  // refused ("" when all passed). The bytes before a bad message are in `out`.
+  std::string pass(const char* data, size_t n, std::string& out) {
+    size_t at = 0;
+    while (at < n) {
+      if (body_remaining_ == 0) {
+        header_[header_bytes_++] = data[at++];
+        if (header_bytes_ < 4) continue;
+        header_bytes_ = 0;
+        const uint32_t length = announcedLength();
+        if (std::string bad = refusal(length); !bad.empty()) return bad;
+        out.append(header_, 4);
+        body_remaining_ = length - 4;
+        continue;
+      }
+      const size_t chunk = static_cast<size_t>(std::min<uint64_t>(body_remaining_, n - at));
+      out.append(data + at, chunk);
+      at += chunk;
+      body_remaining_ -= chunk;
+    }
+    return "";
+  }
+
+  // True when the bytes passed so far end exactly where a message ends.
+  bool atMessageBoundary() const { return body_remaining_ == 0 && header_bytes_ == 0; }
+
+ private:
+  uint32_t announcedLength() const {
+    uint32_t length = 0;
+    for (char c : header_) length = (length << 8) | static_cast<unsigned char>(c);
+    return length;
+  }
+
+  std::string refusal(uint32_t length) const {
+    if (length == 0) return "received a zero-length TraCI message";
+    if (length < kSmallestAnswerBytes)
+      return "received a TraCI message of " + bytesText(length) + ", shorter than any valid answer";
+    if (length > max_message_bytes_)
+      return "announced a TraCI message of " + bytesText(length) + ", more than the " +
+             std::to_string(max_message_bytes_ >> 20) + " MiB limit";
+    return "";
+  }
+
+  uint32_t max_message_bytes_;
+  char header_[4] = {};
+  size_t header_bytes_ = 0;      // of the current message's length prefix
+  uint64_t body_remaining_ = 0;  // of the current message, after its prefix
+};
+
+// Why an exchange ended: a failure to report, or quietly ("": stopped, or libtraci hung up).
+struct Ending {
+  std::string failure;
+  bool misbehaved = false;        // the server broke the protocol or ignored the handshake
+  bool answer_timed_out = false;  // the server left a request unanswered past answer_timeout_s
+};
+
+// Forwards bytes both ways between libtraci (client) and the server until one side ends, the
+// server misbehaves or goes silent, or the wake pipe stops it.
+class Exchange {
+ public:
+  Exchange(int client_fd, int server_fd, int wake_fd, const TraciRelayLimits& limits)
+      : limits_(limits),
+        framing_(limits.max_message_bytes),
+        buffer_(64 * 1024),
+        polled_{{client_fd, POLLIN, 0}, {server_fd, POLLIN, 0}, {wake_fd, POLLIN, 0}} {}
+
+  Ending run() {
+    while (true) {
+      const int ready = ::poll(polled_, 3, pollTimeoutMs());
+      if (ready < 0 && errno == EINTR) continue;
+      if (ready < 0) return {std::string("relay poll failed: ") + std::strerror(errno)};
+      if (polled_[kWake].revents & POLLIN) return {};
+      if (ready == 0) return silence();
+      if (readable(polled_[kClient]))
+        if (std::optional<Ending> end = relayRequest()) return *end;
+      if (readable(polled_[kServer]))
+        if (std::optional<Ending> end = relayAnswer()) return *end;
+    }
+  }
+
+ private:
+  enum Polled { kClient, kServer, kWake };
+
+  int clientFd() const { return polled_[kClient].fd; }
+  int serverFd() const { return polled_[kServer].fd; }
+
+  // libtraci is synchronous: after it sends a request it waits for the whole answer. While it
+  // waits, the server must send something before answer_deadline_ (the handshake has its own
+  // limit); otherwise the poll may wait forever.
+  int pollTimeoutMs() const {
+    const bool bounded = waiting_ && (!answered_ || limits_.answer_timeout_s > 0);
+    return bounded ? pollMs(answer_deadline_) : -1;
+  }
+
+  // The poll timed out while libtraci waited for an answer.
+  Ending silence() const {
+    char text[128];
+    if (!answered_) {
+      std::snprintf(text, sizeof text, "no answer from a SUMO server within %g s",
+                    limits_.first_answer_timeout_s);
+      return {text, true};
+    }
+    std::snprintf(text, sizeof text, "the server stopped answering: no answer within %g s",
+                  limits_.answer_timeout_s);
+    return {text, false, true};
+  }
+
+  // libtraci -> server, unchecked: libtraci is ours. Starts the answer clock of a new request.
+  std::optional<Ending> relayRequest() {
+    const ssize_t n = ::recv(clientFd(), buffer_.data(), buffer_.size(), 0);
+    if (n <= 0) {
+      // libtraci closed its side: pass the end on to the server and stop.
+      ::shutdown(serverFd(), SHUT_WR);
+      return Ending{};
+    }
+    if (!waiting_) {
+      waiting_ = true;
+      answer_deadline_ = Clock::now() + durationMs(answered_ ? limits_.answer_timeout_s
+                                                             : limits_.first_answer_timeout_s);
+    }
+    if (!sendAll(serverFd(), buffer_.data(), static_cast<size_t>(n)))
+      return Ending{"the server closed the connection"};
+    return std::nullopt;
+  }
+
+  // Server -> libtraci, each message's length checked by the framing.
+  std::optional<Ending> relayAnswer() {
+    const ssize_t got = ::recv(serverFd(), buffer_.data(), buffer_.size(), 0);
+    if (got <= 0)
+      return answered_
+                 ? Ending{"the server closed the connection"}
+                 : Ending{"the peer closed the connection without answering the handshake", true};
+    answered_ = true;
+    // A slow answer that keeps arriving is not a silent server: each chunk renews the limit.
+    answer_deadline_ = Clock::now() + durationMs(limits_.answer_timeout_s);
+    // What passed the checks goes to libtraci in one write: a header sent apart from its body
+    // would wake libtraci twice per message.
+    std::string out;
+    out.reserve(static_cast<size_t>(got) + 4);
+    const std::string bad = framing_.pass(buffer_.data(), static_cast<size_t>(got), out);
+    if (!bad.empty()) {
+      sendAll(clientFd(), out.data(), out.size());
+      return Ending{bad, true};
+    }
+    if (!sendAll(clientFd(), out.data(), out.size())) return Ending{};
+    if (framing_.atMessageBoundary()) waiting_ = false;  // the answer is complete
+    return std::nullopt;
+  }
+
+  const TraciRelayLimits& limits_;
+  AnswerFraming framing_;
+  std::vector<char> buffer_;
+  pollfd polled_[3];
+  bool answered_ = false;  // the server has sent at least one byte
+  bool waiting_ = false;   // from a request until the server's bytes end on a message boundary
+  Clock::time_point answer_deadline_{};
+};
+
 }  // namespace
 
 TraciRelay::TraciRelay(const std::string& host, int port, TraciRelayLimits limits)
@@ -167,102 +341,9 @@ void TraciRelay::run() {
 }
 
 void TraciRelay::forward() {
-  std::vector<char> buffer(64 * 1024);
-  char header[4];
-  size_t header_bytes = 0;      // of the current server message's length prefix
-  uint64_t body_remaining = 0;  // of the current server message, after its prefix
-  bool answered = false;        // the server has sent at least one byte
-  // libtraci is synchronous: after it sends a request it waits for the whole answer. `waiting`
-  // is true from a request until the server's bytes end on a message boundary; while it is, the
-  // server must send something before `answer_deadline` (the handshake has its own limit).
-  bool waiting = false;
-  Clock::time_point answer_deadline{};
-  const auto timeoutMs = [](double s) {
-    return std::chrono::milliseconds(static_cast<long long>(s * 1000));
-  };
-  pollfd p[3] = {{client_fd_, POLLIN, 0}, {server_fd_, POLLIN, 0}, {wake_fds_[0], POLLIN, 0}};
-  while (true) {
-    const bool bounded = waiting && (!answered || limits_.answer_timeout_s > 0);
-    const int ready = ::poll(p, 3, bounded ? pollMs(answer_deadline) : -1);
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready < 0) return fail(std::string("relay poll failed: ") + std::strerror(errno), false);
-    if (p[2].revents & POLLIN) return;
-    if (ready == 0) {
-      char text[128];
-      if (!answered) {
-        std::snprintf(text, sizeof text, "no answer from a SUMO server within %g s",
-                      limits_.first_answer_timeout_s);
-        return fail(text, true);
-      }
-      std::snprintf(text, sizeof text, "the server stopped answering: no answer within %g s",
-                    limits_.answer_timeout_s);
-      answer_timed_out_ = true;
-      return fail(text, false);
-    }
-    if (p[0].revents & (POLLIN | POLLHUP | POLLERR)) {
-      const ssize_t n = ::recv(client_fd_, buffer.data(), buffer.size(), 0);
-      if (n <= 0) {
-        // libtraci closed its side: pass the end on to the server and stop.
-        ::shutdown(server_fd_, SHUT_WR);
-        p[0].fd = -1;
-        return;
-      }
-      if (!waiting) {
-        waiting = true;
-        answer_deadline = Clock::now() + timeoutMs(answered ? limits_.answer_timeout_s
-                                                            : limits_.first_answer_timeout_s);
-      }
-      if (!sendAll(server_fd_, buffer.data(), static_cast<size_t>(n)))
-        return fail("the server closed the connection", false);
-    }
-    if (p[1].revents & (POLLIN | POLLHUP | POLLERR)) {
-      const ssize_t got = ::recv(server_fd_, buffer.data(), buffer.size(), 0);
-      if (got <= 0)
-        return fail(answered ? "the server closed the connection"
-                             : "the peer closed the connection without answering the handshake",
-                    !answered);
-      answered = true;
-      // A slow answer that keeps arriving is not a silent server: each chunk renews the limit.
-      answer_deadline = Clock::now() + timeoutMs(limits_.answer_timeout_s);
-      // What passed the checks goes to libtraci in one write: a header sent apart from its body
-      // would wake libtraci twice per message.
-      std::string out;
-      out.reserve(static_cast<size_t>(got) + 4);
-      size_t at = 0;
-      const size_t n = static_cast<size_t>(got);
-      while (at < n) {
-        if (body_remaining == 0) {
-          header[header_bytes++] = buffer[at++];
-          if (header_bytes < 4) continue;
-          header_bytes = 0;
-          uint32_t length = 0;
-          for (char c : header) length = (length << 8) | static_cast<unsigned char>(c);
-          std::string bad;
-          if (length == 0)
-            bad = "received a zero-length TraCI message";
-          else if (length < kSmallestAnswerBytes)
-            bad = "received a TraCI message of " + bytesText(length) +
-                  ", shorter than any valid answer";
-          else if (length > limits_.max_message_bytes)
-            bad = "announced a TraCI message of " + bytesText(length) + ", more than the " +
-                  std::to_string(limits_.max_message_bytes >> 20) + " MiB limit";
-          if (!bad.empty()) {
-            sendAll(client_fd_, out.data(), out.size());
-            return fail(bad, true);
-          }
-          out.append(header, 4);
-          body_remaining = length - 4;
-          continue;
-        }
-        const size_t chunk = static_cast<size_t>(std::min<uint64_t>(body_remaining, n - at));
-        out.append(buffer.data() + at, chunk);
-        at += chunk;
-        body_remaining -= chunk;
-      }
-      if (!sendAll(client_fd_, out.data(), out.size())) return;
-      if (body_remaining == 0 && header_bytes == 0) waiting = false;  // the answer is complete
-    }
-  }
+  const Ending end = Exchange(client_fd_, server_fd_, wake_fds_[0], limits_).run();
+  if (end.answer_timed_out) answer_timed_out_ = true;
+  if (!end.failure.empty()) fail(end.failure, end.misbehaved);
 }
 
 }  // namespace standoff::cosim
