@@ -69,10 +69,10 @@ INSTANTIATE_TEST_SUITE_P(LawsAndTeams, TeamAllocationTest,
                                            TeamCase{Law::Lvfg, 2}, TeamCase{Law::Lvfg, 3},
                                            TeamCase{Law::Nmpc, 3, true},
                                            TeamCase{Law::Lvfg, 3, true}),
-                         [](const auto& info) {
-                           return std::string(lawName(info.param.law)) +
-                                  std::to_string(info.param.uavs) +
-                                  (info.param.fault ? "WithFault" : "");
+                         [](const auto& test_case) {  // not `info`: gtest's own parameter
+                           return std::string(lawName(test_case.param.law)) +
+                                  std::to_string(test_case.param.uavs) +
+                                  (test_case.param.fault ? "WithFault" : "");
                          });
 
 TEST(TeamAllocationCounter, SeesAnEigenAllocation) {

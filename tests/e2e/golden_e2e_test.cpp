@@ -108,8 +108,9 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, Golden,
                          testing::Values(GoldenCase{"default", 1}, GoldenCase{"default", 2},
                                          GoldenCase{"default", 3}, GoldenCase{"paper", 1},
                                          GoldenCase{"paper", 2}, GoldenCase{"paper", 3}),
-                         [](const auto& info) {
-                           return info.param.scenario + "_seed" + std::to_string(info.param.seed);
+                         [](const auto& test_case) {  // not `info`: gtest's own parameter
+                           return test_case.param.scenario + "_seed" +
+                                  std::to_string(test_case.param.seed);
                          });
 
 }  // namespace
