@@ -3,6 +3,7 @@
 // and its partners' tracks; it answers with the local track to send, the fused track to guide
 // on, and that track predicted over the horizon. EkfTracker (the paper's EKF, track fusion and
 // Singer prediction) is one estimator; another is one new class behind this interface.
+#include <limits>
 #include <optional>
 
 #include <Eigen/Core>
@@ -24,8 +25,9 @@ class TargetTracker {
   // The local (unfused) track, for the partners. Meaningful only once hasTrack().
   virtual Track localTrack() const = 0;
   // The normalised innovation squared of the last radar return tested against the local track
-  // (for consistency checks); NaN before the first one, or for an estimator without innovations.
-  virtual double lastNis() const = 0;
+  // (for consistency checks); NaN before the first one, and for an estimator without a single
+  // innovation to report (the default).
+  virtual double lastNis() const { return std::numeric_limits<double>::quiet_NaN(); }
 
   // One fusion per control step: clearPartners(), addPartner() for each partner's track as it
   // arrived, age_steps old, then fuse(). Must not allocate.
