@@ -7,6 +7,7 @@
 #include "cosim/closed_loop.h"
 #include "cosim/placement.h"
 #include "cosim/team.h"
+#include "tracking/ekf_tracker.h"
 #include "tracking/target_prediction.h"
 
 namespace standoff::cosim {
@@ -34,9 +35,11 @@ TEST(FusedTrackSampler, PredictsTheFusedTrackTheGuidanceUsedAtEachHorizon) {
 
   ASSERT_TRUE(decisions[0].has_estimate);
   const tracking::Track& fused = decisions[0].fused;
-  // An independent prediction of the same track by the EKF's own transition, 8 s ahead.
+  // An independent prediction of the same track by the EKF's own transition, 8 s ahead (the
+  // default scenario's tracker is the singer model, an EkfTracker).
+  const auto& ekf_tracker = dynamic_cast<const tracking::EkfTracker&>(team.agent(0).tracker());
   const std::vector<Eigen::Vector2d> expected =
-      tracking::predictTargetPositions(fused.x, team.agent(0).ekf().transition(), 16);
+      tracking::predictTargetPositions(fused.x, ekf_tracker.ekf().transition(), 16);
   EXPECT_TRUE(tracks[0].predicted[0].isApprox(expected[4]));   // 2 s = 4 periods of 0.5 s
   EXPECT_TRUE(tracks[0].predicted[1].isApprox(expected[8]));   // 4 s
   EXPECT_TRUE(tracks[0].predicted[2].isApprox(expected[16]));  // 8 s
