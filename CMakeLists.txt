@@ -37,8 +37,10 @@ endforeach()
 
 # Modules: dependencies point one way (tracking, guidance <- cosim -> render; sumo_net used by both;
 # batch runs `standoff run` as processes and needs only common, render's script runner and cosim's
-# seed streams; common is the leaf every module may use).
+# seed streams; common is the leaf every module may use, options the header-only key declarations
+# that tracking and guidance build their scenario sections with).
 add_subdirectory(common)
+add_subdirectory(options)
 add_subdirectory(record)
 add_subdirectory(tracking)
 add_subdirectory(guidance)
@@ -53,15 +55,12 @@ add_subdirectory(app)
 # find_package(standoff) and link standoff::tracking / standoff::guidance.
 install(TARGETS standoff RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${STANDOFF_RESOURCES} DESTINATION ${CMAKE_INSTALL_DATADIR}/standoff)
-install(TARGETS tracking guidance EXPORT standoffTargets
+install(TARGETS tracking guidance options EXPORT standoffTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(module tracking guidance)
+foreach(module tracking guidance options)
   install(DIRECTORY ${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/standoff/${module}
           FILES_MATCHING PATTERN "*.h")
 endforeach()
-# The header-only key helpers of common/ that the tracking and guidance headers include.
-install(FILES common/option_error.h common/enum_names.h common/option_keys.h
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/standoff/common)
 install(EXPORT standoffTargets NAMESPACE standoff::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/standoff)
 include(CMakePackageConfigHelpers)

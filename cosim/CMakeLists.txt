@@ -42,7 +42,7 @@ add_library(cosim STATIC
 add_library(standoff::cosim ALIAS cosim)
 target_include_directories(cosim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${SUMO_INCLUDE_DIR} ${TINYXML2_INCLUDE_DIR})
 target_link_libraries(cosim
-  PUBLIC common record tracking guidance sumo_net nlohmann_json::nlohmann_json Eigen3::Eigen
+  PUBLIC common options record tracking guidance sumo_net nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE yaml-cpp Threads::Threads ${SUMO_LIBSUMO} ${SUMO_LIBTRACI} ${TINYXML2_LIBRARY})
 target_compile_definitions(cosim PRIVATE
   STANDOFF_VERSION="${PROJECT_VERSION}")

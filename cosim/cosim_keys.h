@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "common/option_keys.h"
+#include "options/option_keys.h"
 
 namespace standoff::cosim {
 
@@ -18,13 +18,13 @@ struct ControlSection {
   double sumo_step_s = 0.1;  // SUMO step length, s
   double warmup_s = 60;      // metrics ignore control steps with t < warmup_s
 
-  static const std::vector<common::Key<ControlSection>>& keys() {
+  static const std::vector<options::Key<ControlSection>>& keys() {
     using S = ControlSection;
-    static const std::vector<common::Key<S>> k = {
-        {"Ts", &S::Ts, common::leftOpen(0, 10), "control and radar period, s"},
-        {"sumo_step_s", &S::sumo_step_s, common::leftOpen(0, 1),
+    static const std::vector<options::Key<S>> k = {
+        {"Ts", &S::Ts, options::leftOpen(0, 10), "control and radar period, s"},
+        {"sumo_step_s", &S::sumo_step_s, options::leftOpen(0, 1),
          "SUMO step, s; a whole number of milliseconds (SUMO's clock resolution)"},
-        {"warmup_s", &S::warmup_s, common::atLeast(0), "metrics start at t >= warmup_s"},
+        {"warmup_s", &S::warmup_s, options::atLeast(0), "metrics start at t >= warmup_s"},
     };
     return k;
   }
@@ -32,17 +32,17 @@ struct ControlSection {
   // that is not a whole number of ms would make SUMO's clock and ours drift apart. With both the
   // step and Ts whole ms, Ts / step is an exact integer and every clock is an integer step count.
   void validate() const {
-    common::checkRanges(*this);
+    options::checkRanges(*this);
     const double step_ms = sumo_step_s * 1000.0;
     if (std::fabs(step_ms - std::round(step_ms)) > 1e-6 * std::max(1.0, step_ms) ||
         std::round(step_ms) < 1)
-      throw common::OptionError("'control.sumo_step_s' = " + common::formatNumber(sumo_step_s) +
+      throw options::OptionError("'control.sumo_step_s' = " + options::formatNumber(sumo_step_s) +
                                 " is not a whole number of milliseconds (SUMO's time resolution)");
     const double ts_ms = Ts * 1000.0;
     if (std::fabs(ts_ms - std::round(ts_ms)) > 1e-6 * std::max(1.0, ts_ms) ||
         static_cast<long long>(std::round(ts_ms)) % static_cast<long long>(std::round(step_ms)) !=
             0)
-      throw common::OptionError("'control.Ts' must be a whole multiple of control.sumo_step_s");
+      throw options::OptionError("'control.Ts' must be a whole multiple of control.sumo_step_s");
   }
 };
 
@@ -52,16 +52,16 @@ struct FaultSection {
   int uav = -1;     // slot index; -1 = no fault
   double at_s = 0;  // seconds since the target departed (the time base of the metrics)
 
-  static const std::vector<common::Key<FaultSection>>& keys() {
+  static const std::vector<options::Key<FaultSection>>& keys() {
     using S = FaultSection;
-    static const std::vector<common::Key<S>> k = {
-        {"uav", &S::uav, common::closed(-1, 15), "slot lost; -1 = none"},
-        {"at_s", &S::at_s, common::atLeast(0),
+    static const std::vector<options::Key<S>> k = {
+        {"uav", &S::uav, options::closed(-1, 15), "slot lost; -1 = none"},
+        {"at_s", &S::at_s, options::atLeast(0),
          "s since the target departed; after the run's end: never"},
     };
     return k;
   }
-  void validate() const { common::checkRanges(*this); }
+  void validate() const { options::checkRanges(*this); }
 };
 
 // Traffic.
@@ -73,11 +73,11 @@ struct TrafficSection {
   bool target_continuous = true;     // a random target gets new destinations until the end
   double time_to_teleport_s = 300;   // SUMO --time-to-teleport
 
-  static const std::vector<common::Key<TrafficSection>>& keys() {
+  static const std::vector<options::Key<TrafficSection>>& keys() {
     using S = TrafficSection;
-    using common::closed;
-    static const std::vector<common::Key<S>> k = {
-        {"period_s", &S::period_s, common::atLeast(0),
+    using options::closed;
+    static const std::vector<options::Key<S>> k = {
+        {"period_s", &S::period_s, options::atLeast(0),
          "0 = no background traffic; at most 1e6 trips per run"},
         // Upper bounds: SUMO steps through the whole warm-up, and the teleport time is passed to
         // SUMO as an int; neither may be unbounded.
@@ -90,7 +90,7 @@ struct TrafficSection {
     };
     return k;
   }
-  void validate() const { common::checkRanges(*this); }
+  void validate() const { options::checkRanges(*this); }
 };
 
 }  // namespace standoff::cosim

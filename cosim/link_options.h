@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "common/option_keys.h"
+#include "options/option_keys.h"
 
 namespace standoff::cosim {
 
@@ -21,10 +21,10 @@ struct LinkOptions {
   // view), not by the Link, which carries what it is given.
   int timeout_steps = 6;
 
-  static const std::vector<common::Key<LinkOptions>>& keys() {
+  static const std::vector<options::Key<LinkOptions>>& keys() {
     using S = LinkOptions;
-    using common::closed;
-    static const std::vector<common::Key<S>> k = {
+    using options::closed;
+    static const std::vector<options::Key<S>> k = {
         {"delay_steps", &S::delay_steps, closed(0, 1000), "control steps a message takes"},
         {"loss_probability", &S::loss_probability, closed(0, 1),
          "long-run fraction of messages lost"},
@@ -34,18 +34,18 @@ struct LinkOptions {
     return k;
   }
   void validate() const {
-    common::checkRanges(*this);
+    options::checkRanges(*this);
     if (timeout_steps <= delay_steps)
-      throw common::OptionError(
+      throw options::OptionError(
           "'link.timeout_steps' must exceed link.delay_steps (else every partner would always "
           "look lost)");
     // Gilbert-Elliott: a burst ends with probability 1/L per step, so it lasts at least one step,
     // and the loss fraction p needs P(good -> bad) = p / ((1 - p) L) <= 1.
     const double L = burst_length;
     if (L > 0 && L < 1)
-      throw common::OptionError("'link.burst_length' must be 0 or at least 1 step");
+      throw options::OptionError("'link.burst_length' must be 0 or at least 1 step");
     if (L > 0 && loss_probability > L / (L + 1))
-      throw common::OptionError(
+      throw options::OptionError(
           "'link.burst_length' is too short for link.loss_probability (needs loss_probability <= "
           "L / (L + 1))");
   }

@@ -3,7 +3,7 @@
 // declared once (common/option_keys.h).
 #include <vector>
 
-#include "common/option_keys.h"
+#include "options/option_keys.h"
 
 namespace standoff::cosim {
 
@@ -14,20 +14,20 @@ struct PlacementOptions {
   double max_range_factor = 2.2;  // x rd
   double min_phase_gap_deg = 60;  // between any two UAVs
 
-  static const std::vector<common::Key<PlacementOptions>>& keys() {
+  static const std::vector<options::Key<PlacementOptions>>& keys() {
     using S = PlacementOptions;
-    static const std::vector<common::Key<S>> k = {
-        {"min_range_factor", &S::min_range_factor, common::leftOpen(0, 100), "x standoff.rd"},
-        {"max_range_factor", &S::max_range_factor, common::leftOpen(0, 100), "x standoff.rd"},
-        {"min_phase_gap_deg", &S::min_phase_gap_deg, common::closed(0, 180),
+    static const std::vector<options::Key<S>> k = {
+        {"min_range_factor", &S::min_range_factor, options::leftOpen(0, 100), "x standoff.rd"},
+        {"max_range_factor", &S::max_range_factor, options::leftOpen(0, 100), "x standoff.rd"},
+        {"min_phase_gap_deg", &S::min_phase_gap_deg, options::closed(0, 180),
          "between any two UAVs, deg"},
     };
     return k;
   }
   void validate() const {
-    common::checkRanges(*this);
+    options::checkRanges(*this);
     if (max_range_factor < min_range_factor)
-      throw common::OptionError("'placement.max_range_factor' is below placement.min_range_factor");
+      throw options::OptionError("'placement.max_range_factor' is below placement.min_range_factor");
   }
 };
 

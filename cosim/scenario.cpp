@@ -15,8 +15,8 @@
 namespace standoff::cosim {
 namespace {
 
-using common::formatNumber;
-using common::Key;
+using options::formatNumber;
+using options::Key;
 
 // Calls visit(keys) for the scenario's own keys and then each section: the one traversal behind
 // the reader, --set, the writer, the checks and the listing.
@@ -41,7 +41,7 @@ bool withKey(Self& s, const std::string& name, Act&& act) {
     } else if (name.find('.') != std::string::npos) {
       return;
     }
-    if (const Key<S>* key = common::findKey<S>(leaf)) {
+    if (const Key<S>* key = options::findKey<S>(leaf)) {
       found = true;
       act(section, *key);
     }
@@ -58,7 +58,7 @@ bool isKey(const std::string& name) {
 template <class S>
 bool takesText(const Key<S>& key) {
   return std::holds_alternative<std::string S::*>(key.field) ||
-         std::holds_alternative<common::EnumField<S>>(key.field);
+         std::holds_alternative<options::EnumField<S>>(key.field);
 }
 
 template <class S>
@@ -107,7 +107,7 @@ std::vector<double> parseList(const std::string& key, const std::string& text) {
 // Lists take a YAML sequence ([3, 4]) or comma-separated text (3,4).
 template <class S>
 void setFromNode(S& s, const Key<S>& key, const YAML::Node& value) {
-  const std::string name = common::keyName(key);
+  const std::string name = options::keyName(key);
   if (value.IsSequence()) {
     if (!takesList(key))
       throw ScenarioError("scenario key '" + name + "' takes a single value, not a list");
@@ -138,7 +138,7 @@ void setFromNode(S& s, const Key<S>& key, const YAML::Node& value) {
         } else {
           try {
             field.parse(s, name, text);
-          } catch (const common::OptionError& e) {
+          } catch (const options::OptionError& e) {
             throw ScenarioError(std::string("scenario key ") + e.what());
           }
         }
@@ -266,7 +266,7 @@ bool isValidUtf8(const std::string& text) {
 void checkLagStability(const Scenario& s, const char* name, double tau) {
   const double h = s.control.Ts / s.uav.truth_substeps;
   if (h / tau > 2.0)
-    throw common::OptionError(
+    throw options::OptionError(
         std::string("'") + name + "' = " + formatNumber(tau) +
         " is too small for control.Ts / uav.truth_substeps = " + formatNumber(h) +
         " s: the RK4 truth integration would diverge " + "(needs " + name +
@@ -276,12 +276,12 @@ void checkLagStability(const Scenario& s, const char* name, double tau) {
 // The rules between sections; each section's own ranges and rules are its validate().
 void checkAcrossSections(const Scenario& s) {
   if (s.placement.min_phase_gap_deg * s.uav.count > 360.0 * 0.9)
-    throw common::OptionError("'placement.min_phase_gap_deg' is too large for uav.count");
+    throw options::OptionError("'placement.min_phase_gap_deg' is too large for uav.count");
   if (s.fault.uav >= s.uav.count)
-    throw common::OptionError(
+    throw options::OptionError(
         "'fault.uav' = " + std::to_string(s.fault.uav) +
         " is not a slot of the team (uav.count = " + std::to_string(s.uav.count) + ")");
-  if (!isValidUtf8(s.name)) throw common::OptionError("'name' is not valid UTF-8 text");
+  if (!isValidUtf8(s.name)) throw options::OptionError("'name' is not valid UTF-8 text");
   checkLagStability(s, "uav.tau_v", s.uav.tau_v);
   checkLagStability(s, "uav.tau_w", s.uav.tau_w);
 }
@@ -349,10 +349,10 @@ void applyOverride(Scenario& s, const std::string& assignment) {
 
 void validateScenario(const Scenario& s) {
   try {
-    common::checkRanges(s);
+    options::checkRanges(s);
     Scenario::forEachSection(s, [](const auto& section) { section.validate(); });
     checkAcrossSections(s);
-  } catch (const common::OptionError& e) {
+  } catch (const options::OptionError& e) {
     throw ScenarioError(std::string("scenario key ") + e.what());
   }
 }
@@ -393,8 +393,8 @@ std::vector<ScenarioKeyInfo> scenarioKeyInfo() {
   forEachKeySet(defaults, [&](const auto& section) {
     using S = std::decay_t<decltype(section)>;
     for (const Key<S>& key : S::keys())
-      keys.push_back({common::keyName(key), common::valueText(section, key),
-                      common::acceptedText(key), key.doc});
+      keys.push_back({options::keyName(key), options::valueText(section, key),
+                      options::acceptedText(key), key.doc});
   });
   return keys;
 }

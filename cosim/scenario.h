@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "common/option_keys.h"
+#include "options/option_keys.h"
 #include "cosim/cosim_keys.h"
 #include "cosim/link_options.h"
 #include "cosim/placement_options.h"
@@ -56,8 +56,8 @@ struct Scenario {
     visit(s.traffic);
   }
 
-  static const std::vector<common::Key<Scenario>>& keys() {
-    static const std::vector<common::Key<Scenario>> k = {
+  static const std::vector<options::Key<Scenario>>& keys() {
+    static const std::vector<options::Key<Scenario>> k = {
         {"name", &Scenario::name, "scenario name (free text)"},
     };
     return k;

@@ -11,4 +11,4 @@ add_library(guidance STATIC
 add_library(standoff::guidance ALIAS guidance)
 target_include_directories(guidance PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                            $<INSTALL_INTERFACE:include/standoff>)
-target_link_libraries(guidance PUBLIC Eigen3::Eigen)
+target_link_libraries(guidance PUBLIC Eigen3::Eigen options)

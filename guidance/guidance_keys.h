@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "common/option_keys.h"
+#include "options/option_keys.h"
 #include "guidance/nmpc_options.h"
 
 namespace standoff::guidance {
@@ -23,11 +23,11 @@ struct UavSection {
   bool hard_limits = true;  // the aircraft saturates its commands (false: the paper's soft limits)
   int truth_substeps = 10;  // RK4 sub-steps per Ts for the flown aircraft
 
-  static const std::vector<common::Key<UavSection>>& keys() {
+  static const std::vector<options::Key<UavSection>>& keys() {
     using S = UavSection;
-    using common::leftOpen;
-    static const std::vector<common::Key<S>> k = {
-        {"count", &S::count, common::closed(2, 16), "team size"},
+    using options::leftOpen;
+    static const std::vector<options::Key<S>> k = {
+        {"count", &S::count, options::closed(2, 16), "team size"},
         {"v0", &S::v0, leftOpen(0, 500), "nominal speed, m/s"},
         {"vmax", &S::vmax, leftOpen(0, 500), "|u_v - v0| limit, m/s; below uav.v0"},
         {"wmax", &S::wmax, leftOpen(0, 10), "|u_omega| limit, rad/s"},
@@ -36,18 +36,18 @@ struct UavSection {
         {"tau_w", &S::tau_w, leftOpen(0, 100),
          "turn-rate lag, s; >= control.Ts / (2 uav.truth_substeps) (RK4 stability)"},
         {"hard_limits", &S::hard_limits, "the aircraft saturates commands"},
-        {"truth_substeps", &S::truth_substeps, common::closed(1, 1000),
+        {"truth_substeps", &S::truth_substeps, options::closed(1, 1000),
          "RK4 sub-steps per control.Ts for the flown aircraft"},
     };
     return k;
   }
   void validate() const {
-    common::checkRanges(*this);
+    options::checkRanges(*this);
     // The aircraft flies at v0 + u_v with |u_v| <= vmax: vmax >= v0 would allow zero or negative
     // airspeed, which the dynamics and the guidance laws cannot represent.
     if (vmax >= v0)
-      throw common::OptionError("'uav.vmax' = " + common::formatNumber(vmax) +
-                                " must be below uav.v0 = " + common::formatNumber(v0) +
+      throw options::OptionError("'uav.vmax' = " + options::formatNumber(vmax) +
+                                " must be below uav.v0 = " + options::formatNumber(v0) +
                                 " (the aircraft would fly at zero or negative speed)");
   }
 };
@@ -58,15 +58,15 @@ struct StandoffSection {
   double rd = 500;  // desired standoff distance, m
   double rc = 30;   // collision radius, m
 
-  static const std::vector<common::Key<StandoffSection>>& keys() {
+  static const std::vector<options::Key<StandoffSection>>& keys() {
     using S = StandoffSection;
-    static const std::vector<common::Key<S>> k = {
-        {"rd", &S::rd, common::leftOpen(0, 1e5), "desired standoff distance, m"},
-        {"rc", &S::rc, common::leftOpen(0, 1e4), "collision radius, m"},
+    static const std::vector<options::Key<S>> k = {
+        {"rd", &S::rd, options::leftOpen(0, 1e5), "desired standoff distance, m"},
+        {"rc", &S::rc, options::leftOpen(0, 1e4), "collision radius, m"},
     };
     return k;
   }
-  void validate() const { common::checkRanges(*this); }
+  void validate() const { options::checkRanges(*this); }
 };
 
 // The NMPC (Table 1 weights; qr, qd < 0 mean the paper's pr/N, pd/N).
@@ -89,11 +89,11 @@ struct NmpcSection {
   double stageStandoffWeight() const { return qr < 0 ? pr / horizon : qr; }
   double stagePhaseWeight() const { return qd < 0 ? pd / horizon : qd; }
 
-  static const std::vector<common::Key<NmpcSection>>& keys() {
+  static const std::vector<options::Key<NmpcSection>>& keys() {
     using S = NmpcSection;
-    using common::atLeast;
-    static const std::vector<common::Key<S>> k = {
-        {"horizon", &S::horizon, common::closed(1, kMaxHorizon), "N"},
+    using options::atLeast;
+    static const std::vector<options::Key<S>> k = {
+        {"horizon", &S::horizon, options::closed(1, kMaxHorizon), "N"},
         {"solver", &S::solver,
          "paper: eq. 53's gradient steps; scaled_gradient: the same in u/umax units; lm: "
          "Levenberg-Marquardt; riccati: the same LM steps, each by a Riccati recursion (O(N))"},
@@ -112,16 +112,16 @@ struct NmpcSection {
         {"mu_v", &S::mu_v, atLeast(0), "speed-limit penalty"},
         {"mu_w", &S::mu_w, atLeast(0), "turn-rate-limit penalty"},
         {"mu_c", &S::mu_c, atLeast(0), "collision penalty"},
-        {"max_iterations", &S::max_iterations, common::closed(1, 100000),
+        {"max_iterations", &S::max_iterations, options::closed(1, 100000),
          "solver iterations per solve"},
-        {"tolerance", &S::tolerance, common::leftOpen(0, 1),
+        {"tolerance", &S::tolerance, options::leftOpen(0, 1),
          "stop when a step lowers the cost by less than this fraction"},
-        {"initial_step", &S::initial_step, common::above(0), "gradient solvers: Delta_0"},
-        {"step_shrink", &S::step_shrink, common::leftOpen(0, 1), "gradient solvers: epsilon"},
+        {"initial_step", &S::initial_step, options::above(0), "gradient solvers: Delta_0"},
+        {"step_shrink", &S::step_shrink, options::leftOpen(0, 1), "gradient solvers: epsilon"},
     };
     return k;
   }
-  void validate() const { common::checkRanges(*this); }
+  void validate() const { options::checkRanges(*this); }
 };
 
 // The LVFG baseline (Table 1).
@@ -131,17 +131,17 @@ struct LvfgSection {
   double kw = 2.0;
   bool exact_heading_rate = false;  // false: eq. 62 as printed
 
-  static const std::vector<common::Key<LvfgSection>>& keys() {
+  static const std::vector<options::Key<LvfgSection>>& keys() {
     using S = LvfgSection;
-    static const std::vector<common::Key<S>> k = {
-        {"kv", &S::kv, common::atLeast(0), "phase-keeping speed gain, 1/s"},
-        {"kw", &S::kw, common::atLeast(0), "heading gain, 1/s"},
+    static const std::vector<options::Key<S>> k = {
+        {"kv", &S::kv, options::atLeast(0), "phase-keeping speed gain, 1/s"},
+        {"kw", &S::kw, options::atLeast(0), "heading gain, 1/s"},
         {"exact_heading_rate", &S::exact_heading_rate,
          "false: eq. 62 as printed; true: the exact rate of the desired heading"},
     };
     return k;
   }
-  void validate() const { common::checkRanges(*this); }
+  void validate() const { options::checkRanges(*this); }
 };
 
 }  // namespace standoff::guidance

@@ -4,7 +4,7 @@
 // paperScenario() reproduces Table 1 as printed.
 #include <string>
 
-#include "common/enum_names.h"
+#include "options/enum_names.h"
 #include "guidance/uav_model.h"
 
 namespace standoff::guidance {
@@ -43,21 +43,21 @@ enum class TerminalCost {
 
 // The names of the enums above, declared once: toString, the scenario keys and their parsing all
 // read these tables (common/enum_names.h).
-inline constexpr common::EnumName<NmpcSolver> kNmpcSolverNames[] = {
+inline constexpr options::EnumName<NmpcSolver> kNmpcSolverNames[] = {
     {NmpcSolver::Paper, "paper"},
     {NmpcSolver::ScaledGradient, "scaled_gradient"},
     {NmpcSolver::LevenbergMarquardt, "lm"},
     {NmpcSolver::Riccati, "riccati"},
 };
-inline constexpr common::EnumName<Prediction> kPredictionNames[] = {
+inline constexpr options::EnumName<Prediction> kPredictionNames[] = {
     {Prediction::Euler, "euler"},
     {Prediction::ExactLag, "exact_lag"},
 };
-inline constexpr common::EnumName<PhaseTerm> kPhaseTermNames[] = {
+inline constexpr options::EnumName<PhaseTerm> kPhaseTermNames[] = {
     {PhaseTerm::Paper, "paper"},
     {PhaseTerm::Angular, "angular"},
 };
-inline constexpr common::EnumName<TerminalCost> kTerminalCostNames[] = {
+inline constexpr options::EnumName<TerminalCost> kTerminalCostNames[] = {
     {TerminalCost::None, "none"},
     {TerminalCost::OrbitTangent, "orbit_tangent"},
 };
@@ -127,11 +127,11 @@ struct NmpcOptions {
   std::string validate() const;
 };
 
-inline const char* toString(NmpcSolver solver) { return common::enumToString(solver); }
-inline const char* toString(Prediction prediction) { return common::enumToString(prediction); }
-inline const char* toString(PhaseTerm phase_term) { return common::enumToString(phase_term); }
+inline const char* toString(NmpcSolver solver) { return options::enumToString(solver); }
+inline const char* toString(Prediction prediction) { return options::enumToString(prediction); }
+inline const char* toString(PhaseTerm phase_term) { return options::enumToString(phase_term); }
 inline const char* toString(TerminalCost terminal_cost) {
-  return common::enumToString(terminal_cost);
+  return options::enumToString(terminal_cost);
 }
 
 }  // namespace standoff::guidance

@@ -15,7 +15,7 @@ function(standoff_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
 endfunction()
 
-foreach(module common tracking guidance sumo_net record render cosim batch slurm e2e install structure)
+foreach(module common options tracking guidance sumo_net record render cosim batch slurm e2e install structure)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

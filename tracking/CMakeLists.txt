@@ -16,4 +16,4 @@ add_library(tracking STATIC
 add_library(standoff::tracking ALIAS tracking)
 target_include_directories(tracking PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                            $<INSTALL_INTERFACE:include/standoff>)
-target_link_libraries(tracking PUBLIC Eigen3::Eigen)
+target_link_libraries(tracking PUBLIC Eigen3::Eigen options)

@@ -38,8 +38,8 @@ std::map<std::string, std::string> valuesOf(const Scenario& s) {
   std::map<std::string, std::string> values;
   auto add = [&](const auto& section) {
     using S = std::decay_t<decltype(section)>;
-    for (const common::Key<S>& key : S::keys())
-      values[common::keyName(key)] = common::valueText(section, key);
+    for (const options::Key<S>& key : S::keys())
+      values[options::keyName(key)] = options::valueText(section, key);
   };
   add(s);
   Scenario::forEachSection(s, add);

@@ -103,8 +103,8 @@ TEST(ClosedLoopTest, StationaryTargetIsOrbitedByLvfgAtTheStandoffDistance) {
 
 INSTANTIATE_TEST_SUITE_P(Solvers, ClosedLoopNmpcTest,
                          ::testing::Values(NmpcSolver::LevenbergMarquardt, NmpcSolver::Riccati),
-                         [](const ::testing::TestParamInfo<NmpcSolver>& info) {
-                           return std::string(toString(info.param));
+                         [](const ::testing::TestParamInfo<NmpcSolver>& test_case) {
+                           return std::string(toString(test_case.param));
                          });
 
 }  // namespace

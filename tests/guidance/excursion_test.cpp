@@ -50,8 +50,8 @@ TEST_P(ExcursionTest, BothUavsStayNearTheCircleWhenTheCarStopsDead) {
 
 INSTANTIATE_TEST_SUITE_P(Solvers, ExcursionTest,
                          ::testing::Values(NmpcSolver::LevenbergMarquardt, NmpcSolver::Riccati),
-                         [](const ::testing::TestParamInfo<NmpcSolver>& info) {
-                           return std::string(toString(info.param));
+                         [](const ::testing::TestParamInfo<NmpcSolver>& test_case) {
+                           return std::string(toString(test_case.param));
                          });
 
 }  // namespace

@@ -76,7 +76,9 @@ TEST_P(RiccatiStepTest, MatchesTheDenseGaussNewtonSystem) {
     const double s_scale = expected.cwiseAbs().maxCoeff();
     for (int j = 0; j < 2 * n; ++j) {
       EXPECT_NEAR(step(j % 2, j / 2), expected(j), 1e-7 * s_scale) << "problem " << i << " " << j;
-      if (held(j % 2, j / 2)) EXPECT_EQ(step(j % 2, j / 2), 0.0);
+      if (held(j % 2, j / 2)) {
+        EXPECT_EQ(step(j % 2, j / 2), 0.0);
+      }
     }
 
     Eigen::VectorXd flat(2 * n);

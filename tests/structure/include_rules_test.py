@@ -19,6 +19,7 @@ from pathlib import Path
 # Module directory -> its CMake target (app builds the executable).
 MODULES = {
     "common": "common",
+    "options": "options",
     "record": "record",
     "tracking": "tracking",
     "guidance": "guidance",
@@ -31,16 +32,8 @@ MODULES = {
 # Nothing links an executable, so its headers are its own business.
 EXECUTABLES = {"app"}
 # Known breaks of the rule, each (file, included header), to be removed once fixed; anything
-# else breaking it fails. tracking and guidance are installed as Eigen-only libraries (their
-# install export has no common), yet the nested-options merge made these headers include
-# common's header-only option tables: linking common is not enough (the export would need it),
-# so the fix is a design decision (install common's headers and export it, or keep the key
-# tables out of the installed modules).
-KNOWN_EXCEPTIONS = {
-    ("tracking/tracking_keys.h", "common/option_keys.h"),
-    ("guidance/guidance_keys.h", "common/option_keys.h"),
-    ("guidance/nmpc_options.h", "common/enum_names.h"),
-}
+# else breaking it fails.
+KNOWN_EXCEPTIONS = set()
 SOURCE_SUFFIXES = {".h", ".hpp", ".cpp", ".cc"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([A-Za-z0-9_]+)/([^>"]+)[>"]')
 LINK_CALL = re.compile(r"target_link_libraries\s*\(([^)]*)\)", re.S)

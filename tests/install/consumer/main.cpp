@@ -1,9 +1,11 @@
 // Filters a straight drive with standoff's EKF and steps LVFG once: the installed headers and
-// libraries work on their own. Prints the final position error in metres.
+// libraries work on their own (nmpc_options.h: with the header-only options module they include).
+// Prints the final position error in metres.
 #include <cmath>
 #include <cstdio>
 
 #include "guidance/lvfg.h"
+#include "guidance/nmpc_options.h"
 #include "tracking/ekf.h"
 
 int main() {
@@ -25,5 +27,6 @@ int main() {
                             M_PI, guidance::LvfgOptions{}, guidance::AircraftLimits{});
   const double error = (tracking::positionOf(ekf.state()) - car).norm();
   std::printf("%.3f %.3f\n", error, c.u(0));
+  if (!guidance::NmpcOptions{}.validate().empty()) return 1;
   return error < 50 && std::isfinite(c.u(0)) ? 0 : 1;
 }

@@ -1,10 +1,10 @@
 // The key-declaration helper: ranges with open and closed ends, lists, enums read and written
 // by their one table of names, and errors that name the key.
-#include "common/option_keys.h"
+#include "options/option_keys.h"
 
 #include <gtest/gtest.h>
 
-namespace standoff::common {
+namespace standoff::options {
 namespace {
 
 enum class Colour { Red, Green, Blue };
@@ -133,4 +133,4 @@ TEST(OptionKeys, NumbersAreWrittenShortestAndReadBackExactly) {
 }
 
 }  // namespace
-}  // namespace standoff::common
+}  // namespace standoff::options

@@ -5,10 +5,10 @@
 // ("scenario key ...") without rewriting it.
 #include <stdexcept>
 
-namespace standoff::common {
+namespace standoff::options {
 
 struct OptionError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace standoff::common
+}  // namespace standoff::options

@@ -1,13 +1,13 @@
 #pragma once
 // Option keys declared once. An options struct lists its keys beside its fields, as Drake's
 // Serialize does: for each, the leaf name, the member, the range (or, for an enum, the names of
-// common/enum_names.h) and a one-line doc. Reading, writing, checking and listing the options all
+// options/enum_names.h) and a one-line doc. Reading, writing, checking and listing the options all
 // iterate over that list, so no key can be known to one of them and missed by another, and
 // checkRanges() is the one range check.
 //
 // A struct of keys declares
 //   static constexpr const char* kSection = "nmpc";          // the keys' dotted prefix
-//   static const std::vector<common::Key<Self>>& keys();
+//   static const std::vector<options::Key<Self>>& keys();
 // and its full key names are "<kSection>.<leaf>" ("<leaf>" for an empty section).
 // No YAML here: the tracking and guidance libraries declare their keys with it too.
 #include <charconv>
@@ -19,10 +19,10 @@
 #include <variant>
 #include <vector>
 
-#include "common/enum_names.h"
-#include "common/option_error.h"
+#include "options/enum_names.h"
+#include "options/option_error.h"
 
-namespace standoff::common {
+namespace standoff::options {
 
 // Shortest text that reads back as the same double (0.1, not 0.10000000000000001); infinities
 // as YAML spells them.
@@ -190,4 +190,4 @@ std::string acceptedText(const Key<S>& key) {
       key.field);
 }
 
-}  // namespace standoff::common
+}  // namespace standoff::options

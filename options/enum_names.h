@@ -4,13 +4,13 @@
 // the table is an error listing the choices, never a silent fallback to some default.
 //
 // Declare, in the enum's namespace (found by argument-dependent lookup):
-//   inline constexpr common::EnumName<Shape> kShapeNames[] = {{Shape::Circle, "circle"}, ...};
+//   inline constexpr options::EnumName<Shape> kShapeNames[] = {{Shape::Circle, "circle"}, ...};
 //   constexpr const auto& enumNames(Shape) { return kShapeNames; }
 #include <string>
 
-#include "common/option_error.h"
+#include "options/option_error.h"
 
-namespace standoff::common {
+namespace standoff::options {
 
 template <class E>
 struct EnumName {
@@ -43,4 +43,4 @@ E parseEnum(const std::string& key, const std::string& text) {
   throw OptionError("'" + key + "' = '" + text + "' is not one of: " + enumChoices<E>());
 }
 
-}  // namespace standoff::common
+}  // namespace standoff::options
