@@ -3,6 +3,8 @@
 # commands may leave |u_v - v0| <= vmax, |u_omega| <= wmax; summary.json reports how often in
 # limit_violation_frac). Every key not named here keeps the default of config/default.yaml.
 name: paper
+tracking:
+  model: singer  # the paper's EKF on the Singer model, whatever the default
 uav:
   hard_limits: false
 nmpc:

@@ -25,6 +25,7 @@ add_library(cosim STATIC
   run_folder.cpp
   route_vehicles.cpp
   run_inputs.cpp
+  run_road_map.cpp
   scenario.cpp
   summary_json.cpp
   sumocfg.cpp

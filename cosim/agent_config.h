@@ -1,11 +1,14 @@
 #pragma once
 // The options of one UAV agent: its slot, its team, and the options of each module it runs.
+#include <memory>
+
 #include "cosim/tracker_model.h"
 #include "guidance/lvfg.h"
 #include "guidance/nmpc_options.h"
 #include "guidance/uav_model.h"
 #include "tracking/ekf.h"
 #include "tracking/radar.h"
+#include "tracking/road_map.h"
 
 namespace standoff::cosim {
 
@@ -16,6 +19,9 @@ const char* lawName(Law law);
 struct AgentConfig {
   Law law = Law::Nmpc;
   TrackerModel tracker = TrackerModel::Singer;  // the target estimator (cosim/tracker_registry.h)
+  // The run's road network as the road tracker sees it; shared by every agent of every team
+  // (read-only). Null unless the tracker is road.
+  std::shared_ptr<const tracking::RoadMap> road_map;
   int id = 0;  // slot number; slots are numbered counter-clockwise round the circle
   int team_size = 2;
   int timeout_steps = 6;  // a partner silent for more control steps is taken as lost

@@ -26,6 +26,7 @@
 #include "cosim/run_folder.h"
 #include "cosim/run_inputs.h"
 #include "cosim/run_progress.h"
+#include "cosim/run_road_map.h"
 #include "cosim/scratch_dir.h"
 #include "cosim/seeds.h"
 #include "cosim/summary_json.h"
@@ -100,6 +101,8 @@ record::TimeseriesRow makeRow(Law law, double t, const UavAgent& agent, const Ag
 // What runChase knows once every input is checked, before it touches the disk.
 struct PreparedChase {
   ResolvedInputs inputs;
+  // The road tracker's map (tracking.model = road and a network known before the run starts).
+  std::shared_ptr<const tracking::RoadMap> road_map;
 };
 
 // The one validation layer: `standoff run --check`, the batch preflight and the run all go
@@ -123,6 +126,7 @@ PreparedChase prepareChase(const ChaseRequest& r, const std::string& osm_cache_d
       throw InputError("--video: " + bad);
   }
   p.inputs = resolveInputs(r, osm_cache_dir);
+  p.road_map = runRoadMap(r.scenario, p.inputs);
   if (r.notice && !p.inputs.target_note.empty()) r.notice(p.inputs.target_note);
   // A TraCI server's network is known only after the handshake (runChase checks it then).
   if (!r.video.path.empty() && !p.inputs.network && r.traci.empty())
@@ -382,8 +386,13 @@ nlohmann::json runChase(const ChaseRequest& r) {
   // Every law starts from the same placement around the target's first position.
   const auto placement =
       initialPlacement(source->current().position, s, deriveSeed(r.seed, SeedStream::Placement));
+  // A TraCI server's network is known only now.
+  if (!p.road_map) p.road_map = runRoadMap(s, in);
+  std::string tracking_note;
+  const Scenario flown = flownScenario(s, p.road_map.get(), tracking_note);
+  if (r.notice && !tracking_note.empty()) r.notice(tracking_note);
   std::vector<Team> teams;
-  for (Law law : r.laws) teams.emplace_back(s, law, placement, r.seed);
+  for (Law law : r.laws) teams.emplace_back(flown, law, placement, r.seed, p.road_map);
 
   if (!r.video.path.empty() && !in.network)
     throw InputError("--video needs a road network (give --net)");
@@ -414,6 +423,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
   for (const Team& team : teams) estimation_s += team.estimationSeconds();
   nlohmann::json summary = summaryJson(r, in, *source, loop, drive, teams, measured);
   summary["network"]["path"] = folder.publishedPath(in.net_path);
+  summary["tracking_model"] = trackerModelName(flown.tracker.model);
   drawFigures(r, folder, summary, timing);
   summary["timing_s"] = {{"traffic", timing.traffic},
                          {"estimation", estimation_s},

@@ -1,12 +1,14 @@
 #pragma once
-// The scenario sections the co-simulation itself reads (control, fault, traffic), each with its
-// keys declared once (common/option_keys.h). control.Ts is the one control period of a run: every
-// module's own period (EkfOptions::Ts, NmpcOptions::ts, MetricsOptions::Ts) is set from it.
+// The scenario sections the co-simulation itself reads (control, tracking, fault, traffic), each
+// with its keys declared once (options/option_keys.h). control.Ts is the one control period of a
+// run: every module's own period (EkfOptions::Ts, NmpcOptions::ts, MetricsOptions::Ts) is set from
+// it.
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "cosim/tracker_model.h"
 #include "options/option_keys.h"
 
 namespace standoff::cosim {
@@ -37,13 +39,32 @@ struct ControlSection {
     if (std::fabs(step_ms - std::round(step_ms)) > 1e-6 * std::max(1.0, step_ms) ||
         std::round(step_ms) < 1)
       throw options::OptionError("'control.sumo_step_s' = " + options::formatNumber(sumo_step_s) +
-                                " is not a whole number of milliseconds (SUMO's time resolution)");
+                                 " is not a whole number of milliseconds (SUMO's time resolution)");
     const double ts_ms = Ts * 1000.0;
     if (std::fabs(ts_ms - std::round(ts_ms)) > 1e-6 * std::max(1.0, ts_ms) ||
         static_cast<long long>(std::round(ts_ms)) % static_cast<long long>(std::round(step_ms)) !=
             0)
       throw options::OptionError("'control.Ts' must be a whole multiple of control.sumo_step_s");
   }
+};
+
+// Which target estimator every UAV runs (cosim/tracker_registry.h).
+struct TrackingSection {
+  static constexpr const char* kSection = "tracking";
+  // singer keeps the paper's estimator exactly. road needs the run's road network: a trajectory
+  // replay without --net tracks with singer (the run says so on stderr and in summary.json).
+  TrackerModel model = TrackerModel::Singer;
+
+  static const std::vector<options::Key<TrackingSection>>& keys() {
+    using S = TrackingSection;
+    static const std::vector<options::Key<S>> k = {
+        {"model", &S::model,
+         "singer: the paper's EKF on the Singer model; road: road-constrained IMM on the "
+         "network's lanes (needs a network; singer without one)"},
+    };
+    return k;
+  }
+  void validate() const { options::checkRanges(*this); }
 };
 
 // Fault: one UAV is lost (stops flying and transmitting) at a chase time.

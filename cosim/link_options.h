@@ -1,7 +1,7 @@
 #pragma once
 // The scenario's link section: the channel between the agents (cosim/link.h) and how long an
 // agent waits before taking a silent partner as lost, with its keys declared once
-// (common/option_keys.h). The paper's assumption is the ideal link: no delay, no loss.
+// (options/option_keys.h). The paper's assumption is the ideal link: no delay, no loss.
 #include <string>
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 // The scenario's placement section: where the team starts (cosim/placement.h), with its keys
-// declared once (common/option_keys.h).
+// declared once (options/option_keys.h).
 #include <vector>
 
 #include "options/option_keys.h"

@@ -1,7 +1,7 @@
 #pragma once
 // The scenario: every parameter of a chase (the paper's Table 1, the sensor noises of eqs. 67-68,
 // radar options, initial placement, link, traffic), as sections with defaults, one struct per
-// section beside the module that reads it, each listing its keys once (common/option_keys.h).
+// section beside the module that reads it, each listing its keys once (options/option_keys.h).
 // Loaded from YAML, overridden with `--set key=value`, validated with errors that name the key,
 // written back as the effective scenario.yaml and listed by `standoff run --help-scenario`: all
 // of them iterate over the sections below. Keys are dotted paths (`nmpc.horizon`).
@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "options/option_keys.h"
 #include "cosim/cosim_keys.h"
 #include "cosim/link_options.h"
 #include "cosim/placement_options.h"
 #include "guidance/guidance_keys.h"
+#include "options/option_keys.h"
 #include "tracking/tracking_keys.h"
 
 namespace standoff::cosim {
@@ -24,6 +24,8 @@ struct Scenario {
   std::string name = "default";
 
   ControlSection control;
+  TrackingSection
+      tracker;  // the `tracking` keys (a member named tracking would hide the namespace)
   tracking::TargetModelSection target_model;
   tracking::RadarSection radar;
   tracking::EkfSection ekf;
@@ -42,6 +44,7 @@ struct Scenario {
   template <class Self, class Visit>
   static void forEachSection(Self& s, Visit&& visit) {
     visit(s.control);
+    visit(s.tracker);
     visit(s.target_model);
     visit(s.radar);
     visit(s.ekf);

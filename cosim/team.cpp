@@ -10,9 +10,15 @@ namespace standoff::cosim {
 
 // The one place where the scenario's sections become the modules' runtime options: control.Ts
 // is every module's period, and uav/standoff reach the NMPC, the LVFG and the aircraft alike.
-AgentConfig agentConfig(const Scenario& s, Law law, int id) {
+AgentConfig agentConfig(const Scenario& s, Law law, int id,
+                        std::shared_ptr<const tracking::RoadMap> road_map) {
   AgentConfig c;
   c.law = law;
+  c.tracker = s.tracker.model;
+  if (c.tracker == TrackerModel::Road) {
+    if (!road_map) throw std::invalid_argument("tracking.model = road needs the run's road map");
+    c.road_map = std::move(road_map);
+  }
   c.id = id;
   c.team_size = s.uav.count;
   c.timeout_steps = s.link.timeout_steps;
@@ -88,7 +94,7 @@ int64_t faultStep(double fault_at_s, double Ts) {
 }
 
 Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& initial,
-           uint64_t seed)
+           uint64_t seed, std::shared_ptr<const tracking::RoadMap> road_map)
     : law_(law),
       link_(s.uav.count, s.link, deriveSeed(seed, SeedStream::Link), s.nmpc.horizon),
       lost_(s.uav.count, false),
@@ -96,7 +102,7 @@ Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& in
       fault_step_(faultStep(s.fault.at_s, s.control.Ts)) {
   for (int i = 0; i < s.uav.count; ++i)
     // Radar streams depend on the seed and the slot only, so both laws see the same noise.
-    agents_.emplace_back(agentConfig(s, law, i), initial[i],
+    agents_.emplace_back(agentConfig(s, law, i, road_map), initial[i],
                          deriveSeed(seed, SeedStream::Radar, i));
   decisions_.resize(s.uav.count);
   outbox_.plan.setZero(2, s.nmpc.horizon);

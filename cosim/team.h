@@ -6,6 +6,7 @@
 // The scenario's fault removes one UAV at a control step: from then on it neither senses,
 // transmits, decides nor flies (it stays where it was lost); the others only notice its silence.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "cosim/link.h"
@@ -14,14 +15,18 @@
 
 namespace standoff::cosim {
 
-// The module options of agent `id` of a team flying `law`, from the scenario.
-AgentConfig agentConfig(const Scenario& s, Law law, int id);
+// The module options of agent `id` of a team flying `law`, from the scenario. road_map is the
+// run's network for the road tracker (built once per run, shared); the scenario's
+// tracking.model = road needs it (std::invalid_argument without).
+AgentConfig agentConfig(const Scenario& s, Law law, int id,
+                        std::shared_ptr<const tracking::RoadMap> road_map = nullptr);
 // The control step at which fault.at_s takes effect; overflow-free (a huge at_s: never).
 int64_t faultStep(double fault_at_s, double Ts);
 
 class Team {
  public:
-  Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& initial, uint64_t seed);
+  Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& initial, uint64_t seed,
+       std::shared_ptr<const tracking::RoadMap> road_map = nullptr);
 
   // One control step at the true target position; returns each agent's decision (a lost
   // agent's entry keeps its last one). The agents' states before flying are available through

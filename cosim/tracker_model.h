@@ -1,20 +1,23 @@
 #pragma once
-// The target estimators the tracker registry (cosim/tracker_registry.h) knows; the key of an
-// estimator's registration, and its name in the scenario and the outputs.
-#include <optional>
-#include <string_view>
+// The target estimators the tracker registry (cosim/tracker_registry.h) knows: the key of an
+// estimator's registration, and its name in the scenario (`tracking.model`) and the outputs.
+#include "options/enum_names.h"
 
 namespace standoff::cosim {
 
 enum class TrackerModel {
   Singer,  // tracking::EkfTracker: EKF on the Singer model, track fusion, Singer prediction
+  Road,    // tracking::RoadTracker: road-constrained IMM on the network's lanes, road prediction
 };
 
-// The registered name ("singer"), "?" for a model without a registration.
-const char* trackerModelName(TrackerModel model);
-// The model registered under `name`; nullopt for a name no estimator has.
-std::optional<TrackerModel> parseTrackerModel(std::string_view name);
-// The registered names, comma-separated, for messages that list the choices.
-const char* trackerModelNames();
+// The one table of the models' names (options/enum_names.h gives toString and parse).
+inline constexpr options::EnumName<TrackerModel> kTrackerModelNames[] = {
+    {TrackerModel::Singer, "singer"},
+    {TrackerModel::Road, "road"},
+};
+constexpr const auto& enumNames(TrackerModel) { return kTrackerModelNames; }
+
+// The model's name ("singer"); "?" for a value outside the table.
+inline const char* trackerModelName(TrackerModel model) { return options::enumToString(model); }
 
 }  // namespace standoff::cosim

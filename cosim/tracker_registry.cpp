@@ -2,8 +2,10 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "tracking/ekf_tracker.h"
+#include "tracking/road_tracker.h"
 
 namespace standoff::cosim {
 namespace {
@@ -12,7 +14,6 @@ using Factory = std::unique_ptr<tracking::TargetTracker> (*)(const AgentConfig&)
 
 struct Registration {
   TrackerModel key;
-  const char* name;
   Factory factory;
 };
 
@@ -21,21 +22,20 @@ std::unique_ptr<tracking::TargetTracker> makeSinger(const AgentConfig& c) {
   return std::make_unique<tracking::EkfTracker>(c.ekf, c.team_size - 1);
 }
 
-// One line per estimator.
-constexpr Registration kTrackers[] = {
-    {TrackerModel::Singer, "singer", &makeSinger},
-};
-
-// Built once from the table, so the list in messages cannot drift from the registrations.
-const std::string& namesText() {
-  static const std::string names = [] {
-    std::string text;
-    for (const Registration& r : kTrackers)
-      text += (text.empty() ? "" : ", ") + std::string(r.name);
-    return text;
-  }();
-  return names;
+std::unique_ptr<tracking::TargetTracker> makeRoad(const AgentConfig& c) {
+  if (!c.road_map) throw std::invalid_argument("the road tracker needs a road map");
+  tracking::RoadTrackerOptions options;
+  // The off-road mode is the Singer EKF exactly as the scenario configures it (and its period
+  // is the road models' too).
+  options.off_road = c.ekf;
+  return std::make_unique<tracking::RoadTracker>(c.road_map, options, c.team_size - 1);
 }
+
+// One line per estimator (its name is in the TrackerModel table, cosim/tracker_model.h).
+constexpr Registration kTrackers[] = {
+    {TrackerModel::Singer, &makeSinger},
+    {TrackerModel::Road, &makeRoad},
+};
 
 const Registration* find(TrackerModel model) {
   for (const Registration& r : kTrackers)
@@ -44,19 +44,6 @@ const Registration* find(TrackerModel model) {
 }
 
 }  // namespace
-
-const char* trackerModelName(TrackerModel model) {
-  const Registration* r = find(model);
-  return r ? r->name : "?";
-}
-
-std::optional<TrackerModel> parseTrackerModel(std::string_view name) {
-  for (const Registration& r : kTrackers)
-    if (name == r.name) return r.key;
-  return std::nullopt;
-}
-
-const char* trackerModelNames() { return namesText().c_str(); }
 
 std::unique_ptr<tracking::TargetTracker> makeTargetTracker(const AgentConfig& config) {
   const Registration* r = find(config.tracker);

@@ -1,6 +1,6 @@
 #pragma once
 // The scenario sections the guidance reads (uav, standoff, nmpc, lvfg), each with its keys
-// declared once (common/option_keys.h). NmpcOptions and LvfgOptions do not map onto one section
+// declared once (options/option_keys.h). NmpcOptions and LvfgOptions do not map onto one section
 // each (both also take the speed and the standoff distance, NMPC the period and the limits): they
 // are built from these in one place, cosim's agentConfig().
 #include <string>

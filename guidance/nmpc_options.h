@@ -42,7 +42,7 @@ enum class TerminalCost {
 };
 
 // The names of the enums above, declared once: toString, the scenario keys and their parsing all
-// read these tables (common/enum_names.h).
+// read these tables (options/enum_names.h).
 inline constexpr options::EnumName<NmpcSolver> kNmpcSolverNames[] = {
     {NmpcSolver::Paper, "paper"},
     {NmpcSolver::ScaledGradient, "scaled_gradient"},

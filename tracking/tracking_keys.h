@@ -1,6 +1,6 @@
 #pragma once
 // The scenario sections the estimator reads (target_model, radar, ekf, fusion), each with its
-// keys declared once (common/option_keys.h). They hold what the scenario says for the whole team;
+// keys declared once (options/option_keys.h). They hold what the scenario says for the whole team;
 // the per-UAV runtime options (EkfOptions, RadarOptions) are built from them in one place,
 // cosim's agentConfig().
 #include <string>

@@ -7,7 +7,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "cosim/run_road_map.h"
+#include "cosim/team.h"
 #include "tracking/ekf_tracker.h"
+#include "tracking/road_tracker.h"
 
 namespace standoff::cosim {
 namespace {
@@ -18,10 +21,57 @@ TEST(TrackerRegistry, AnAgentTracksWithTheSingerModelUnlessToldOtherwise) {
 
 TEST(TrackerRegistry, ANameParsesBackToItsModel) {
   EXPECT_STREQ(trackerModelName(TrackerModel::Singer), "singer");
-  EXPECT_EQ(parseTrackerModel("singer"), TrackerModel::Singer);
-  EXPECT_EQ(parseTrackerModel("kalman"), std::nullopt);
-  EXPECT_EQ(parseTrackerModel("Singer"), std::nullopt);  // names are exact
-  EXPECT_NE(std::string(trackerModelNames()).find("singer"), std::string::npos);
+  EXPECT_STREQ(trackerModelName(TrackerModel::Road), "road");
+  EXPECT_EQ(options::parseEnum<TrackerModel>("tracking.model", "singer"), TrackerModel::Singer);
+  EXPECT_EQ(options::parseEnum<TrackerModel>("tracking.model", "road"), TrackerModel::Road);
+  EXPECT_THROW(options::parseEnum<TrackerModel>("tracking.model", "kalman"), options::OptionError);
+  // Names are exact.
+  EXPECT_THROW(options::parseEnum<TrackerModel>("tracking.model", "Singer"), options::OptionError);
+}
+
+// A straight one-lane road along x, for the road tracker's registration.
+std::shared_ptr<const tracking::RoadMap> straightRoad() {
+  tracking::RoadLane lane;
+  lane.id = "e0_0";
+  lane.points = {Eigen::Vector2d(0, 0), Eigen::Vector2d(1000, 0)};
+  lane.speed_limit_mps = 13.9;
+  return std::make_shared<const tracking::RoadMap>(std::vector<tracking::RoadLane>{lane},
+                                                   std::vector<tracking::RoadJunction>{});
+}
+
+TEST(TrackerRegistry, RoadIsTheRoadTrackerOnTheGivenMapWithTheScenariosOffRoadFilter) {
+  AgentConfig config;
+  config.tracker = TrackerModel::Road;
+  config.ekf.sigma_a = 1.5;
+  config.road_map = straightRoad();
+  const std::unique_ptr<tracking::TargetTracker> tracker = makeTargetTracker(config);
+  const auto* road = dynamic_cast<const tracking::RoadTracker*>(tracker.get());
+  ASSERT_NE(road, nullptr);
+  EXPECT_EQ(&road->map(), config.road_map.get());
+  EXPECT_FALSE(tracker->hasTrack());
+}
+
+TEST(TrackerRegistry, RoadWithoutAMapIsRefused) {
+  AgentConfig config;
+  config.tracker = TrackerModel::Road;
+  EXPECT_THROW(makeTargetTracker(config), std::invalid_argument);
+  Scenario s;
+  s.tracker.model = TrackerModel::Road;
+  EXPECT_THROW(agentConfig(s, Law::Nmpc, 0), std::invalid_argument);
+}
+
+TEST(TrackerRegistry, ARunWithoutANetworkTracksWithSingerAndSaysSo) {
+  Scenario s;
+  s.tracker.model = TrackerModel::Road;
+  std::string note;
+  EXPECT_EQ(flownScenario(s, nullptr, note).tracker.model, TrackerModel::Singer);
+  EXPECT_NE(note.find("tracking.model"), std::string::npos);
+  const auto map = straightRoad();
+  EXPECT_EQ(flownScenario(s, map.get(), note).tracker.model, TrackerModel::Road);
+  EXPECT_TRUE(note.empty());
+  s.tracker.model = TrackerModel::Singer;
+  EXPECT_EQ(flownScenario(s, nullptr, note).tracker.model, TrackerModel::Singer);
+  EXPECT_TRUE(note.empty());
 }
 
 TEST(TrackerRegistry, SingerIsTheEkfTrackerWithTheAgentsFilterOptions) {

@@ -1,0 +1,31 @@
+#include "cosim/run_road_map.h"
+
+#include <stdexcept>
+
+#include "cosim/errors.h"
+#include "sumo_net/road_map_builder.h"
+
+namespace standoff::cosim {
+
+std::shared_ptr<const tracking::RoadMap> runRoadMap(const Scenario& s, const ResolvedInputs& in) {
+  if (s.tracker.model != TrackerModel::Road || !in.network) return nullptr;
+  try {
+    return std::make_shared<const tracking::RoadMap>(sumo_net::buildRoadMap(*in.network));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(in.net_path +
+                     ": cannot make the road tracker's map (tracking.model = road): " + e.what());
+  }
+}
+
+Scenario flownScenario(const Scenario& s, const tracking::RoadMap* map, std::string& note) {
+  note.clear();
+  if (s.tracker.model != TrackerModel::Road || map) return s;
+  note =
+      "tracking.model = road needs a road network and this run has none (give --net): its UAVs "
+      "track with singer";
+  Scenario flown = s;
+  flown.tracker.model = TrackerModel::Singer;
+  return flown;
+}
+
+}  // namespace standoff::cosim

@@ -1,0 +1,21 @@
+#pragma once
+// The road tracker's view of the run's network: built once per run from the network the inputs
+// resolved to (--net, --sumocfg, --osm, or a TraCI server's), shared by every agent.
+#include <memory>
+#include <string>
+
+#include "cosim/run_inputs.h"
+#include "cosim/scenario.h"
+#include "tracking/road_map.h"
+
+namespace standoff::cosim {
+
+// The map when the scenario tracks with the road model and the run has a network; null
+// otherwise. Throws InputError naming the network when its lanes cannot make a road map.
+std::shared_ptr<const tracking::RoadMap> runRoadMap(const Scenario& s, const ResolvedInputs& in);
+
+// The scenario the teams fly: s itself, or s tracking with singer when it asks for the road
+// model and the run has no road map (a trajectory replay without --net); `note` then says so.
+Scenario flownScenario(const Scenario& s, const tracking::RoadMap* map, std::string& note);
+
+}  // namespace standoff::cosim
