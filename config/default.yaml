@@ -33,7 +33,7 @@ standoff:
   rc: 30  # collision radius, m
 nmpc:
   horizon: 16  # N
-  solver: "lm"
+  solver: "riccati"
   prediction: "exact_lag"
   phase_term: "angular"  # paper: eq. 29's inner product (scaled by the ranges); angular: 1 - cos of the gap error
   orbit_restart: true  # also solve from the nominal orbit, keep the better

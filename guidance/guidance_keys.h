@@ -73,7 +73,7 @@ struct StandoffSection {
 struct NmpcSection {
   static constexpr const char* kSection = "nmpc";
   int horizon = 16;
-  NmpcSolver solver = NmpcSolver::LevenbergMarquardt;
+  NmpcSolver solver = NmpcSolver::Riccati;
   Prediction prediction = Prediction::ExactLag;
   PhaseTerm phase_term = PhaseTerm::Angular;
   bool orbit_restart = true;
