@@ -245,7 +245,7 @@ TEST(Scenario, EveryKeyIsListedOnceWithItsDefaultRangeAndDoc) {
   }
   const std::string table = scenarioKeyTable();
   EXPECT_NE(table.find("| `nmpc.horizon` | 16 | [1, 64] | N |"), std::string::npos) << table;
-  EXPECT_NE(table.find("| `nmpc.solver` | lm | one of: paper, scaled_gradient, lm, riccati |"),
+  EXPECT_NE(table.find("| `nmpc.solver` | riccati | one of: paper, scaled_gradient, lm, riccati |"),
             std::string::npos)
       << table;
   // A '|' in a doc is escaped, or it would split the Markdown cell.
