@@ -88,6 +88,7 @@ std::string RoadTrackerOptions::validate() const {
     return "min_relative_weight must be in [0, 1)";
   if (!std::isfinite(merge_distance_m) || merge_distance_m < 0)
     return "merge_distance_m must be finite and >= 0";
+  if (!(p_lane_change >= 0 && p_lane_change <= 0.25)) return "p_lane_change must be in [0, 0.25]";
   if (!probability(reseed_road_probability)) return "reseed_road_probability must be in [0, 1]";
   if (!probability(predict_on_road_probability))
     return "predict_on_road_probability must be in [0, 1]";
@@ -180,6 +181,7 @@ bool RoadTracker::step(const std::optional<Measurement>& z, const Eigen::Vector2
     road_probability_ = std::isfinite(total) ? std::exp(joint_road - total) : prior_road;
   }
   hypotheses_.prune(options_.max_hypotheses, options_.min_relative_weight);
+  changeLanes();
   if (hypotheses_.empty()) road_probability_ = 0.0;
   if (hypotheses_.empty() ||
       (road_probability_ < options_.reseed_road_probability && !nearestLaneIsHypothesised()))
@@ -220,6 +222,56 @@ bool RoadTracker::nearestLaneIsHypothesised() const {
   for (int i = 0; i < hypotheses_.size(); ++i)
     if (hypotheses_[i].lane == m.lane) return true;
   return false;
+}
+
+namespace {
+// Lanes whose centre lines lie between these multiples of the lane width apart are neighbours
+// (the next lane of a road lies one width away; internal lanes that fan out of one point are
+// branches, not neighbours), when their directions agree within ~25 degrees.
+constexpr double kNeighbourMin = 0.5, kNeighbourMax = 1.5;
+constexpr double kNeighbourCos = 0.9;
+}  // namespace
+
+void RoadTracker::changeLanes() {
+  const double p = options_.p_lane_change;
+  if (!(p > 0)) return;
+  const int existing = hypotheses_.size();
+  for (int i = 0; i < existing; ++i) changed_weights_[i] = hypotheses_[i].weight;
+  for (int i = 0; i < existing; ++i) {
+    const RoadHypothesis& h = hypotheses_[i];
+    const RoadLane& lane = map_->lane(h.lane);
+    const double s = h.combined().x(0);
+    if (s < 0 || s > lane.length_m) continue;  // not on the lane proper (a split is due)
+    const LanePose pose = map_->pointAt(h.lane, s);
+    const int found = map_->candidates(pose.position, kNeighbourMax * lane.width_m, matches_.data(),
+                                       static_cast<int>(matches_.size()));
+    for (int c = 0; c < found; ++c) {
+      const LaneMatch& m = matches_[c];
+      if (m.lane == h.lane || m.distance < kNeighbourMin * lane.width_m) continue;
+      if (map_->pointAt(m.lane, m.s).tangent.dot(pose.tangent) < kNeighbourCos) continue;
+      int target = -1;
+      for (int k = 0; k < hypotheses_.size() && target < 0; ++k)
+        if (hypotheses_[k].lane == m.lane) target = k;
+      if (target < 0) {
+        RoadHypothesis child = h;
+        child.lane = m.lane;
+        child.weight = 0;
+        for (AlongEstimate& e : child.model) e.x(0) += m.s - s;
+        if (!hypotheses_.add(child)) continue;
+        target = hypotheses_.size() - 1;
+        changed_weights_[target] = 0;
+      }
+      const double moved = p * h.weight;
+      changed_weights_[i] -= moved;
+      changed_weights_[target] += moved;
+    }
+  }
+  double total = 0;
+  for (int i = 0; i < hypotheses_.size(); ++i) total += std::max(0.0, changed_weights_[i]);
+  if (!(total > 0)) return;
+  for (int i = 0; i < hypotheses_.size(); ++i)
+    hypotheses_[i].weight = std::max(0.0, changed_weights_[i]) / total;
+  hypotheses_.prune(options_.max_hypotheses, options_.min_relative_weight);
 }
 
 void RoadTracker::seedFromOffRoad() {

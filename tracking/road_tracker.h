@@ -19,7 +19,9 @@
 // lane, both with the IMM's mixing weights. The hypotheses are re-seeded from the off-road
 // estimate (the lanes within 3 sigma + 10 m, at most candidate_radius_m, at the projected s, v, a)
 // when none is left, or when mu_road is below reseed_road_probability and the lane nearest the
-// off-road estimate carries no hypothesis. The track starts like the EKF, from the first
+// off-road estimate carries no hypothesis. Lane changes: every period each hypothesis hands
+// p_lane_change of its weight to each neighbouring lane of the same direction (a new hypothesis
+// at the same place when that lane carries none). The track starts like the EKF, from the first
 // return, and snaps to the candidate lanes at once (mu_road = 0.5).
 // Lateral offset: not state; uniform over the lane, variance width^2 / 12 + map_sigma_m^2, added
 // to the measurement noise and to the Cartesian track's covariance across the lane.
@@ -69,6 +71,12 @@ struct RoadTrackerOptions {
   int max_hypotheses = 12;            // <= RoadHypotheses::kCapacity
   double min_relative_weight = 1e-4;  // pruned below this times the heaviest
   double merge_distance_m = 1.0;
+  // Lane changes per filter period onto each neighbouring lane of the same direction. The
+  // radar cannot tell lanes 3 m apart, so without them the hypothesis of the lane the car
+  // changed to (or never left) fades out for good, and the mixture is sure of a lane the car
+  // is not on: its lateral error then dwarfs the lane's width, and at the junction the car
+  // takes the branches of the wrong lane.
+  double p_lane_change = 0.02;
   double reseed_road_probability = 0.2;
   // The mode probability at which predictions follow the road instead of the Singer model.
   double predict_on_road_probability = 0.5;
@@ -101,6 +109,7 @@ class RoadTracker : public TargetTracker {
   void mixIntoOffRoad();
   void mixIntoRoad(double prior_road);
   bool nearestLaneIsHypothesised() const;
+  void changeLanes();
   void seedFromOffRoad();
   void updateMoments();
   double lateralVariance(int lane) const;
@@ -121,6 +130,7 @@ class RoadTracker : public TargetTracker {
   std::array<LaneMatch, RoadHypotheses::kCapacity> matches_;
   std::array<Track, kRoadModels * RoadHypotheses::kCapacity> components_;
   std::array<double, kRoadModels * RoadHypotheses::kCapacity> component_weights_;
+  std::array<double, RoadHypotheses::kCapacity> changed_weights_;
 };
 
 }  // namespace standoff::tracking

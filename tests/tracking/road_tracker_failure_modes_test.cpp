@@ -1,0 +1,101 @@
+// Failure modes of the road tracker seen on SUMO drives (issue 12), rebuilt on synthetic roads:
+// the fused track must stay consistent (position NEES near 2, far from the 100-260 seen there)
+// where the tracker used to be sure of the wrong lane or position.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <Eigen/Cholesky>
+
+#include "tracking/radar.h"
+#include "tracking/road_drive_comparison.h"
+#include "tracking/road_tracker.h"
+
+namespace standoff::tracking {
+namespace {
+
+using test::PathDrive;
+
+double positionNees(const Track& t, const Eigen::Vector2d& truth) {
+  Eigen::Matrix2d P;
+  P << t.P(kPosX, kPosX), t.P(kPosX, kPosY), t.P(kPosY, kPosX), t.P(kPosY, kPosY);
+  const Eigen::Vector2d e = positionOf(t.x) - truth;
+  return e.dot(Eigen::LLT<Eigen::Matrix2d>(P).solve(e));
+}
+
+struct FusedStatistics {
+  double mean_nees = 0;
+  double rmse = 0;
+  int steps = 0;
+};
+
+// Two UAVs at 500 m, 90 degrees apart, with the paper's radars; the statistics of UAV 1's fused
+// track over the steps from `from_step` on, over `runs` runs.
+FusedStatistics fusedFrom(const std::shared_ptr<const RoadMap>& map, PathDrive& drive, int steps,
+                          int from_step, int runs, const RoadTrackerOptions& options = {}) {
+  FusedStatistics s;
+  double se = 0;
+  for (int run = 0; run < runs; ++run) {
+    drive.sample(options.off_road.Ts, steps, 0.0);
+    Radar radar1(test::paperRadar(0), 300 + 2 * run), radar2(test::paperRadar(1), 301 + 2 * run);
+    RoadTracker road1(map, options, 1), road2(map, options, 1);
+    const double theta0 = 0.9 * run;
+    for (int k = 0; k < steps; ++k) {
+      const Eigen::Vector2d target = drive.truth[k];
+      const double theta = theta0 + 0.08 * options.off_road.Ts * k;
+      const Eigen::Vector2d uav1 =
+          target + 500.0 * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+      const Eigen::Vector2d uav2 =
+          target + 500.0 * Eigen::Vector2d(-std::sin(theta), std::cos(theta));
+      road1.step(radar1.sample(target, uav1), uav1, radar1.noiseCovariance());
+      road2.step(radar2.sample(target, uav2), uav2, radar2.noiseCovariance());
+      if (k < from_step || !road1.hasTrack() || !road2.hasTrack()) continue;
+      road1.clearPartners();
+      road1.addPartner(road2.localTrack(), 0);
+      Track fused;
+      road1.fuse(fused);
+      s.mean_nees += positionNees(fused, target);
+      se += (positionOf(fused.x) - target).squaredNorm();
+      ++s.steps;
+    }
+  }
+  if (s.steps > 0) {
+    s.mean_nees /= s.steps;
+    s.rmse = std::sqrt(se / s.steps);
+  }
+  std::printf("    fused position NEES %.2f, RMSE %.2f m over %d steps\n", s.mean_nees, s.rmse,
+              s.steps);
+  return s;
+}
+
+// A one-way road of two lanes 3.2 m apart ("right" at y = 0, "left" at y = 3.2, both east).
+std::shared_ptr<const RoadMap> twoLaneMap() {
+  return test::buildMap(
+      {test::makeLane("e_0", {{0, 0}, {4000, 0}}), test::makeLane("e_1", {{0, 3.2}, {4000, 3.2}})},
+      {});
+}
+
+// 150 s on the right lane (long enough for the radars to rule the left lane out), a lane
+// change over 40 m, then on along the left lane.
+PathDrive laneChangeDrive() {
+  return PathDrive({{{{0, 0}, {1800, 0}, {1840, 3.2}, {4000, 3.2}}}},
+                   [](double, double) { return 12.0; });
+}
+
+TEST(RoadTrackerFailureModes, AfterALaneChangeTheFusedTrackStaysConsistent) {
+  auto map = twoLaneMap();
+  PathDrive drive = laneChangeDrive();
+  // From 10 s after the change (the car is at 1840 m at ~153 s) to 100 s later.
+  const FusedStatistics s = fusedFrom(map, drive, 500, 326, 4);
+  ASSERT_GT(s.steps, 500);
+  ::testing::Test::RecordProperty("fused_nees", std::to_string(s.mean_nees));
+  // Without lane changes: NEES 10.6, RMSE 4.2 m (sure of the right lane, 3.2 m off).
+  EXPECT_LT(s.mean_nees, 4.0);
+  EXPECT_LT(s.rmse, 3.5);
+}
+
+}  // namespace
+}  // namespace standoff::tracking
