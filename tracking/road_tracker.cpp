@@ -19,6 +19,20 @@ constexpr double kLog2Pi = 1.8378770664093453;
 // What fuse() leaves of the lateral variance when it takes the common part out [m^2]: keeps
 // the tracks positive definite across the lane.
 constexpr double kLateralKept = 0.01;
+// Two position estimates of one car whose difference exceeds this (chi-square, 2 degrees of
+// freedom, 99.99 %) under the sum of their covariances do not describe the same Gaussian: at
+// least one sits on a wrong lane or branch.
+constexpr double kDisagreementGate = 18.4;
+
+double positionDistance2(const Track& a, const Track& b) {
+  const Eigen::Vector2d d = positionOf(a.x) - positionOf(b.x);
+  Eigen::Matrix2d S;
+  S << a.P(kPosX, kPosX) + b.P(kPosX, kPosX), a.P(kPosX, kPosY) + b.P(kPosX, kPosY),
+      a.P(kPosY, kPosX) + b.P(kPosY, kPosX), a.P(kPosY, kPosY) + b.P(kPosY, kPosY);
+  const Eigen::LLT<Eigen::Matrix2d> llt(S);
+  if (llt.info() != Eigen::Success) return 0.0;
+  return d.dot(llt.solve(d));
+}
 
 bool probability(double p) { return p >= 0.0 && p <= 1.0; }
 
@@ -128,6 +142,8 @@ RoadTracker::RoadTracker(std::shared_ptr<const RoadMap> map, const RoadTrackerOp
   prediction_.alpha = options.along_alpha;
   partners_.reserve(std::max(0, max_partners));
   fusion_scratch_.reserve(std::max(0, max_partners));
+  disagreeing_.reserve(std::max(0, max_partners) + 1);
+  vote_weights_.resize(std::max(0, max_partners) + 1);
 }
 
 double RoadTracker::lateralVariance(int lane) const {
@@ -380,8 +396,32 @@ bool RoadTracker::fuse(Track& fused) const {
       for (std::size_t i = 0; i < partners_.size(); ++i) fusion_scratch_[i] = partners_[i];
     }
   }
-  fused = fusion_scratch_.size() == 1 ? fuseTwoTracks(own, fusion_scratch_.front())
-                                      : fuseTracks(own, fusion_scratch_);
+  // A partner whose track disagrees with ours is on another lane or branch than we are (one of
+  // us is wrong): fusing the two as independent views of one Gaussian would be sure of a point
+  // between them. It stays out of the fusion, and the result is the mixture of the fused track
+  // and the disagreeing ones, so its covariance carries their spread.
+  int kept = 0;
+  disagreeing_.clear();
+  for (std::size_t i = 0; i < fusion_scratch_.size(); ++i) {
+    if (positionDistance2(own, fusion_scratch_[i]) > kDisagreementGate)
+      disagreeing_.push_back(fusion_scratch_[i]);
+    else
+      fusion_scratch_[kept++] = fusion_scratch_[i];
+  }
+  fusion_scratch_.resize(kept);
+  if (kept == 0)
+    fused = own;
+  else
+    fused =
+        kept == 1 ? fuseTwoTracks(own, fusion_scratch_.front()) : fuseTracks(own, fusion_scratch_);
+  if (!disagreeing_.empty()) {
+    // Every track one vote: the fused one stands for its kept partners and us.
+    disagreeing_.push_back(fused);
+    for (std::size_t i = 0; i < disagreeing_.size(); ++i) vote_weights_[i] = 1.0;
+    vote_weights_[disagreeing_.size() - 1] = 1.0 + kept;
+    fused =
+        mixtureOf(disagreeing_.data(), vote_weights_.data(), static_cast<int>(disagreeing_.size()));
+  }
   if (common > 0) shiftLateral(fused, normal, common);
   return true;
 }

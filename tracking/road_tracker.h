@@ -31,6 +31,8 @@
 // Output: localTrack() is the mixture's moments as the 6-state Cartesian Track, so the existing
 // two-track fusion and covariance intersection fuse it. The lateral error is common to all UAVs
 // watching the same car, so fuse() takes it out of the tracks before fusing and adds it back once.
+// A partner track that disagrees with ours beyond a 99.99 % chi-square gate (another lane or
+// branch) is not fused: the result is the mixture of the fused track and the disagreeing ones.
 //
 // step(), fuse() and predictPositions() allocate nothing.
 #include <array>
@@ -127,6 +129,8 @@ class RoadTracker : public TargetTracker {
   Track road_track_, local_track_;
   std::vector<Track> partners_;
   mutable std::vector<Track> fusion_scratch_;  // partners without the common lateral error
+  mutable std::vector<Track> disagreeing_;     // partners on another lane or branch, and ours
+  mutable std::vector<double> vote_weights_;
   std::array<LaneMatch, RoadHypotheses::kCapacity> matches_;
   std::array<Track, kRoadModels * RoadHypotheses::kCapacity> components_;
   std::array<double, kRoadModels * RoadHypotheses::kCapacity> component_weights_;

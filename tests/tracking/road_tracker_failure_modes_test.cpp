@@ -97,5 +97,54 @@ TEST(RoadTrackerFailureModes, AfterALaneChangeTheFusedTrackStaysConsistent) {
   EXPECT_LT(s.rmse, 3.5);
 }
 
+// Seen at a junction and behind a stop line: one UAV's tracker sure of one branch, its partner's
+// sure of another 25 m away. Fused as two views of one Gaussian they gave a point between the
+// branches with a covariance of ~1 m^2 (NEES ~200 against the car on either branch).
+TEST(RoadTrackerFailureModes, APartnerOnAnotherBranchWidensTheFusedTrackToCoverBoth) {
+  auto map = test::junctionMap();
+  RoadTracker tracker(map, RoadTrackerOptions{}, 1);
+  Radar radar(test::paperRadar(0), 77);
+  for (int k = 0; k < 60; ++k) {
+    const Eigen::Vector2d car(-400.0 + 12.0 * 0.5 * k, 0.0);
+    const Eigen::Vector2d uav = car + Eigen::Vector2d(0, 500);
+    tracker.step(radar.sample(car, uav), uav, radar.noiseCovariance());
+  }
+  const Track own = tracker.localTrack();
+  Track other = own;
+  other.x(kPosX) -= 15.0;
+  other.x(kPosY) += 20.0;
+  tracker.clearPartners();
+  tracker.addPartner(other, 0);
+  Track fused;
+  ASSERT_TRUE(tracker.fuse(fused));
+  const double to_own = positionNees(fused, positionOf(own.x));
+  const double to_other = positionNees(fused, positionOf(other.x));
+  std::printf("    NEES of the fused track against ours %.1f, against the partner's %.1f\n", to_own,
+              to_other);
+  // Without the disagreement gate: 107 against both.
+  EXPECT_LT(to_own, 9.0);
+  EXPECT_LT(to_other, 9.0);
+}
+
+// A partner that agrees is fused as before: the result is tighter than either track.
+TEST(RoadTrackerFailureModes, AnAgreeingPartnerIsStillFused) {
+  auto map = test::straightMap();
+  RoadTracker tracker(map, RoadTrackerOptions{}, 1);
+  Radar radar(test::paperRadar(0), 78);
+  for (int k = 0; k < 60; ++k) {
+    const Eigen::Vector2d car(100.0 + 12.0 * 0.5 * k, 0.0);
+    const Eigen::Vector2d uav = car + Eigen::Vector2d(0, 500);
+    tracker.step(radar.sample(car, uav), uav, radar.noiseCovariance());
+  }
+  const Track own = tracker.localTrack();
+  Track other = own;
+  other.x(kPosX) += 1.0;
+  tracker.clearPartners();
+  tracker.addPartner(other, 0);
+  Track fused;
+  ASSERT_TRUE(tracker.fuse(fused));
+  EXPECT_LT(fused.P(kPosX, kPosX), own.P(kPosX, kPosX));
+}
+
 }  // namespace
 }  // namespace standoff::tracking
