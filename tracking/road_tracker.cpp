@@ -19,6 +19,20 @@ constexpr double kLog2Pi = 1.8378770664093453;
 // What fuse() leaves of the lateral variance when it takes the common part out [m^2]: keeps
 // the tracks positive definite across the lane.
 constexpr double kLateralKept = 0.01;
+// Two position estimates of one car whose difference exceeds this (chi-square, 2 degrees of
+// freedom, 99.99 %) under the sum of their covariances do not describe the same Gaussian: at
+// least one sits on a wrong lane or branch.
+constexpr double kDisagreementGate = 18.4;
+
+double positionDistance2(const Track& a, const Track& b) {
+  const Eigen::Vector2d d = positionOf(a.x) - positionOf(b.x);
+  Eigen::Matrix2d S;
+  S << a.P(kPosX, kPosX) + b.P(kPosX, kPosX), a.P(kPosX, kPosY) + b.P(kPosX, kPosY),
+      a.P(kPosY, kPosX) + b.P(kPosY, kPosX), a.P(kPosY, kPosY) + b.P(kPosY, kPosY);
+  const Eigen::LLT<Eigen::Matrix2d> llt(S);
+  if (llt.info() != Eigen::Success) return 0.0;
+  return d.dot(llt.solve(d));
+}
 
 bool probability(double p) { return p >= 0.0 && p <= 1.0; }
 
@@ -88,6 +102,7 @@ std::string RoadTrackerOptions::validate() const {
     return "min_relative_weight must be in [0, 1)";
   if (!std::isfinite(merge_distance_m) || merge_distance_m < 0)
     return "merge_distance_m must be finite and >= 0";
+  if (!(p_lane_change >= 0 && p_lane_change <= 0.25)) return "p_lane_change must be in [0, 0.25]";
   if (!probability(reseed_road_probability)) return "reseed_road_probability must be in [0, 1]";
   if (!probability(predict_on_road_probability))
     return "predict_on_road_probability must be in [0, 1]";
@@ -127,6 +142,8 @@ RoadTracker::RoadTracker(std::shared_ptr<const RoadMap> map, const RoadTrackerOp
   prediction_.alpha = options.along_alpha;
   partners_.reserve(std::max(0, max_partners));
   fusion_scratch_.reserve(std::max(0, max_partners));
+  disagreeing_.reserve(std::max(0, max_partners) + 1);
+  vote_weights_.resize(std::max(0, max_partners) + 1);
 }
 
 double RoadTracker::lateralVariance(int lane) const {
@@ -180,6 +197,7 @@ bool RoadTracker::step(const std::optional<Measurement>& z, const Eigen::Vector2
     road_probability_ = std::isfinite(total) ? std::exp(joint_road - total) : prior_road;
   }
   hypotheses_.prune(options_.max_hypotheses, options_.min_relative_weight);
+  changeLanes();
   if (hypotheses_.empty()) road_probability_ = 0.0;
   if (hypotheses_.empty() ||
       (road_probability_ < options_.reseed_road_probability && !nearestLaneIsHypothesised()))
@@ -220,6 +238,56 @@ bool RoadTracker::nearestLaneIsHypothesised() const {
   for (int i = 0; i < hypotheses_.size(); ++i)
     if (hypotheses_[i].lane == m.lane) return true;
   return false;
+}
+
+namespace {
+// Lanes whose centre lines lie between these multiples of the lane width apart are neighbours
+// (the next lane of a road lies one width away; internal lanes that fan out of one point are
+// branches, not neighbours), when their directions agree within ~25 degrees.
+constexpr double kNeighbourMin = 0.5, kNeighbourMax = 1.5;
+constexpr double kNeighbourCos = 0.9;
+}  // namespace
+
+void RoadTracker::changeLanes() {
+  const double p = options_.p_lane_change;
+  if (!(p > 0)) return;
+  const int existing = hypotheses_.size();
+  for (int i = 0; i < existing; ++i) changed_weights_[i] = hypotheses_[i].weight;
+  for (int i = 0; i < existing; ++i) {
+    const RoadHypothesis& h = hypotheses_[i];
+    const RoadLane& lane = map_->lane(h.lane);
+    const double s = h.combined().x(0);
+    if (s < 0 || s > lane.length_m) continue;  // not on the lane proper (a split is due)
+    const LanePose pose = map_->pointAt(h.lane, s);
+    const int found = map_->candidates(pose.position, kNeighbourMax * lane.width_m, matches_.data(),
+                                       static_cast<int>(matches_.size()));
+    for (int c = 0; c < found; ++c) {
+      const LaneMatch& m = matches_[c];
+      if (m.lane == h.lane || m.distance < kNeighbourMin * lane.width_m) continue;
+      if (map_->pointAt(m.lane, m.s).tangent.dot(pose.tangent) < kNeighbourCos) continue;
+      int target = -1;
+      for (int k = 0; k < hypotheses_.size() && target < 0; ++k)
+        if (hypotheses_[k].lane == m.lane) target = k;
+      if (target < 0) {
+        RoadHypothesis child = h;
+        child.lane = m.lane;
+        child.weight = 0;
+        for (AlongEstimate& e : child.model) e.x(0) += m.s - s;
+        if (!hypotheses_.add(child)) continue;
+        target = hypotheses_.size() - 1;
+        changed_weights_[target] = 0;
+      }
+      const double moved = p * h.weight;
+      changed_weights_[i] -= moved;
+      changed_weights_[target] += moved;
+    }
+  }
+  double total = 0;
+  for (int i = 0; i < hypotheses_.size(); ++i) total += std::max(0.0, changed_weights_[i]);
+  if (!(total > 0)) return;
+  for (int i = 0; i < hypotheses_.size(); ++i)
+    hypotheses_[i].weight = std::max(0.0, changed_weights_[i]) / total;
+  hypotheses_.prune(options_.max_hypotheses, options_.min_relative_weight);
 }
 
 void RoadTracker::seedFromOffRoad() {
@@ -328,8 +396,32 @@ bool RoadTracker::fuse(Track& fused) const {
       for (std::size_t i = 0; i < partners_.size(); ++i) fusion_scratch_[i] = partners_[i];
     }
   }
-  fused = fusion_scratch_.size() == 1 ? fuseTwoTracks(own, fusion_scratch_.front())
-                                      : fuseTracks(own, fusion_scratch_);
+  // A partner whose track disagrees with ours is on another lane or branch than we are (one of
+  // us is wrong): fusing the two as independent views of one Gaussian would be sure of a point
+  // between them. It stays out of the fusion, and the result is the mixture of the fused track
+  // and the disagreeing ones, so its covariance carries their spread.
+  int kept = 0;
+  disagreeing_.clear();
+  for (std::size_t i = 0; i < fusion_scratch_.size(); ++i) {
+    if (positionDistance2(own, fusion_scratch_[i]) > kDisagreementGate)
+      disagreeing_.push_back(fusion_scratch_[i]);
+    else
+      fusion_scratch_[kept++] = fusion_scratch_[i];
+  }
+  fusion_scratch_.resize(kept);
+  if (kept == 0)
+    fused = own;
+  else
+    fused =
+        kept == 1 ? fuseTwoTracks(own, fusion_scratch_.front()) : fuseTracks(own, fusion_scratch_);
+  if (!disagreeing_.empty()) {
+    // Every track one vote: the fused one stands for its kept partners and us.
+    disagreeing_.push_back(fused);
+    for (std::size_t i = 0; i < disagreeing_.size(); ++i) vote_weights_[i] = 1.0;
+    vote_weights_[disagreeing_.size() - 1] = 1.0 + kept;
+    fused =
+        mixtureOf(disagreeing_.data(), vote_weights_.data(), static_cast<int>(disagreeing_.size()));
+  }
   if (common > 0) shiftLateral(fused, normal, common);
   return true;
 }
