@@ -4,7 +4,7 @@ control:
   sumo_step_s: 0.1  # SUMO step, s
   warmup_s: 60  # metrics start at t >= warmup_s
 tracking:
-  model: singer  # singer: the paper's EKF on the Singer model; road: road-constrained IMM on the network's lanes (needs a network; singer without one)
+  model: road  # singer: the paper's EKF on the Singer model; road: road-constrained IMM on the network's lanes (needs a network; singer without one)
 target_model:
   alpha: 0.6  # Singer correlation, 1/s
   sigma_a: 0.66  # Singer acceleration sigma, m/s^2

@@ -51,9 +51,10 @@ struct ControlSection {
 // Which target estimator every UAV runs (cosim/tracker_registry.h).
 struct TrackingSection {
   static constexpr const char* kSection = "tracking";
-  // singer keeps the paper's estimator exactly. road needs the run's road network: a trajectory
-  // replay without --net tracks with singer (the run says so on stderr and in summary.json).
-  TrackerModel model = TrackerModel::Singer;
+  // road (the default: it measured better than singer on every network tried, docs/contract.md)
+  // needs the run's road network: a trajectory replay without --net tracks with singer (the run
+  // says so on stderr and in summary.json). singer keeps the paper's estimator exactly.
+  TrackerModel model = TrackerModel::Road;
 
   static const std::vector<options::Key<TrackingSection>>& keys() {
     using S = TrackingSection;

@@ -14,11 +14,11 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
                         std::shared_ptr<const tracking::RoadMap> road_map) {
   AgentConfig c;
   c.law = law;
-  c.tracker = s.tracker.model;
-  if (c.tracker == TrackerModel::Road) {
-    if (!road_map) throw std::invalid_argument("tracking.model = road needs the run's road map");
-    c.road_map = std::move(road_map);
-  }
+  // Without a map (a run without a network: flownScenario says so to the user) the road model
+  // has nothing to constrain to, and the agents track with singer.
+  c.tracker =
+      s.tracker.model == TrackerModel::Road && !road_map ? TrackerModel::Singer : s.tracker.model;
+  if (c.tracker == TrackerModel::Road) c.road_map = std::move(road_map);
   c.id = id;
   c.team_size = s.uav.count;
   c.timeout_steps = s.link.timeout_steps;

@@ -16,8 +16,8 @@
 namespace standoff::cosim {
 
 // The module options of agent `id` of a team flying `law`, from the scenario. road_map is the
-// run's network for the road tracker (built once per run, shared); the scenario's
-// tracking.model = road needs it (std::invalid_argument without).
+// run's network for the road tracker (built once per run, shared); without one, tracking.model =
+// road tracks with singer.
 AgentConfig agentConfig(const Scenario& s, Law law, int id,
                         std::shared_ptr<const tracking::RoadMap> road_map = nullptr);
 // The control step at which fault.at_s takes effect; overflow-free (a huge at_s: never).

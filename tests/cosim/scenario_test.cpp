@@ -84,7 +84,7 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"ekf.init_acceleration_sigma_mps2", "3"},
       {"ekf.gate_probability", "0.99"},
       {"fusion.enabled", "false"},
-      {"tracking.model", "road"},
+      {"tracking.model", "singer"},
       {"uav.count", "3"},
       {"uav.v0", "35"},
       {"uav.vmax", "9"},

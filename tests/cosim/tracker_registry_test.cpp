@@ -55,9 +55,11 @@ TEST(TrackerRegistry, RoadWithoutAMapIsRefused) {
   AgentConfig config;
   config.tracker = TrackerModel::Road;
   EXPECT_THROW(makeTargetTracker(config), std::invalid_argument);
+  // Without a map the agents track with singer (flownScenario tells the user).
   Scenario s;
   s.tracker.model = TrackerModel::Road;
-  EXPECT_THROW(agentConfig(s, Law::Nmpc, 0), std::invalid_argument);
+  EXPECT_EQ(agentConfig(s, Law::Nmpc, 0).tracker, TrackerModel::Singer);
+  EXPECT_EQ(agentConfig(s, Law::Nmpc, 0, straightRoad()).tracker, TrackerModel::Road);
 }
 
 TEST(TrackerRegistry, ARunWithoutANetworkTracksWithSingerAndSaysSo) {

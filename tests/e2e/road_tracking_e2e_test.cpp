@@ -34,12 +34,18 @@ TEST(RoadTracking, BundledNetworkRunsBothLawsOnTheRoadTracker) {
   EXPECT_NE(readFile(dir + "/scenario.yaml").find("model: \"road\""), std::string::npos);
 }
 
-TEST(RoadTracking, SingerIsTheDefaultAndIsRecorded) {
+TEST(RoadTracking, RoadIsTheDefaultAndSingerIsChosenAndRecorded) {
   const std::string dir = freshDir("road_default");
   const CliResult r =
       runStandoff(std::string("run --seed 2 --guidance lvfg ") + kShortRun + " --out " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(readJson(dir + "/summary.json")["tracking_model"], "singer");
+  EXPECT_EQ(readJson(dir + "/summary.json")["tracking_model"], "road");
+  const std::string singer = freshDir("road_singer");
+  const CliResult s =
+      runStandoff(std::string("run --seed 2 --guidance lvfg --set tracking.model=singer ") +
+                  kShortRun + " --out " + singer);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_EQ(readJson(singer + "/summary.json")["tracking_model"], "singer");
 }
 
 TEST(RoadTracking, TrajectoryWithoutANetworkFallsBackToSingerAndSaysSo) {
