@@ -27,7 +27,8 @@ struct PlacementOptions {
   void validate() const {
     options::checkRanges(*this);
     if (max_range_factor < min_range_factor)
-      throw options::OptionError("'placement.max_range_factor' is below placement.min_range_factor");
+      throw options::OptionError(
+          "'placement.max_range_factor' is below placement.min_range_factor");
   }
 };
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "options/option_keys.h"
 #include "guidance/nmpc_options.h"
+#include "options/option_keys.h"
 
 namespace standoff::guidance {
 
@@ -47,8 +47,8 @@ struct UavSection {
     // airspeed, which the dynamics and the guidance laws cannot represent.
     if (vmax >= v0)
       throw options::OptionError("'uav.vmax' = " + options::formatNumber(vmax) +
-                                " must be below uav.v0 = " + options::formatNumber(v0) +
-                                " (the aircraft would fly at zero or negative speed)");
+                                 " must be below uav.v0 = " + options::formatNumber(v0) +
+                                 " (the aircraft would fly at zero or negative speed)");
   }
 };
 

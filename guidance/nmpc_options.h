@@ -4,8 +4,8 @@
 // paperScenario() reproduces Table 1 as printed.
 #include <string>
 
-#include "options/enum_names.h"
 #include "guidance/uav_model.h"
+#include "options/enum_names.h"
 
 namespace standoff::guidance {
 

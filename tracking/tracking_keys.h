@@ -39,7 +39,8 @@ struct RadarSection {
     using S = RadarSection;
     static const std::vector<options::Key<S>> k = {
         {"sigma_r_m", &S::sigma_r_m, options::leftOpen(0, 1e4), "range noise per UAV, m"},
-        {"sigma_phi_deg", &S::sigma_phi_deg, options::leftOpen(0, 90), "azimuth noise per UAV, deg"},
+        {"sigma_phi_deg", &S::sigma_phi_deg, options::leftOpen(0, 90),
+         "azimuth noise per UAV, deg"},
         {"max_range_m", &S::max_range_m, options::atLeast(0), "0 = unlimited"},
         {"detection_probability", &S::detection_probability, options::leftOpen(0, 1),
          "probability that a target within range is detected"},
@@ -61,8 +62,8 @@ struct EkfSection {
     static const std::vector<options::Key<S>> k = {
         {"init_velocity_sigma_mps", &S::init_velocity_sigma_mps, options::leftOpen(0, 1e3),
          "prior sigma of each velocity component, m/s"},
-        {"init_acceleration_sigma_mps2", &S::init_acceleration_sigma_mps2, options::leftOpen(0, 1e3),
-         "prior sigma of each acceleration component, m/s^2"},
+        {"init_acceleration_sigma_mps2", &S::init_acceleration_sigma_mps2,
+         options::leftOpen(0, 1e3), "prior sigma of each acceleration component, m/s^2"},
         // 1 would be an infinite chi-square gate: "no gate" is spelt 0.
         {"gate_probability", &S::gate_probability, options::rightOpen(0, 1),
          "0 = no gate; else below 1"},

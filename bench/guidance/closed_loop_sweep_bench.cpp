@@ -1,9 +1,10 @@
 // Closed-loop sweep used to choose the NMPC defaults: each benchmark runs one full synthetic
 // drive (tests/guidance/closed_loop_harness) and reports the tracking metrics as counters.
 // Args: law (0 NMPC, 1 LVFG), horizon N, prediction (0 Euler, 1 ExactLag), solver
-// (0 Paper, 1 ScaledGradient, 2 LM, 3 Riccati LM), hard limits (0/1), n UAVs, estimate noise (0 perfect,
-// 1 Gauss-Markov 10 m / 1.5 m/s, 5 s), phase term (0 Paper, 1 Angular). Metrics are averaged
-// over kSeeds initial placements. Soft rows (hard = 0) start from NmpcOptions::paperScenario().
+// (0 Paper, 1 ScaledGradient, 2 LM, 3 Riccati LM), hard limits (0/1), n UAVs, estimate noise (0
+// perfect, 1 Gauss-Markov 10 m / 1.5 m/s, 5 s), phase term (0 Paper, 1 Angular). Metrics are
+// averaged over kSeeds initial placements. Soft rows (hard = 0) start from
+// NmpcOptions::paperScenario().
 #include <algorithm>
 
 #include <benchmark/benchmark.h>
