@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cosim/seeds.h"
+#include "guidance/section_options.h"
 
 namespace standoff::cosim {
 
@@ -44,42 +45,8 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
   c.limits = guidance::AircraftLimits{uav.v0, uav.vmax, uav.wmax, uav.hard_limits};
   c.dynamics = guidance::UavDynamics{uav.tau_v, uav.tau_w};
 
-  const guidance::NmpcSection& nmpc = s.nmpc;
-  guidance::NmpcOptions& n = c.nmpc;
-  n.ts = Ts;
-  n.horizon = nmpc.horizon;
-  n.v0 = uav.v0;
-  n.rd = s.standoff.rd;
-  n.rc = s.standoff.rc;
-  n.vmax = uav.vmax;
-  n.wmax = uav.wmax;
-  n.tau_v = uav.tau_v;
-  n.tau_w = uav.tau_w;
-  n.pr = nmpc.pr;
-  n.pd = nmpc.pd;
-  n.qr = nmpc.stageStandoffWeight();
-  n.qd = nmpc.stagePhaseWeight();
-  n.rv = nmpc.rv;
-  n.rw = nmpc.rw;
-  n.mu_v = nmpc.mu_v;
-  n.mu_w = nmpc.mu_w;
-  n.mu_c = nmpc.mu_c;
-  n.prediction = nmpc.prediction;
-  n.phase_term = nmpc.phase_term;
-  n.orbit_restart = nmpc.orbit_restart;
-  n.solver = nmpc.solver;
-  // The solver keeps the plan inside the box exactly when the aircraft cannot fly outside it.
-  n.hard_limits = uav.hard_limits;
-  n.max_iterations = nmpc.max_iterations;
-  n.tolerance = nmpc.tolerance;
-  n.initial_step = nmpc.initial_step;
-  n.step_shrink = nmpc.step_shrink;
-
-  c.lvfg.vd = uav.v0;
-  c.lvfg.rd = s.standoff.rd;
-  c.lvfg.kv = s.lvfg.kv;
-  c.lvfg.kw = s.lvfg.kw;
-  c.lvfg.exact_heading_rate = s.lvfg.exact_heading_rate;
+  c.nmpc = guidance::nmpcOptions(s.nmpc, uav, s.standoff, Ts);
+  c.lvfg = guidance::lvfgOptions(s.lvfg, uav, s.standoff);
   return c;
 }
 

@@ -7,6 +7,7 @@ add_library(guidance STATIC
   riccati_step.cpp
   nmpc_controller.cpp
   lvfg.cpp
+  section_options.cpp
 )
 add_library(standoff::guidance ALIAS guidance)
 target_include_directories(guidance PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

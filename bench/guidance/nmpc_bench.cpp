@@ -8,6 +8,7 @@
 
 #include "guidance/lvfg.h"
 #include "guidance/nmpc_controller.h"
+#include "guidance/section_options.h"
 #include "tests/guidance/closed_loop_harness.h"
 #include "tests/guidance/random_problems.h"
 
@@ -67,21 +68,12 @@ BENCHMARK(BM_NmpcSolve)
     ->ArgsProduct({{16, 32, 64}, {2, 3}, {1}})
     ->Unit(benchmark::kMicrosecond);
 
-// The default scenario's NMPC options exactly as cosim/team.cpp's agentConfig builds them from
-// the default Scenario (cosim is not linked here: it brings SUMO): N = 16, exact-lag prediction,
-// angular phase term, orbit restart, hard limits, qr = pr / N, qd = pd / N, 30 iterations,
-// tolerance 1e-9.
+// The default scenario's NMPC options, built from the default sections by the function a chase's
+// agentConfig uses (N = 16, exact-lag prediction, angular phase term, orbit restart, hard limits,
+// qr = pr / N, qd = pd / N, 30 iterations, tolerance 1e-9), with the solver under test. The
+// period is control.Ts's default, 0.5 s (cosim, which holds that section, is not linked here).
 NmpcOptions defaultScenarioNmpc(NmpcSolver solver) {
-  NmpcOptions n;
-  n.horizon = 16;
-  n.qr = n.pr / n.horizon;
-  n.qd = n.pd / n.horizon;
-  n.prediction = Prediction::ExactLag;
-  n.phase_term = PhaseTerm::Angular;
-  n.orbit_restart = true;
-  n.hard_limits = true;
-  n.max_iterations = 30;
-  n.tolerance = 1e-9;
+  NmpcOptions n = nmpcOptions(NmpcSection{}, UavSection{}, StandoffSection{}, NmpcOptions{}.ts);
   n.solver = solver;
   return n;
 }
