@@ -31,4 +31,12 @@ inline double nees(const Track& track, const TargetVector& truth) {
   return e.dot(Eigen::LLT<TargetMatrix>(track.P).solve(e));
 }
 
+// The NEES of the track's position alone (dimension 2): its 2x2 position block against truth.
+inline double positionNees(const Track& track, const Eigen::Vector2d& truth) {
+  Eigen::Matrix2d P;
+  P << track.P(kPosX, kPosX), track.P(kPosX, kPosY), track.P(kPosY, kPosX), track.P(kPosY, kPosY);
+  const Eigen::Vector2d e = positionOf(track.x) - truth;
+  return e.dot(Eigen::LLT<Eigen::Matrix2d>(P).solve(e));
+}
+
 }  // namespace standoff::tracking::test

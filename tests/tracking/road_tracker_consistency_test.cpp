@@ -36,12 +36,7 @@ constexpr unsigned kSeedBase = STANDOFF_ROAD_CONSISTENCY_SEED_BASE;
 using test::averageChiSquareInterval;
 using test::Interval;
 
-double positionNees(const Track& t, const Eigen::Vector2d& truth) {
-  Eigen::Matrix2d P;
-  P << t.P(kPosX, kPosX), t.P(kPosX, kPosY), t.P(kPosY, kPosX), t.P(kPosY, kPosY);
-  const Eigen::Vector2d e = positionOf(t.x) - truth;
-  return e.dot(Eigen::LLT<Eigen::Matrix2d>(P).solve(e));
-}
+using test::positionNees;
 
 struct NeesResult {
   double local = 0, fused = 0;  // mean over kept steps of the run-average

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Cholesky>
 
+#include "tracking/consistency_statistics.h"
 #include "tracking/radar.h"
 #include "tracking/road_drive_comparison.h"
 #include "tracking/road_tracker.h"
@@ -19,12 +20,7 @@ namespace {
 
 using test::PathDrive;
 
-double positionNees(const Track& t, const Eigen::Vector2d& truth) {
-  Eigen::Matrix2d P;
-  P << t.P(kPosX, kPosX), t.P(kPosX, kPosY), t.P(kPosY, kPosX), t.P(kPosY, kPosY);
-  const Eigen::Vector2d e = positionOf(t.x) - truth;
-  return e.dot(Eigen::LLT<Eigen::Matrix2d>(P).solve(e));
-}
+using test::positionNees;
 
 struct FusedStatistics {
   double mean_nees = 0;
