@@ -388,11 +388,11 @@ nlohmann::json runChase(const ChaseRequest& r) {
       initialPlacement(source->current().position, s, deriveSeed(r.seed, SeedStream::Placement));
   // A TraCI server's network is known only now.
   if (!p.road_map) p.road_map = runRoadMap(s, in);
-  std::string tracking_note;
-  const Scenario flown = flownScenario(s, p.road_map.get(), tracking_note);
+  const TrackerModel tracker = flownTrackerModel(s.tracker.model, p.road_map != nullptr);
+  const std::string tracking_note = trackerFallbackNote(s.tracker.model, tracker);
   if (r.notice && !tracking_note.empty()) r.notice(tracking_note);
   std::vector<Team> teams;
-  for (Law law : r.laws) teams.emplace_back(flown, law, placement, r.seed, p.road_map);
+  for (Law law : r.laws) teams.emplace_back(s, law, placement, r.seed, p.road_map);
 
   if (!r.video.path.empty() && !in.network)
     throw InputError("--video needs a road network (give --net)");
@@ -423,7 +423,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
   for (const Team& team : teams) estimation_s += team.estimationSeconds();
   nlohmann::json summary = summaryJson(r, in, *source, loop, drive, teams, measured);
   summary["network"]["path"] = folder.publishedPath(in.net_path);
-  summary["tracking_model"] = trackerModelName(flown.tracker.model);
+  summary["tracking_model"] = trackerModelName(tracker);
   drawFigures(r, folder, summary, timing);
   summary["timing_s"] = {{"traffic", timing.traffic},
                          {"estimation", estimation_s},

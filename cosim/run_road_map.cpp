@@ -17,15 +17,11 @@ std::shared_ptr<const tracking::RoadMap> runRoadMap(const Scenario& s, const Res
   }
 }
 
-Scenario flownScenario(const Scenario& s, const tracking::RoadMap* map, std::string& note) {
-  note.clear();
-  if (s.tracker.model != TrackerModel::Road || map) return s;
-  note =
-      "tracking.model = road needs a road network and this run has none (give --net): its UAVs "
-      "track with singer";
-  Scenario flown = s;
-  flown.tracker.model = TrackerModel::Singer;
-  return flown;
+std::string trackerFallbackNote(TrackerModel wanted, TrackerModel flown) {
+  if (wanted == flown) return "";
+  return std::string("tracking.model = ") + trackerModelName(wanted) +
+         " needs a road network and this run has none (give --net): its UAVs track with " +
+         trackerModelName(flown);
 }
 
 }  // namespace standoff::cosim

@@ -14,8 +14,8 @@ namespace standoff::cosim {
 // otherwise. Throws InputError naming the network when its lanes cannot make a road map.
 std::shared_ptr<const tracking::RoadMap> runRoadMap(const Scenario& s, const ResolvedInputs& in);
 
-// The scenario the teams fly: s itself, or s tracking with singer when it asks for the road
-// model and the run has no road map (a trajectory replay without --net); `note` then says so.
-Scenario flownScenario(const Scenario& s, const tracking::RoadMap* map, std::string& note);
+// What the user is told when the agents fly another tracker than the scenario asks for
+// (flownTrackerModel: road without a network); "" when they fly the one asked for.
+std::string trackerFallbackNote(TrackerModel wanted, TrackerModel flown);
 
 }  // namespace standoff::cosim

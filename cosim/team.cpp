@@ -15,10 +15,8 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
                         std::shared_ptr<const tracking::RoadMap> road_map) {
   AgentConfig c;
   c.law = law;
-  // Without a map (a run without a network: flownScenario says so to the user) the road model
-  // has nothing to constrain to, and the agents track with singer.
-  c.tracker =
-      s.tracker.model == TrackerModel::Road && !road_map ? TrackerModel::Singer : s.tracker.model;
+  // Road without a map: singer (runChase tells the user, trackerFallbackNote).
+  c.tracker = flownTrackerModel(s.tracker.model, road_map != nullptr);
   if (c.tracker == TrackerModel::Road) c.road_map = std::move(road_map);
   c.id = id;
   c.team_size = s.uav.count;

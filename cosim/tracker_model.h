@@ -20,4 +20,10 @@ constexpr const auto& enumNames(TrackerModel) { return kTrackerModelNames; }
 // The model's name ("singer"); "?" for a value outside the table.
 inline const char* trackerModelName(TrackerModel model) { return options::enumToString(model); }
 
+// The model the agents fly when the scenario asks for `wanted`: road needs the run's road map,
+// and without one (a run without a network) there is nothing to constrain to: singer.
+inline TrackerModel flownTrackerModel(TrackerModel wanted, bool has_road_map) {
+  return wanted == TrackerModel::Road && !has_road_map ? TrackerModel::Singer : wanted;
+}
+
 }  // namespace standoff::cosim

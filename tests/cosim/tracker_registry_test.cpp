@@ -55,7 +55,7 @@ TEST(TrackerRegistry, RoadWithoutAMapIsRefused) {
   AgentConfig config;
   config.tracker = TrackerModel::Road;
   EXPECT_THROW(makeTargetTracker(config), std::invalid_argument);
-  // Without a map the agents track with singer (flownScenario tells the user).
+  // Without a map the agents track with singer (trackerFallbackNote tells the user).
   Scenario s;
   s.tracker.model = TrackerModel::Road;
   EXPECT_EQ(agentConfig(s, Law::Nmpc, 0).tracker, TrackerModel::Singer);
@@ -63,17 +63,14 @@ TEST(TrackerRegistry, RoadWithoutAMapIsRefused) {
 }
 
 TEST(TrackerRegistry, ARunWithoutANetworkTracksWithSingerAndSaysSo) {
-  Scenario s;
-  s.tracker.model = TrackerModel::Road;
-  std::string note;
-  EXPECT_EQ(flownScenario(s, nullptr, note).tracker.model, TrackerModel::Singer);
-  EXPECT_NE(note.find("tracking.model"), std::string::npos);
-  const auto map = straightRoad();
-  EXPECT_EQ(flownScenario(s, map.get(), note).tracker.model, TrackerModel::Road);
-  EXPECT_TRUE(note.empty());
-  s.tracker.model = TrackerModel::Singer;
-  EXPECT_EQ(flownScenario(s, nullptr, note).tracker.model, TrackerModel::Singer);
-  EXPECT_TRUE(note.empty());
+  const TrackerModel flown = flownTrackerModel(TrackerModel::Road, false);
+  EXPECT_EQ(flown, TrackerModel::Singer);
+  EXPECT_NE(trackerFallbackNote(TrackerModel::Road, flown).find("tracking.model"),
+            std::string::npos);
+  EXPECT_EQ(flownTrackerModel(TrackerModel::Road, true), TrackerModel::Road);
+  EXPECT_TRUE(trackerFallbackNote(TrackerModel::Road, TrackerModel::Road).empty());
+  EXPECT_EQ(flownTrackerModel(TrackerModel::Singer, false), TrackerModel::Singer);
+  EXPECT_TRUE(trackerFallbackNote(TrackerModel::Singer, TrackerModel::Singer).empty());
 }
 
 TEST(TrackerRegistry, SingerIsTheEkfTrackerWithTheAgentsFilterOptions) {
