@@ -77,7 +77,8 @@ struct NmpcSection {
   Prediction prediction = Prediction::ExactLag;
   PhaseTerm phase_term = PhaseTerm::Angular;
   bool orbit_restart = true;
-  double pr = 2e5, pd = 5e6, qr = -1, qd = -1;
+  TerminalCost terminal_cost = TerminalCost::None;
+  double pr = 2e5, pd = 5e6, qr = -1, qd = -1, pt = 5e4;
   double rv = 1e2, rw = 5e1;
   double mu_v = 1e3, mu_w = 1e3, mu_c = 1e3;
   int max_iterations = 30;
@@ -103,10 +104,14 @@ struct NmpcSection {
          "paper: eq. 29's inner product (scaled by the ranges); angular: 1 - cos of the gap "
          "error"},
         {"orbit_restart", &S::orbit_restart, "also solve from the nominal orbit, keep the better"},
+        {"terminal_cost", &S::terminal_cost,
+         "cost-to-go beyond the horizon: none (the paper's terminal terms only); orbit_tangent: "
+         "pt (1 - cos) of the last predicted heading against the orbit's tangent"},
         {"pr", &S::pr, atLeast(0), "terminal standoff weight"},
         {"pd", &S::pd, atLeast(0), "terminal phase weight"},
         {"qr", &S::qr, atLeast(-1), "-1 = pr/N"},
         {"qd", &S::qd, atLeast(-1), "-1 = pd/N"},
+        {"pt", &S::pt, atLeast(0), "terminal orbit-tangent weight (terminal_cost orbit_tangent)"},
         {"rv", &S::rv, atLeast(0), "speed-command weight"},
         {"rw", &S::rw, atLeast(0), "turn-rate-command weight"},
         {"mu_v", &S::mu_v, atLeast(0), "speed-limit penalty"},

@@ -23,6 +23,8 @@ NmpcOptions nmpcOptions(const NmpcSection& nmpc, const UavSection& uav,
   n.mu_v = nmpc.mu_v;
   n.mu_w = nmpc.mu_w;
   n.mu_c = nmpc.mu_c;
+  n.pt = nmpc.pt;
+  n.terminal_cost = nmpc.terminal_cost;
   n.prediction = nmpc.prediction;
   n.phase_term = nmpc.phase_term;
   n.orbit_restart = nmpc.orbit_restart;

@@ -100,6 +100,8 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"nmpc.prediction", "euler"},
       {"nmpc.phase_term", "paper"},
       {"nmpc.orbit_restart", "false"},
+      {"nmpc.terminal_cost", "orbit_tangent"},
+      {"nmpc.pt", "1e5"},
       {"nmpc.pr", "1e5"},
       {"nmpc.pd", "4e6"},
       {"nmpc.qr", "3"},

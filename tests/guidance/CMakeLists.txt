@@ -9,3 +9,4 @@ standoff_test(guidance_uav_model_test SOURCES uav_model_test.cpp LIBS guidance)
 standoff_test(guidance_closed_loop_test SOURCES closed_loop_test.cpp excursion_test.cpp
               closed_loop_harness.cpp
               LIBS guidance)
+standoff_test(guidance_section_options_test SOURCES section_options_test.cpp LIBS guidance)
