@@ -2,8 +2,9 @@
 """Writes docs/RESULTS.md from the batches of scripts/reproduce-paper.
 
 usage: write-results.py --batches DIR --runs N --duration S --out docs/RESULTS.md
-DIR holds one `standoff batch` output per study (default, paper, paper-lm, horizon, delay, loss),
-the showcase run and commands.txt (name TAB command). Standard library only.
+DIR holds one `standoff batch` output per study (default, paper, paper-lm, horizon, terminal,
+delay, loss, team, fault, tracking-<network>-<model>), the showcase run and commands.txt
+(name TAB command). Standard library only.
 """
 import argparse
 import json
@@ -109,6 +110,77 @@ def sweep_table(sweep, keys, laws):
     return lines
 
 
+TRACKING_NETWORKS = [
+    ("bundled", "the bundled urban network"),
+    ("rand", "`netgenerate --rand`: organic streets"),
+    ("spider", "`netgenerate --spider`: radial arms and rings"),
+    ("irregular", "jittered town: one-way streets, 3-lane arterial, roundabout"),
+    ("queue", "1-2 lane grid with dense background traffic (the car crawls)"),
+]
+TRACKING_COLUMNS = [
+    ("target_rmse_m", "nmpc", "fused RMSE (m)"),
+    ("prediction_rmse_m.2", "nmpc", "2 s prediction (m)"),
+    ("prediction_rmse_m.4", "nmpc", "4 s prediction (m)"),
+    ("prediction_rmse_m.8", "nmpc", "8 s prediction (m)"),
+    ("target_nees", "nmpc", "NEES (2 = consistent)"),
+    ("mean_standoff_error_m", "nmpc", "NMPC standoff (m)"),
+    ("mean_standoff_error_m", "lvfg", "LVFG standoff (m)"),
+    ("mean_phase_error_deg", "nmpc", "NMPC phase (deg)"),
+    ("mean_phase_error_deg", "lvfg", "LVFG phase (deg)"),
+    ("max_standoff_error_m", "nmpc", "NMPC worst route's max (m)"),
+]
+
+
+def tracking_batch(b, net, model):
+    """The report of one road-vs-singer batch; the bundled road batch is the default one."""
+    name = "default" if (net, model) == ("bundled", "road") else f"tracking-{net}-{model}"
+    path = os.path.join(b, name, "report.json")
+    return (name, load(path)) if os.path.exists(path) else (name, None)
+
+
+def worst(b, name, key, law):
+    """The largest per-run value of key over a batch's finished runs (None without any)."""
+    path = os.path.join(b, name, "runs.jsonl")
+    if not os.path.exists(path):
+        return None
+    vals = [r["guidance"][law].get(key) for r in runs(path) if r["status"] == "ok"]
+    vals = [v for v in vals if v is not None]
+    return max(vals) if vals else None
+
+
+def tracking_table(b):
+    head = ["network", "tracker"] + [c[2] for c in TRACKING_COLUMNS]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    changes = []
+    for net, _ in TRACKING_NETWORKS:
+        reports = {}
+        for model in ("singer", "road"):
+            name, report = tracking_batch(b, net, model)
+            if report is None:
+                continue
+            reports[model] = report
+            row = [net, model]
+            for key, law, _ in TRACKING_COLUMNS:
+                if key == "max_standoff_error_m":
+                    row.append(fmt(worst(b, name, key, law)))
+                else:
+                    row.append(cell(metric(report, key, law)))
+            lines.append("| " + " | ".join(row) + " |")
+        if len(reports) == 2:
+            row = [net, "road vs singer"]
+            change = {}
+            for key, law, _ in TRACKING_COLUMNS:
+                s_, r_ = mean_of(reports["singer"], key, law), mean_of(reports["road"], key, law)
+                if key in ("target_nees", "max_standoff_error_m") or not s_ or r_ is None:
+                    row.append("")
+                    continue
+                change[(key, law)] = 100 * (r_ - s_) / s_
+                row.append(f"{change[(key, law)]:+.0f} %")
+            changes.append((net, change, reports))
+            lines.append("| " + " | ".join(row) + " |")
+    return lines, changes
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--batches", required=True)
@@ -122,6 +194,7 @@ def main():
     paper = load(os.path.join(b, "paper", "report.json"))
     paper_lm = load(os.path.join(b, "paper-lm", "report.json"))
     horizon = load(os.path.join(b, "horizon", "report.json"))
+    terminal = load(os.path.join(b, "terminal", "report.json"))
     delay = load(os.path.join(b, "delay", "report.json"))
     loss = load(os.path.join(b, "loss", "report.json"))
     team = load(os.path.join(b, "team", "report.json"))
@@ -178,9 +251,10 @@ def main():
     w("")
     w("Columns: **default** = `config/default.yaml` (Table 1 with hard actuator limits: the "
       "aircraft cannot fly outside |u_v - v0| <= vmax, |u_omega| <= omega_max; box-constrained "
-      "Levenberg-Marquardt NMPC, N = 16, exact discretisation of the actuator lags); **`paper`** "
+      "Levenberg-Marquardt NMPC solved by a Riccati recursion, N = 16, exact discretisation of the "
+      "actuator lags; the road-map-assisted tracker); **`paper`** "
       "= `config/paper.yaml` (Table 1 as printed: N = 4, Euler prediction, soft penalties only, "
-      "limits not enforced by the aircraft). `limit_violation_frac` is the fraction of control "
+      "limits not enforced by the aircraft, the Singer EKF). `limit_violation_frac` is the fraction of control "
       "steps whose command (before any saturation) lay outside the limits.")
     w("")
     for name in ("default", "paper", "paper-lm"):
@@ -244,7 +318,7 @@ def main():
         w(f"- Fused target RMSE {fmt(statistics.mean(fused))} m vs each UAV's own EKF "
           f"{fmt(statistics.mean(single))} m (mean over UAVs, laws and routes); the fused track "
           f"beats both UAVs' own tracks in {better} of {len(per_route)} route-law pairs.")
-    w(f"- The fused track predicted ahead by its own Singer model misses the car by "
+    w(f"- The fused track predicted ahead by its own motion model (the road prediction) misses the car by "
       f"{cell(metric(default, 'prediction_rmse_m.2', 'nmpc'))} m at 2 s, "
       f"{cell(metric(default, 'prediction_rmse_m.4', 'nmpc'))} m at 4 s and "
       f"{cell(metric(default, 'prediction_rmse_m.8', 'nmpc'))} m at 8 s (RMS, NMPC's UAVs); "
@@ -271,18 +345,91 @@ def main():
     w("")
     w("## Horizon length (the paper's proposed future work)")
     w("")
-    w("NMPC only, default scenario (hard limits, LM).")
+    w("NMPC only, default scenario (hard limits, Riccati LM).")
     w("")
     L.extend(sweep_table(horizon, ["mean_standoff_error_m", "mean_phase_error_deg", "solve_us_mean"], ["nmpc"]))
     w("")
     if "horizon" in cmd:
         w(f"`{cmd['horizon']}`")
     w("")
+    by_n = {int(v["value"]): mean_of(v["report"], "mean_standoff_error_m", "nmpc") for v in horizon["values"]}
     w("Short horizons fail under hard limits: a 40 m/s aircraft limited to 0.2 rad/s needs "
       "about 16 s for a half turn, so within a 1-2 s horizon the optimiser sees no benefit in "
-      "starting a turn early, and the UAVs overshoot the circle. The error keeps falling up to "
-      "N = 16 (8 s), the default; an earlier 300 s sweep (`--sweep nmpc.horizon=6,8,12,16,20`) "
-      "found no further gain at N = 20 (9.3 m vs 9.0 m) for 1.6x the solve time.")
+      "starting a turn early, and the UAVs overshoot the circle. Long horizons fail too, for a "
+      "different reason: the plan flies against the tracker's prediction of the car, which is "
+      f"tens of metres off after 8 s (the tracking table below) and worse beyond; with N = 32 "
+      f"(16 s) the mean error is {fmt(by_n.get(32))} m and with N = 64 (32 s) {fmt(by_n.get(64))} m, "
+      f"against {fmt(by_n.get(16))} m at the default N = 16 (8 s). The Riccati solver makes long "
+      "horizons cheap (the solve time column); it is the car's unknown future that makes them "
+      "useless. A cost-to-go beyond the horizon is the better way to see a whole loop (next "
+      "section).")
+    w("")
+    w("## A cost-to-go beyond the horizon")
+    w("")
+    w("`nmpc.terminal_cost`: `none` is the paper's terminal standoff and phase terms only; "
+      "`orbit_tangent` adds pt (1 - cos) of the last predicted heading against the orbit's "
+      "counter-clockwise tangent, so a plan that ends pointing away from the orbit (the start of "
+      "a loop at the turn-rate bound) pays for the loop it cannot see. NMPC only.")
+    w("")
+    L.extend(sweep_table(terminal, ["mean_standoff_error_m", "p99_standoff_error_m", "max_standoff_error_m", "mean_phase_error_deg"], ["nmpc"]))
+    w("")
+    if "terminal" in cmd:
+        w(f"`{cmd['terminal']}`")
+    w("")
+    w("## Road-map-assisted tracking vs the Singer EKF")
+    w("")
+    w("`tracking.model`: `singer` is the paper's EKF on the Singer model with track-to-track "
+      "fusion; `road` (the default) a variable-structure IMM on the network's lanes: per-lane "
+      "hypotheses (cruise, manoeuvre, stopped) through junctions and lane changes, an off-road "
+      "Singer mode, fusion of the mixtures' moments, and a prediction along the lanes through "
+      "junctions (a mixture over the successor lanes). Both laws take their prediction of the "
+      "car from the same tracker. Tracking columns are the NMPC's UAVs' fused track (LVFG's "
+      "agree within the intervals); the last row of each network is the relative change of the "
+      "mean.")
+    w("")
+    lines, changes = tracking_table(b)
+    L.extend(lines)
+    w("")
+    for net, label in TRACKING_NETWORKS:
+        w(f"- {net}: {label}.")
+    w("")
+    if changes:
+        rmse = [c[("target_rmse_m", "nmpc")] for _, c, _ in changes if ("target_rmse_m", "nmpc") in c]
+        pred = [c[("prediction_rmse_m.8", "nmpc")] for _, c, _ in changes if ("prediction_rmse_m.8", "nmpc") in c]
+        nmpc_wins = sum(1 for _, _, r in changes
+                        if (mean_of(r["road"], "mean_standoff_error_m", "nmpc") or 1e9)
+                        < (mean_of(r["road"], "mean_standoff_error_m", "lvfg") or 0))
+        road_nmpc = [mean_of(r["road"], "mean_standoff_error_m", "nmpc") for _, _, r in changes]
+        road_nmpc = [x for x in road_nmpc if x is not None]
+        if rmse and pred:
+            w(f"- With the road the fused RMSE changes by {min(rmse, key=abs):+.0f} to "
+              f"{max(rmse, key=abs):+.0f} % and the 8 s prediction by {min(pred, key=abs):+.0f} to "
+              f"{max(pred, key=abs):+.0f} % over the {len(changes)} networks.")
+        if road_nmpc:
+            w(f"- With the road tracker the NMPC's mean standoff error is {fmt(min(road_nmpc))} to "
+              f"{fmt(max(road_nmpc))} m, below LVFG's on {nmpc_wins} of {len(changes)} networks.")
+        w("- The 8 s prediction gains least where junctions have many branches (spider): the "
+          "tracker cannot know which way the driver turns before the car shows it, and the "
+          "mixture's mean lies between the branches. Lights and queues ahead are not known "
+          "either: a car braking for a red light is predicted to keep its speed profile.")
+    for net, _ in TRACKING_NETWORKS:
+        for model in ("singer", "road"):
+            name, _ = tracking_batch(b, net, model)
+            if name in cmd and name != "default":
+                w(f"- `{cmd[name]}`")
+    if "networks" in cmd:
+        w(f"- the networks: `{cmd['networks']}`")
+    w("")
+    w("### Estimate vs truth through a turn")
+    w("")
+    w("One drive (seed 1, bundled network), the same radar measurements, each tracker's fused "
+      "estimate around the car's sharpest turn after the warm-up (`scripts/turn-figure.py`).")
+    w("")
+    for name in ("turn-road", "turn-singer"):
+        if name in cmd:
+            w(f"- `{cmd[name]}`")
+    w("")
+    w("![estimate vs truth through a turn](figures/turn.png)")
     w("")
     w("## The decentralised link: delay and loss")
     w("")
