@@ -7,6 +7,11 @@ namespace standoff::tracking {
 namespace {
 
 constexpr int kMaxSplitPasses = 4;  // lanes shorter than one step's travel, chained
+// The stop-line child's speed and acceleration spreads (it is stopped: v = a = 0).
+constexpr double kHeldSpeedVariance = 0.25;         // (0.5 m/s)^2
+constexpr double kHeldAccelerationVariance = 0.25;  // (0.5 m/s^2)^2
+constexpr double kBrakingMps2 = 0.5;
+constexpr double kMovingSplitProbability = 0.05;
 
 AlongEstimate mergeEstimates(double wa, const AlongEstimate& a, double wb, const AlongEstimate& b) {
   AlongEstimate out;
@@ -18,6 +23,44 @@ AlongEstimate mergeEstimates(double wa, const AlongEstimate& a, double wb, const
   return out;
 }
 
+// A hypothesis splits when its mixture passed the lane's end, or when a moving model of some
+// weight did: a car pulling away from a stop line is held by its stopped model for a few returns,
+// and its moving models would meanwhile drive on along the straight extension past the line
+// instead of into the junction's lanes.
+bool passedLaneEnd(const RoadHypothesis& h, double length_m) {
+  if (h.combined().x(0) > length_m) return true;
+  for (int m = 0; m < kRoadModels; ++m)
+    if (m != kStopped && h.probability[m] > kMovingSplitProbability && h.model[m].x(0) > length_m)
+      return true;
+  return false;
+}
+
+// Probability that the along-road acceleration is below -kBrakingMps2: only a braking car stops
+// at the line. One that pulls away from it, or cruises through, crosses with a >= 0; holding a
+// share of those at the line would drag the track behind every car leaving a junction.
+double brakingProbability(const AlongEstimate& e) {
+  const double sigma = std::sqrt(std::max(e.P(2, 2), 1e-12));
+  return 0.5 * std::erfc((e.x(2) + kBrakingMps2) / (sigma * std::sqrt(2.0)));
+}
+
+RoadHypothesis heldAtLineEnd(const RoadHypothesis& h, double length_m, double weight) {
+  RoadHypothesis held = h;
+  held.weight = weight;
+  const AlongEstimate c = h.combined();
+  const double overshoot = c.x(0) - length_m;
+  for (int m = 0; m < kRoadModels; ++m) {
+    held.model[m].x = AlongVector(length_m, 0, 0);
+    held.model[m].P = AlongMatrix::Zero();
+    // The car stopped somewhere before the line the estimate passed: as uncertain as the
+    // estimate, and at least by the overshoot.
+    held.model[m].P(0, 0) = c.P(0, 0) + overshoot * overshoot;
+    held.model[m].P(1, 1) = kHeldSpeedVariance;
+    held.model[m].P(2, 2) = kHeldAccelerationVariance;
+    held.probability[m] = m == kStopped ? 1.0 : 0.0;
+  }
+  return held;
+}
+
 }  // namespace
 
 bool RoadHypotheses::add(const RoadHypothesis& h) {
@@ -26,20 +69,27 @@ bool RoadHypotheses::add(const RoadHypothesis& h) {
   return true;
 }
 
-void RoadHypotheses::splitAtLaneEnds(const RoadMap& map, double merge_distance_m) {
+void RoadHypotheses::splitAtLaneEnds(const RoadMap& map, double merge_distance_m,
+                                     double stop_line_probability) {
   for (int pass = 0; pass < kMaxSplitPasses; ++pass) {
     int out = 0;
     bool split = false;
     for (int i = 0; i < count_; ++i) {
       const RoadHypothesis& h = items_[i];
       const RoadLane& lane = map.lane(h.lane);
-      const double s = h.combined().x(0);
-      if (s <= lane.length_m || lane.successors.empty()) {
+      if (!passedLaneEnd(h, lane.length_m) || lane.successors.empty()) {
         if (out < static_cast<int>(scratch_.size())) scratch_[out++] = h;
         continue;
       }
       split = true;
-      const double share = h.weight / lane.successors.size();
+      double moving_weight = h.weight;
+      if (stop_line_probability > 0 && !lane.internal && lane.end_junction >= 0 &&
+          out < static_cast<int>(scratch_.size())) {
+        const double held = h.weight * stop_line_probability * brakingProbability(h.combined());
+        scratch_[out++] = heldAtLineEnd(h, lane.length_m, held);
+        moving_weight -= held;
+      }
+      const double share = moving_weight / lane.successors.size();
       for (int next : lane.successors) {
         if (out >= static_cast<int>(scratch_.size())) break;
         RoadHypothesis child = h;

@@ -1,9 +1,10 @@
 #pragma once
 // The fixed-capacity set of road hypotheses (a variable-structure multiple model): a hypothesis
 // whose arc position passes its lane's end splits into one child per successor lane (weight
-// shared equally, s carried over), children on the same lane near the same s merge (moment
-// matched, weights added), and the weakest beyond the capacity or below a weight floor are
-// pruned. Storage is inline: nothing here allocates.
+// shared equally, s carried over) and, at the stop line of a lane entering a junction, a child
+// held at the line in the stopped model; children on the same lane near the same s merge
+// (moment matched, weights added), and the weakest beyond the capacity or below a weight floor
+// are pruned. Storage is inline: nothing here allocates.
 #include <array>
 
 #include "tracking/road_hypothesis.h"
@@ -24,7 +25,15 @@ class RoadHypotheses {
   bool add(const RoadHypothesis& h);
 
   // Splits at lane ends (repeatedly, for short internal lanes), then merges duplicates.
-  void splitAtLaneEnds(const RoadMap& map, double merge_distance_m);
+  // stop_line_probability: the share of a braking hypothesis (times the probability that its
+  // acceleration is below -0.5 m/s^2) crossing the end of a lane that enters a junction (not an
+  // internal lane) kept on that lane, stopped at its end. A car braking for a
+  // red light or a give-way line stops there, but a filter whose speed lags the braking
+  // predicts it over the line into the junction, where no hypothesis can come back: without
+  // this child the track leaves the road until the off-road mode re-seeds it, tens of metres
+  // off. A car that drives on takes the child's weight away within a few returns.
+  void splitAtLaneEnds(const RoadMap& map, double merge_distance_m,
+                       double stop_line_probability = 0.0);
   // Keeps the max_count heaviest with weight >= min_weight (relative to the heaviest), and
   // renormalises. Weights must be finite and >= 0.
   void prune(int max_count, double min_weight);
@@ -37,7 +46,8 @@ class RoadHypotheses {
   std::array<RoadHypothesis, kCapacity> items_;
   int count_ = 0;
   // Split children before merging and pruning: every successor of every hypothesis fits.
-  std::array<RoadHypothesis, 4 * kCapacity> scratch_;
+  // one more per hypothesis for the stop-line child.
+  std::array<RoadHypothesis, 5 * kCapacity> scratch_;
 };
 
 }  // namespace standoff::tracking

@@ -98,6 +98,8 @@ AlongModels makeAlongModels(const AlongModelOptions& o) {
   m.Q[kStopped] = AlongVector(creep, kStoppedFloor, kStoppedFloor).asDiagonal();
   const double a = o.p_cruise_to_manoeuvre, c = o.p_manoeuvre_to_cruise;
   const double b = o.p_move_to_stop, d = o.p_stop_to_move;
+  m.pull_away_mean_mps2 = o.pull_away_mean_mps2;
+  m.pull_away_variance = o.pull_away_sigma_mps2 * o.pull_away_sigma_mps2;
   m.transition << 1.0 - a - b, a, b,  //
       c, 1.0 - c - b, b,              //
       0.0, d, 1.0 - d;
@@ -137,11 +139,18 @@ void predictHypothesis(const AlongModels& models, RoadHypothesis& h) {
       mixed[j] = h.model[j];
       continue;
     }
+    // Model i's state as model j takes it over: itself, except a stopped car pulling away.
+    AlongEstimate from[kRoadModels];
+    for (int i = 0; i < kRoadModels; ++i) from[i] = h.model[i];
+    if (j == kManoeuvre) {
+      from[kStopped].x(2) = models.pull_away_mean_mps2;
+      from[kStopped].P(2, 2) += models.pull_away_variance;
+    }
     for (int i = 0; i < kRoadModels; ++i)
-      mixed[j].x += T(i, j) * h.probability[i] / predicted[j] * h.model[i].x;
+      mixed[j].x += T(i, j) * h.probability[i] / predicted[j] * from[i].x;
     for (int i = 0; i < kRoadModels; ++i) {
-      const AlongVector d = h.model[i].x - mixed[j].x;
-      mixed[j].P += T(i, j) * h.probability[i] / predicted[j] * (h.model[i].P + d * d.transpose());
+      const AlongVector d = from[i].x - mixed[j].x;
+      mixed[j].P += T(i, j) * h.probability[i] / predicted[j] * (from[i].P + d * d.transpose());
     }
   }
   for (int j = 0; j < kRoadModels; ++j) {

@@ -40,6 +40,9 @@ struct AlongModels {
   AlongMatrix F[kRoadModels];
   AlongMatrix Q[kRoadModels];
   Eigen::Matrix3d transition;  // transition(i, j) = P(model j at k+1 | model i at k)
+  // The stopped model's state as the manoeuvre model takes it over (v = 0, a ~ N(mean, var)).
+  double pull_away_mean_mps2 = 1.5;
+  double pull_away_variance = 1.0;
 };
 
 struct AlongModelOptions {
@@ -57,6 +60,13 @@ struct AlongModelOptions {
   // car's estimate (its one-step lag is small against the radar's noise) and drags the speed.
   double stop_speed_mps = 2.0;
   double p_stop_to_move = 0.05;  // into the manoeuvre model
+  // A stopped car can only start by accelerating forward: the stopped model hands the
+  // manoeuvre model its state with this acceleration [m/s^2] (SUMO's cars pull away at up to
+  // ~2.6) and spread, instead of a = 0. With a = 0 the manoeuvre model needs seconds of returns
+  // to find the acceleration, and the track falls tens of metres behind every car leaving a
+  // light while the stopped model still explains the returns.
+  double pull_away_mean_mps2 = 1.5;
+  double pull_away_sigma_mps2 = 1.0;
 };
 
 AlongModels makeAlongModels(const AlongModelOptions& options);

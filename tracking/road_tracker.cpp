@@ -103,6 +103,11 @@ std::string RoadTrackerOptions::validate() const {
   if (!std::isfinite(merge_distance_m) || merge_distance_m < 0)
     return "merge_distance_m must be finite and >= 0";
   if (!(p_lane_change >= 0 && p_lane_change <= 0.25)) return "p_lane_change must be in [0, 0.25]";
+  if (!(p_stop_at_line >= 0 && p_stop_at_line < 1)) return "p_stop_at_line must be in [0, 1)";
+  if (!(std::isfinite(pull_away_mean_mps2) && std::abs(pull_away_mean_mps2) <= 10))
+    return "pull_away_mean_mps2 must be in [-10, 10]";
+  if (!(pull_away_sigma_mps2 >= 0 && pull_away_sigma_mps2 <= 10))
+    return "pull_away_sigma_mps2 must be in [0, 10]";
   if (!probability(reseed_road_probability)) return "reseed_road_probability must be in [0, 1]";
   if (!probability(predict_on_road_probability))
     return "predict_on_road_probability must be in [0, 1]";
@@ -121,6 +126,8 @@ AlongModelOptions alongModelOptions(const RoadTrackerOptions& o) {
   a.p_manoeuvre_to_cruise = o.p_manoeuvre_to_cruise;
   a.p_move_to_stop = o.p_move_to_stop;
   a.p_stop_to_move = o.p_stop_to_move;
+  a.pull_away_mean_mps2 = o.pull_away_mean_mps2;
+  a.pull_away_sigma_mps2 = o.pull_away_sigma_mps2;
   return a;
 }
 
@@ -173,7 +180,7 @@ bool RoadTracker::step(const std::optional<Measurement>& z, const Eigen::Vector2
   }
   off_road_.predict();
   for (int i = 0; i < hypotheses_.size(); ++i) predictHypothesis(along_, hypotheses_[i]);
-  hypotheses_.splitAtLaneEnds(*map_, options_.merge_distance_m);
+  hypotheses_.splitAtLaneEnds(*map_, options_.merge_distance_m, options_.p_stop_at_line);
 
   bool used = false;
   if (!valid) {

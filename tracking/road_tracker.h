@@ -7,11 +7,12 @@
 //    along-road state (s, v, a), itself an IMM of two moving models (Singer along the lane,
 //    quiet cruise_sigma_a and lively manoeuvre_sigma_a) and a stopped model (s constant,
 //    v = a = 0), with the p_* switch probabilities below (moving -> stopped only when the speed
-//    is nearly zero, road_hypothesis.h). Hypotheses split at lane ends into the successor lanes
-//    (weight shared equally), merge when on the same lane within merge_distance_m, and are
-//    pruned to max_hypotheses. Their weights follow the radar likelihoods; the moving models'
-//    prior is truncated to v >= 0 (cars drive with the lane), which removes the hypotheses on
-//    the opposite lane once the speed is known.
+//    is nearly zero, road_hypothesis.h; stopped -> manoeuvre with the pull-away acceleration).
+//    Hypotheses split at lane ends into the successor lanes (weight shared equally; a braking
+//    one entering a junction also leaves a share stopped at the line, p_stop_at_line), merge
+//    when on the same lane within merge_distance_m, and are pruned to max_hypotheses. Their weights
+//    follow the radar likelihoods; the moving models' prior is truncated to v >= 0 (cars drive with
+//    the lane), which removes the hypotheses on the opposite lane once the speed is known.
 //  - off-road: the paper's Singer EKF in the plane (parking lots, map errors, cars that leave
 //    the mapped roads), transitions p_road_to_off / p_off_to_road.
 // Interaction: before each step the off-road EKF is reset to the mixture of its estimate and the
@@ -64,6 +65,10 @@ struct RoadTrackerOptions {
   double p_manoeuvre_to_cruise = 0.2;
   double p_move_to_stop = 0.03;
   double p_stop_to_move = 0.05;
+  // A stopped car can only start forwards: the manoeuvre model takes the stopped model over
+  // with this acceleration and spread [m/s^2] (road_hypothesis.h).
+  double pull_away_mean_mps2 = 1.5;
+  double pull_away_sigma_mps2 = 1.0;
   double p_road_to_off = 0.0002;
   double p_off_to_road = 0.05;
   // Map error across the lane [m], on top of the lane width's uniform spread.
@@ -79,6 +84,9 @@ struct RoadTrackerOptions {
   // is not on: its lateral error then dwarfs the lane's width, and at the junction the car
   // takes the branches of the wrong lane.
   double p_lane_change = 0.02;
+  // The share of a braking hypothesis crossing a lane's end into a junction that stays stopped
+  // at the line (road_hypotheses.h): a braking car's filter lags and would carry it over.
+  double p_stop_at_line = 0.5;
   double reseed_road_probability = 0.2;
   // The mode probability at which predictions follow the road instead of the Singer model.
   double predict_on_road_probability = 0.5;

@@ -70,6 +70,16 @@ inline std::shared_ptr<const RoadMap> junctionMap() {
                   {{0, 1}, {0, 2}, {0, 3}, {1, 4}, {2, 5}, {3, 6}});
 }
 
+// junctionMap() with a traffic light at (0, 0) that the approach "in" ends at.
+inline std::shared_ptr<const RoadMap> junctionWithLightMap() {
+  auto plain = junctionMap();
+  std::vector<RoadLane> lanes = plain->lanes();
+  lanes[0].end_junction = 0;
+  RoadJunction light;
+  light.traffic_light = true;
+  return std::make_shared<const RoadMap>(std::move(lanes), std::vector<RoadJunction>{light});
+}
+
 // A 600 m road east, a U-turn of radius 3.2 at its end onto the road back west, and a straight
 // continuation east.
 inline std::shared_ptr<const RoadMap> uTurnMap() {

@@ -112,6 +112,52 @@ TEST(RoadTracker, StopAndGoErrorIsClearlyBelowSinger) {
   expectClearlyBetterOnRoad(compareOnDrive(map, drive, 240, kRuns));
 }
 
+// 13 m/s, braking at 4.5 m/s^2 (SUMO's default) to stand at the light's line 600 m on until
+// t = 80 s, then pulling away at 2.5 m/s^2 into the left turn and out of it.
+double stopAtTheLineSpeed(double t, double d) {
+  if (t < 80) return std::min(13.0, std::sqrt(2.0 * 4.5 * std::max(0.0, 600.0 - d)));
+  return std::min(d < 625 ? 6.0 : 13.0, 2.5 * (t - 80));
+}
+
+TEST(RoadTracker, ACarStoppingAtALightAndPullingAwayIsTrackedOnTheRoad) {
+  auto map = test::junctionWithLightMap();
+  PathDrive drive({{test::lanePoints(*map, {"in", ":j_l", "north"})}}, stopAtTheLineSpeed);
+  const DriveComparison c = compareOnDrive(map, drive, 240, kRuns);
+  expectClearlyBetterOnRoad(c);
+  // The hypothesis held at the line and the pull-away prior are what keep the track there: a
+  // filter lagging the braking carries the car over the line into the junction's lanes, from
+  // which no hypothesis comes back, and one whose manoeuvre model starts at a = 0 falls behind
+  // the car leaving the light.
+  RoadTrackerOptions plain;
+  plain.p_stop_at_line = 0;
+  plain.pull_away_mean_mps2 = 0;
+  plain.pull_away_sigma_mps2 = 0;
+  const DriveComparison without = compareOnDrive(map, drive, 240, kRuns, 1.0, plain);
+  std::printf("    without the stop line and the pull-away prior: fused %.2f m\n",
+              without.road.fused.rmse());
+  EXPECT_LT(c.road.fused.rmse(), 0.9 * without.road.fused.rmse());
+}
+
+TEST(RoadTracker, PullingAwayFromAQueueTheTrackKeepsUpWithTheCar) {
+  auto map = test::straightMap();
+  // Stop-and-go: standing at t = 30-60 s and 90-120 s, pulling away at 2.5 m/s^2.
+  PathDrive drive({{test::lanePoints(*map, {"east"})}}, [](double t, double) {
+    const double cycle = std::fmod(t, 60.0);
+    if (cycle < 30) return std::min(12.0, 2.5 * cycle);
+    if (cycle < 32.7) return std::max(0.0, 12.0 - 4.5 * (cycle - 30));
+    return 0.0;
+  });
+  const DriveComparison c = compareOnDrive(map, drive, 480, kRuns);
+  RoadTrackerOptions no_prior;
+  no_prior.pull_away_mean_mps2 = 0;
+  no_prior.pull_away_sigma_mps2 = 0;
+  const DriveComparison without = compareOnDrive(map, drive, 480, kRuns, 1.0, no_prior);
+  report(c);
+  std::printf("    without the pull-away prior: fused %.2f m\n", without.road.fused.rmse());
+  EXPECT_LT(c.road.fused.rmse(), without.road.fused.rmse());
+  EXPECT_LT(c.road.fused.rmse(), 0.8 * c.singer.fused.rmse());
+}
+
 TEST(RoadTracker, CarLeavingTheMapStaysBoundedAndIsTrackedOnTheRoadAgain) {
   auto map = test::straightMap();
   // On the road to x = 400, through a car park north of the road and back onto it at x = 520.
