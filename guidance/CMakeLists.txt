@@ -5,6 +5,9 @@ add_library(guidance STATIC
   prediction_model.cpp
   nmpc_objective.cpp
   riccati_step.cpp
+  control_box.cpp
+  levenberg_marquardt.cpp
+  dense_step_model.cpp
   nmpc_controller.cpp
   lvfg.cpp
   section_options.cpp

@@ -1,18 +1,19 @@
 #pragma once
 // The decentralised NMPC of one UAV: minimises the objective of nmpc_objective.h over its own
-// control sequence, with the paper's gradient iterations (eq. 53) or Levenberg-Marquardt (dense, or
-// structured by a Riccati recursion), inside the actuator box when the limits are hard. solve()
-// does not allocate.
-#include <Eigen/Cholesky>
+// control sequence, with the paper's gradient iterations (eq. 53) or Levenberg-Marquardt (one
+// driver, levenberg_marquardt.h, with the step of the dense system or of a Riccati recursion),
+// inside the actuator box when the limits are hard. solve() does not allocate.
 #include <Eigen/Core>
 
+#include "guidance/control_box.h"
+#include "guidance/dense_step_model.h"
+#include "guidance/levenberg_marquardt.h"
 #include "guidance/nmpc_objective.h"
 #include "guidance/nmpc_options.h"
 #include "guidance/nmpc_problem.h"
 #include "guidance/nmpc_result.h"
 #include "guidance/prediction_model.h"
-#include "guidance/riccati_step.h"
-#include "guidance/stage_model.h"
+#include "guidance/riccati_step_model.h"
 
 namespace standoff::guidance {
 
@@ -55,37 +56,20 @@ class NmpcController {
 
  private:
   bool validProblem(const NmpcProblem& problem, const ControlSequence& controls) const;
-  void project(ControlSequence& controls) const;
-  // |projected gradient|_inf in u/umax units; a bound is "active" when the gradient pushes out.
-  double projectedGradientNorm(const ControlSequence& controls, const double* gradient) const;
   NmpcResult solveGradient(const NmpcProblem& problem, ControlSequence& controls, bool scaled);
-  NmpcResult solveLevenbergMarquardt(const NmpcProblem& problem, ControlSequence& controls);
-  // The same iterations as solveLevenbergMarquardt, each step from RiccatiStep in O(N).
-  NmpcResult solveRiccati(const NmpcProblem& problem, ControlSequence& controls);
-  bool held(const ControlSequence& controls, const ControlSequence& gradient, int c, int k) const;
   NmpcResult solveFrom(const NmpcProblem& problem, ControlSequence& controls);
 
   NmpcOptions options_;
   NmpcObjective objective_;
-  Eigen::Vector2d lower_, upper_, scale_;
+  ControlBox box_;
   // Workspace, sized once for the horizon.
   ControlSequence gradient_;
   ControlSequence candidate_;
   ControlSequence restart_;  // the orbit start's controls (orbit_restart)
-  Eigen::VectorXd gn_gradient_;
-  Eigen::MatrixXd gn_hessian_;
-  Eigen::MatrixXd system_;
-  Eigen::VectorXd rhs_;
-  Eigen::VectorXd step_;
-  Eigen::VectorXd hessian_step_;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
-  // Riccati workspace.
-  StageModel stages_;
-  StageModel trial_stages_;  // the model at the trial point, kept when the step is accepted
-  RiccatiStep riccati_;
-  RiccatiStep::HeldMask held_;
-  ControlSequence damping_;
-  ControlSequence riccati_step_;
+  // Both LM solvers are one driver over two step models.
+  LevenbergMarquardt levenberg_marquardt_;
+  DenseStepModel::Workspace dense_;
+  RiccatiStepModel::Workspace riccati_;
 };
 
 }  // namespace standoff::guidance

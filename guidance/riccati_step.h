@@ -7,6 +7,7 @@
 // same steps. Fixed-size 5x5 / 2x5 blocks; all workspace sized at construction.
 #include <Eigen/Core>
 
+#include "guidance/control_box.h"
 #include "guidance/prediction_model.h"
 #include "guidance/stage_model.h"
 
@@ -14,7 +15,7 @@ namespace standoff::guidance {
 
 class RiccatiStep {
  public:
-  using HeldMask = Eigen::Array<bool, 2, Eigen::Dynamic>;  // (c, k): u_k's channel c stays
+  using HeldMask = guidance::HeldMask;  // (c, k): u_k's channel c stays (control_box.h)
 
   RiccatiStep(const PredictionModel& model, int horizon);
 
