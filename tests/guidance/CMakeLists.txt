@@ -3,6 +3,7 @@ standoff_test(guidance_nmpc_controller_test SOURCES nmpc_controller_test.cpp
               partner_prediction_test.cpp LIBS guidance)
 standoff_test(guidance_riccati_test SOURCES riccati_step_test.cpp riccati_solver_test.cpp
               LIBS guidance)
+standoff_test(guidance_levenberg_marquardt_test SOURCES levenberg_marquardt_test.cpp LIBS guidance)
 standoff_test(guidance_nmpc_allocation_test SOURCES nmpc_allocation_test.cpp LIBS guidance)
 standoff_test(guidance_lvfg_test SOURCES lvfg_test.cpp LIBS guidance)
 standoff_test(guidance_uav_model_test SOURCES uav_model_test.cpp LIBS guidance)
