@@ -1,5 +1,8 @@
 #include "guidance/levenberg_marquardt.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace standoff::guidance {
 
 LevenbergMarquardt::LevenbergMarquardt(const NmpcOptions& options)

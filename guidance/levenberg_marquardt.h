@@ -23,7 +23,6 @@
 //       J there.
 //   static constexpr int kAcceptEvaluations;  the rollouts accept() costs (counted in the result)
 #include <algorithm>
-#include <cmath>
 
 #include <Eigen/Core>
 

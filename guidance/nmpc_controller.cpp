@@ -1,7 +1,6 @@
 #include "guidance/nmpc_controller.h"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 namespace standoff::guidance {
