@@ -37,10 +37,12 @@ nmpc:
   prediction: "exact_lag"
   phase_term: "angular"  # paper: eq. 29's inner product (scaled by the ranges); angular: 1 - cos of the gap error
   orbit_restart: true  # also solve from the nominal orbit, keep the better
-  pr: 2e+05
+  terminal_cost: "orbit_tangent"  # cost-to-go beyond the horizon: none (the paper's terminal terms only); orbit_tangent: pt (1 - cos) of the last predicted heading against the orbit's tangent
+  pr: 1e+06
   pd: 5e+06
   qr: -1  # -1 = pr/N
   qd: -1  # -1 = pd/N
+  pt: 1e+06  # terminal orbit-tangent weight (terminal_cost orbit_tangent)
   rv: 100
   rw: 50
   mu_v: 1000

@@ -13,6 +13,8 @@ nmpc:
   prediction: euler
   phase_term: paper  # eq. 29 as printed (the inner product of the two range vectors)
   orbit_restart: false  # the paper warm-starts only
+  terminal_cost: none  # the paper's terminal terms only
+  pr: 2e5           # Table 1
   qr: -1            # pr/N
   qd: -1            # pd/N
   max_iterations: 100

@@ -77,8 +77,13 @@ struct NmpcSection {
   Prediction prediction = Prediction::ExactLag;
   PhaseTerm phase_term = PhaseTerm::Angular;
   bool orbit_restart = true;
-  TerminalCost terminal_cost = TerminalCost::None;
-  double pr = 2e5, pd = 5e6, qr = -1, qd = -1, pt = 5e4;
+  // The cost-to-go and the standoff weight were chosen by closed-loop batches (issue 13; docs/
+  // contract.md): without the orbit-tangent term a plan that starts a loop at the turn-rate
+  // bound cannot see its end, and with Table 1's pr = 2e5 against pd = 5e6 the plan trades
+  // tens of metres of standoff for a degree of phase. pt = pr: at pr / 4 a few routes in 80
+  // still looped 100-250 m off the circle.
+  TerminalCost terminal_cost = TerminalCost::OrbitTangent;
+  double pr = 1e6, pd = 5e6, qr = -1, qd = -1, pt = 1e6;
   double rv = 1e2, rw = 5e1;
   double mu_v = 1e3, mu_w = 1e3, mu_c = 1e3;
   int max_iterations = 30;

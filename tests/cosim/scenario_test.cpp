@@ -51,8 +51,9 @@ TEST(Scenario, DefaultsAreValidAndMatchTableOne) {
   EXPECT_NO_THROW(validateScenario(s));
   EXPECT_DOUBLE_EQ(s.control.Ts, 0.5);
   EXPECT_DOUBLE_EQ(s.standoff.rd, 500);
-  EXPECT_DOUBLE_EQ(s.nmpc.pr, 2e5);
-  EXPECT_DOUBLE_EQ(s.nmpc.stageStandoffWeight(), 2e5 / s.nmpc.horizon);
+  // Table 1's phase weight; the standoff weight and the cost-to-go are the measured defaults.
+  EXPECT_DOUBLE_EQ(s.nmpc.pd, 5e6);
+  EXPECT_DOUBLE_EQ(s.nmpc.stagePhaseWeight(), 5e6 / s.nmpc.horizon);
   EXPECT_TRUE(s.uav.hard_limits);
 }
 
@@ -100,7 +101,7 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"nmpc.prediction", "euler"},
       {"nmpc.phase_term", "paper"},
       {"nmpc.orbit_restart", "false"},
-      {"nmpc.terminal_cost", "orbit_tangent"},
+      {"nmpc.terminal_cost", "none"},
       {"nmpc.pt", "1e5"},
       {"nmpc.pr", "1e5"},
       {"nmpc.pd", "4e6"},
@@ -370,7 +371,9 @@ TEST(Scenario, ShippedScenarioFilesLoadAndValidate) {
   EXPECT_EQ(paper.nmpc.horizon, 4);
   EXPECT_FALSE(paper.uav.hard_limits);
   EXPECT_EQ(paper.nmpc.solver, guidance::NmpcSolver::Paper);
+  EXPECT_DOUBLE_EQ(paper.nmpc.pr, 2e5);                     // Table 1
   EXPECT_DOUBLE_EQ(paper.nmpc.stageStandoffWeight(), 5e4);  // pr / N, Table 1
+  EXPECT_EQ(paper.nmpc.terminal_cost, guidance::TerminalCost::None);
   EXPECT_DOUBLE_EQ(paper.nmpc.stagePhaseWeight(), 1.25e6);
 }
 
