@@ -369,7 +369,9 @@ def main():
     w("`nmpc.terminal_cost`: `none` is the paper's terminal standoff and phase terms only; "
       "`orbit_tangent` adds pt (1 - cos) of the last predicted heading against the orbit's "
       "counter-clockwise tangent, so a plan that ends pointing away from the orbit (the start of "
-      "a loop at the turn-rate bound) pays for the loop it cannot see. NMPC only.")
+      "a loop at the turn-rate bound) pays for the loop it cannot see. NMPC only; both rows "
+      "use the default weights (pr = pt = 1e6; `none` with Table 1's pr = 2e5 was the default "
+      "before, docs/contract.md).")
     w("")
     L.extend(sweep_table(terminal, ["mean_standoff_error_m", "p99_standoff_error_m", "max_standoff_error_m", "mean_phase_error_deg"], ["nmpc"]))
     w("")
@@ -408,6 +410,15 @@ def main():
         if road_nmpc:
             w(f"- With the road tracker the NMPC's mean standoff error is {fmt(min(road_nmpc))} to "
               f"{fmt(max(road_nmpc))} m, below LVFG's on {nmpc_wins} of {len(changes)} networks.")
+        worse = [net for net, _, r in changes
+                 if (mean_of(r["road"], "mean_standoff_error_m", "nmpc") or 0)
+                 > (mean_of(r["singer"], "mean_standoff_error_m", "nmpc") or 1e9)]
+        if worse:
+            w(f"- On {', '.join(worse)} the NMPC's standoff error is lower with the Singer "
+              "tracker than with the road one, although the road's fused error is about half. A "
+              "candidate reason, not yet measured: the NMPC flies against the predicted car over "
+              "8 s, where the road prediction is no better than Singer's there, and the "
+              "mixture's mean over the branches jumps as their weights change.")
         w("- The 8 s prediction gains least where junctions have many branches (spider): the "
           "tracker cannot know which way the driver turns before the car shows it, and the "
           "mixture's mean lies between the branches. Lights and queues ahead are not known "
