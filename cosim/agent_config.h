@@ -22,6 +22,7 @@ struct AgentConfig {
   // The run's road network as the road tracker sees it; shared by every agent of every team
   // (read-only). Null unless the tracker is road.
   std::shared_ptr<const tracking::RoadMap> road_map;
+  bool predict_along_road = true;  // the road tracker's prediction (tracking.prediction)
   int id = 0;  // slot number; slots are numbered counter-clockwise round the circle
   int team_size = 2;
   int timeout_steps = 6;  // a partner silent for more control steps is taken as lost

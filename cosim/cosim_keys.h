@@ -55,6 +55,10 @@ struct TrackingSection {
   // needs the run's road network: a trajectory replay without --net tracks with singer (the run
   // says so on stderr and in summary.json). singer keeps the paper's estimator exactly.
   TrackerModel model = TrackerModel::Road;
+  // singer (the default) measured better for the guidance than road on five networks: lower
+  // NMPC standoff and phase errors and excursions, at a similar 8 s prediction error
+  // (docs/contract.md). road keeps the prediction along the lanes.
+  TrackerPrediction prediction = TrackerPrediction::Singer;
 
   static const std::vector<options::Key<TrackingSection>>& keys() {
     using S = TrackingSection;
@@ -62,6 +66,10 @@ struct TrackingSection {
         {"model", &S::model,
          "singer: the paper's EKF on the Singer model; road: road-constrained IMM on the "
          "network's lanes (needs a network; singer without one)"},
+        {"prediction", &S::prediction,
+         "the road tracker's prediction of the car (guidance, prediction metrics): road: along "
+         "the lanes through junctions; singer: the Singer model from the road-constrained "
+         "estimate"},
     };
     return k;
   }

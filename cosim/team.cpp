@@ -18,6 +18,7 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
   // Road without a map: singer (runChase tells the user, trackerFallbackNote).
   c.tracker = flownTrackerModel(s.tracker.model, road_map != nullptr);
   if (c.tracker == TrackerModel::Road) c.road_map = std::move(road_map);
+  c.predict_along_road = s.tracker.prediction == TrackerPrediction::Road;
   c.id = id;
   c.team_size = s.uav.count;
   c.timeout_steps = s.link.timeout_steps;

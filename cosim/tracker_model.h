@@ -17,6 +17,15 @@ inline constexpr options::EnumName<TrackerModel> kTrackerModelNames[] = {
 };
 constexpr const auto& enumNames(TrackerModel) { return kTrackerModelNames; }
 
+// How the road tracker predicts the car (`tracking.prediction`): along the lanes and through the
+// junctions, or by the Singer model from its road-constrained estimate.
+enum class TrackerPrediction { Road, Singer };
+inline constexpr options::EnumName<TrackerPrediction> kTrackerPredictionNames[] = {
+    {TrackerPrediction::Road, "road"},
+    {TrackerPrediction::Singer, "singer"},
+};
+constexpr const auto& enumNames(TrackerPrediction) { return kTrackerPredictionNames; }
+
 // The model's name ("singer"); "?" for a value outside the table.
 inline const char* trackerModelName(TrackerModel model) { return options::enumToString(model); }
 

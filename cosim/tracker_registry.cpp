@@ -28,6 +28,7 @@ std::unique_ptr<tracking::TargetTracker> makeRoad(const AgentConfig& c) {
   // The off-road mode is the Singer EKF exactly as the scenario configures it (and its period
   // is the road models' too).
   options.off_road = c.ekf;
+  options.predict_along_road = c.predict_along_road;
   return std::make_unique<tracking::RoadTracker>(c.road_map, options, c.team_size - 1);
 }
 

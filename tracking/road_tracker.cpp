@@ -435,7 +435,8 @@ bool RoadTracker::fuse(Track& fused) const {
 
 void RoadTracker::predictPositions(const TargetVector& x,
                                    Eigen::Ref<Eigen::Matrix2Xd> positions) const {
-  if (hypotheses_.empty() || road_probability_ < options_.predict_on_road_probability) {
+  if (!options_.predict_along_road || hypotheses_.empty() ||
+      road_probability_ < options_.predict_on_road_probability) {
     predictTargetPositions(x, off_road_.transition(), positions);
     return;
   }

@@ -90,6 +90,9 @@ struct RoadTrackerOptions {
   double reseed_road_probability = 0.2;
   // The mode probability at which predictions follow the road instead of the Singer model.
   double predict_on_road_probability = 0.5;
+  // false: predictions are the Singer model's from the fused (road-constrained) estimate, never
+  // along the lanes (the scenario's tracking.prediction).
+  bool predict_along_road = true;
 
   // Empty when valid, otherwise a message naming the offending field.
   std::string validate() const;

@@ -11,6 +11,7 @@
 #include "tracking/ekf_tracker.h"
 #include "tracking/radar.h"
 #include "tracking/road_drive_comparison.h"
+#include "tracking/target_prediction.h"
 
 namespace standoff::tracking {
 namespace {
@@ -184,6 +185,33 @@ TEST(RoadTracker, PastADeadEndThePredictionFollowsTheCar) {
   report(c);
   EXPECT_LT(c.road.predicted.rmse(), 1.2 * c.singer.predicted.rmse());
   EXPECT_LT(c.road.fused.rmse(), 1.2 * c.singer.fused.rmse());
+}
+
+TEST(RoadTracker, WithoutRoadPredictionItPredictsBySingerFromItsRoadEstimate) {
+  // 11 m/s counter-clockwise round a ring of radius 150 m.
+  auto map = test::ringMap();
+  RoadTrackerOptions along, singer;
+  singer.predict_along_road = false;
+  RoadTracker a(map, along, 1), b(map, singer, 1);
+  Radar radar(test::paperRadar(0), 7);
+  for (int k = 0; k < 40; ++k) {
+    const double phi = 11.0 * 0.5 * k / 150.0;
+    const Eigen::Vector2d car = 150.0 * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+    const Eigen::Vector2d uav = car + Eigen::Vector2d(0, 500);
+    const auto z = radar.sample(car, uav);
+    a.step(z, uav, radar.noiseCovariance());
+    b.step(z, uav, radar.noiseCovariance());
+  }
+  // The estimate is the same; only the prediction differs.
+  ASSERT_TRUE(a.localTrack().x.isApprox(b.localTrack().x));
+  Eigen::Matrix2Xd along_road(2, 17), by_singer(2, 17), expected(2, 17);
+  a.predictPositions(a.localTrack().x, along_road);
+  b.predictPositions(b.localTrack().x, by_singer);
+  predictTargetPositions(b.localTrack().x, Ekf(EkfOptions{}).transition(), expected);
+  EXPECT_TRUE(by_singer.isApprox(expected));
+  // 8 s ahead the road prediction is still on the ring; Singer's has left it.
+  EXPECT_NEAR(along_road.col(16).norm(), 150.0, 5.0);
+  EXPECT_GT(std::abs(by_singer.col(16).norm() - 150.0), 10.0);
 }
 
 TEST(RoadTracker, MissedReturnsKeepTheErrorBelowSinger) {
