@@ -5,7 +5,7 @@ control:
   warmup_s: 60  # metrics start at t >= warmup_s
 tracking:
   model: road  # singer: the paper's EKF on the Singer model; road: road-constrained IMM on the network's lanes (needs a network; singer without one)
-  prediction: "singer"  # the road tracker's prediction of the car (guidance, prediction metrics): road: along the lanes through junctions; singer: the Singer model from the road-constrained estimate
+  prediction: "road"  # the road tracker's prediction of the car (guidance, prediction metrics): road: along the lanes through junctions; singer: the Singer model from the road-constrained estimate
 target_model:
   alpha: 0.6  # Singer correlation, 1/s
   sigma_a: 0.66  # Singer acceleration sigma, m/s^2

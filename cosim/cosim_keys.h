@@ -55,10 +55,10 @@ struct TrackingSection {
   // needs the run's road network: a trajectory replay without --net tracks with singer (the run
   // says so on stderr and in summary.json). singer keeps the paper's estimator exactly.
   TrackerModel model = TrackerModel::Road;
-  // singer (the default) measured better for the guidance than road on five networks: lower
-  // NMPC standoff and phase errors and excursions, at a similar 8 s prediction error
-  // (docs/contract.md). road keeps the prediction along the lanes.
-  TrackerPrediction prediction = TrackerPrediction::Singer;
+  // road (the default) carries the estimate along the lanes. singer gave the NMPC a lower mean
+  // standoff error on four of five networks but a 120 m excursion on the fifth
+  // (docs/contract.md): not yet a better default.
+  TrackerPrediction prediction = TrackerPrediction::Road;
 
   static const std::vector<options::Key<TrackingSection>>& keys() {
     using S = TrackingSection;

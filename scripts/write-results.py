@@ -383,9 +383,9 @@ def main():
     w("`tracking.model`: `singer` is the paper's EKF on the Singer model with track-to-track "
       "fusion; `road` (the default) a variable-structure IMM on the network's lanes: per-lane "
       "hypotheses (cruise, manoeuvre, stopped) through junctions and lane changes, an off-road "
-      "Singer mode, fusion of the mixtures' moments; its prediction of the car is the Singer "
-      "model's from that estimate (`tracking.prediction`, below). Both laws take their "
-      "prediction of the car from the same tracker. Tracking columns are the NMPC's UAVs' fused track (LVFG's "
+      "Singer mode, fusion of the mixtures' moments, and a prediction along the lanes through "
+      "junctions (a mixture over the successor lanes; `tracking.prediction`, below). Both laws "
+      "take their prediction of the car from the same tracker. Tracking columns are the NMPC's UAVs' fused track (LVFG's "
       "agree within the intervals); the last row of each network is the relative change of the "
       "mean.")
     w("")
@@ -435,9 +435,9 @@ def main():
     if os.path.exists(prediction_path):
         w("### The road tracker's prediction: Singer's or along the lanes")
         w("")
-        w("`tracking.prediction`: `singer` (the default) extrapolates the road tracker's fused, "
-          "road-constrained estimate by the Singer model; `road` carries it along the lanes and "
-          "through the junctions (a mixture over the branches). The estimate is the same; the "
+        w("`tracking.prediction`: `road` (the default) carries the road tracker's fused, "
+          "road-constrained estimate along the lanes and through the junctions (a mixture over "
+          "the branches); `singer` extrapolates it by the Singer model. The estimate is the same; the "
           "guidance flies against the prediction. Bundled network.")
         w("")
         L.extend(sweep_table(load(prediction_path), ["mean_standoff_error_m", "mean_phase_error_deg",

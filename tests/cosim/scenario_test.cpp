@@ -86,7 +86,7 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"ekf.gate_probability", "0.99"},
       {"fusion.enabled", "false"},
       {"tracking.model", "singer"},
-      {"tracking.prediction", "road"},
+      {"tracking.prediction", "singer"},
       {"uav.count", "3"},
       {"uav.v0", "35"},
       {"uav.vmax", "9"},
