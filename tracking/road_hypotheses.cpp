@@ -27,8 +27,8 @@ AlongEstimate mergeEstimates(double wa, const AlongEstimate& a, double wb, const
 // weight did: a car pulling away from a stop line is held by its stopped model for a few returns,
 // and its moving models would meanwhile drive on along the straight extension past the line
 // instead of into the junction's lanes.
-bool passedLaneEnd(const RoadHypothesis& h, double length_m) {
-  if (h.combined().x(0) > length_m) return true;
+bool passedLaneEnd(const RoadHypothesis& h, const AlongEstimate& combined, double length_m) {
+  if (combined.x(0) > length_m) return true;
   for (int m = 0; m < kRoadModels; ++m)
     if (m != kStopped && h.probability[m] > kMovingSplitProbability && h.model[m].x(0) > length_m)
       return true;
@@ -43,17 +43,18 @@ double brakingProbability(const AlongEstimate& e) {
   return 0.5 * std::erfc((e.x(2) + kBrakingMps2) / (sigma * std::sqrt(2.0)));
 }
 
-RoadHypothesis heldAtLineEnd(const RoadHypothesis& h, double length_m, double weight) {
+// combined: h's mixture (h.combined()).
+RoadHypothesis heldAtLineEnd(const RoadHypothesis& h, const AlongEstimate& combined,
+                             double length_m, double weight) {
   RoadHypothesis held = h;
   held.weight = weight;
-  const AlongEstimate c = h.combined();
-  const double overshoot = c.x(0) - length_m;
+  const double overshoot = combined.x(0) - length_m;
   for (int m = 0; m < kRoadModels; ++m) {
     held.model[m].x = AlongVector(length_m, 0, 0);
     held.model[m].P = AlongMatrix::Zero();
     // The car stopped somewhere before the line the estimate passed: as uncertain as the
     // estimate, and at least by the overshoot.
-    held.model[m].P(0, 0) = c.P(0, 0) + overshoot * overshoot;
+    held.model[m].P(0, 0) = combined.P(0, 0) + overshoot * overshoot;
     held.model[m].P(1, 1) = kHeldSpeedVariance;
     held.model[m].P(2, 2) = kHeldAccelerationVariance;
     held.probability[m] = m == kStopped ? 1.0 : 0.0;
@@ -77,7 +78,8 @@ void RoadHypotheses::splitAtLaneEnds(const RoadMap& map, double merge_distance_m
     for (int i = 0; i < count_; ++i) {
       const RoadHypothesis& h = items_[i];
       const RoadLane& lane = map.lane(h.lane);
-      if (!passedLaneEnd(h, lane.length_m) || lane.successors.empty()) {
+      const AlongEstimate combined = h.combined();
+      if (!passedLaneEnd(h, combined, lane.length_m) || lane.successors.empty()) {
         if (out < static_cast<int>(scratch_.size())) scratch_[out++] = h;
         continue;
       }
@@ -85,8 +87,8 @@ void RoadHypotheses::splitAtLaneEnds(const RoadMap& map, double merge_distance_m
       double moving_weight = h.weight;
       if (stop_line_probability > 0 && !lane.internal && lane.end_junction >= 0 &&
           out < static_cast<int>(scratch_.size())) {
-        const double held = h.weight * stop_line_probability * brakingProbability(h.combined());
-        scratch_[out++] = heldAtLineEnd(h, lane.length_m, held);
+        const double held = h.weight * stop_line_probability * brakingProbability(combined);
+        scratch_[out++] = heldAtLineEnd(h, combined, lane.length_m, held);
         moving_weight -= held;
       }
       const double share = moving_weight / lane.successors.size();

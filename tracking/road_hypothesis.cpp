@@ -128,6 +128,11 @@ Eigen::Matrix3d stateTransition(const AlongModels& models, const RoadHypothesis&
 
 void predictHypothesis(const AlongModels& models, RoadHypothesis& h) {
   const Eigen::Matrix3d T = stateTransition(models, h);
+  // The stopped model's state as the manoeuvre model takes it over: a stopped car can only pull
+  // away forwards. Every other model is taken over as it is.
+  AlongEstimate pulling_away = h.model[kStopped];
+  pulling_away.x(2) = models.pull_away_mean_mps2;
+  pulling_away.P(2, 2) += models.pull_away_variance;
   AlongEstimate mixed[kRoadModels];
   double predicted[kRoadModels];
   for (int j = 0; j < kRoadModels; ++j) {
@@ -139,18 +144,14 @@ void predictHypothesis(const AlongModels& models, RoadHypothesis& h) {
       mixed[j] = h.model[j];
       continue;
     }
-    // Model i's state as model j takes it over: itself, except a stopped car pulling away.
-    AlongEstimate from[kRoadModels];
-    for (int i = 0; i < kRoadModels; ++i) from[i] = h.model[i];
-    if (j == kManoeuvre) {
-      from[kStopped].x(2) = models.pull_away_mean_mps2;
-      from[kStopped].P(2, 2) += models.pull_away_variance;
-    }
+    auto from = [&](int i) -> const AlongEstimate& {
+      return j == kManoeuvre && i == kStopped ? pulling_away : h.model[i];
+    };
     for (int i = 0; i < kRoadModels; ++i)
-      mixed[j].x += T(i, j) * h.probability[i] / predicted[j] * from[i].x;
+      mixed[j].x += T(i, j) * h.probability[i] / predicted[j] * from(i).x;
     for (int i = 0; i < kRoadModels; ++i) {
-      const AlongVector d = from[i].x - mixed[j].x;
-      mixed[j].P += T(i, j) * h.probability[i] / predicted[j] * (from[i].P + d * d.transpose());
+      const AlongVector d = from(i).x - mixed[j].x;
+      mixed[j].P += T(i, j) * h.probability[i] / predicted[j] * (from(i).P + d * d.transpose());
     }
   }
   for (int j = 0; j < kRoadModels; ++j) {
