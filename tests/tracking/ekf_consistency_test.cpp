@@ -9,6 +9,7 @@
 
 #include "tracking/consistency_statistics.h"
 #include "tracking/ekf.h"
+#include "tracking/orbiting_uavs.h"
 #include "tracking/radar.h"
 #include "tracking/singer_truth.h"
 #include "tracking/track_fusion.h"
@@ -71,12 +72,7 @@ MonteCarloResult runMonteCarlo() {
     for (int k = 0; k < kSteps; ++k) {
       if (k > 0) truth.step(rng);
       const Eigen::Vector2d target = positionOf(truth.state());
-      // The UAVs orbit the target at 500 m and 0.08 rad/s, 90 degrees apart (the paper's goal).
-      const double theta = theta0 + 0.08 * options.Ts * k;
-      const Eigen::Vector2d uav1 =
-          target + 500.0 * Eigen::Vector2d(std::cos(theta), std::sin(theta));
-      const Eigen::Vector2d uav2 =
-          target + 500.0 * Eigen::Vector2d(-std::sin(theta), std::cos(theta));
+      const auto [uav1, uav2] = test::orbitingUavs(target, theta0, options.Ts, k);
       ekf1.predict();
       ekf2.predict();
       ekf1.update(*radar1.sample(target, uav1), uav1, radar1.noiseCovariance());

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "tracking/ekf_tracker.h"
+#include "tracking/orbiting_uavs.h"
 #include "tracking/radar.h"
 #include "tracking/road_scenarios.h"
 #include "tracking/road_tracker.h"
@@ -84,11 +85,7 @@ inline DriveComparison compareOnDrive(const std::shared_ptr<const RoadMap>& map,
     const double theta0 = 0.7 * run;
     for (int k = 0; k < steps; ++k) {
       const Eigen::Vector2d target = drive.truth[k];
-      const double theta = theta0 + 0.08 * options.off_road.Ts * k;
-      const Eigen::Vector2d uav1 =
-          target + 500.0 * Eigen::Vector2d(std::cos(theta), std::sin(theta));
-      const Eigen::Vector2d uav2 =
-          target + 500.0 * Eigen::Vector2d(-std::sin(theta), std::cos(theta));
+      const auto [uav1, uav2] = test::orbitingUavs(target, theta0, options.off_road.Ts, k);
       const auto z1 = radar1.sample(target, uav1);
       const auto z2 = radar2.sample(target, uav2);
       road1.step(z1, uav1, radar1.noiseCovariance());

@@ -12,6 +12,7 @@
 #include <Eigen/Cholesky>
 
 #include "tracking/consistency_statistics.h"
+#include "tracking/orbiting_uavs.h"
 #include "tracking/radar.h"
 #include "tracking/road_drive_comparison.h"
 #include "tracking/road_tracker.h"
@@ -80,11 +81,7 @@ NeesResult runMonteCarlo(double detection_probability) {
         truth = F * truth + L[mode] * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
       }
       const Eigen::Vector2d target(truth(0), -offset);  // "east" at y = 0, left is +y
-      const double theta = theta0 + 0.08 * options.off_road.Ts * k;
-      const Eigen::Vector2d uav1 =
-          target + 500.0 * Eigen::Vector2d(std::cos(theta), std::sin(theta));
-      const Eigen::Vector2d uav2 =
-          target + 500.0 * Eigen::Vector2d(-std::sin(theta), std::cos(theta));
+      const auto [uav1, uav2] = test::orbitingUavs(target, theta0, options.off_road.Ts, k);
       uav1_tracker.step(radar1.sample(target, uav1), uav1, radar1.noiseCovariance());
       uav2_tracker.step(radar2.sample(target, uav2), uav2, radar2.noiseCovariance());
       if (!uav1_tracker.hasTrack() || !uav2_tracker.hasTrack()) continue;

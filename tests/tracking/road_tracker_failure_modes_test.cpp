@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 
 #include "tracking/consistency_statistics.h"
+#include "tracking/orbiting_uavs.h"
 #include "tracking/radar.h"
 #include "tracking/road_drive_comparison.h"
 #include "tracking/road_tracker.h"
@@ -41,11 +42,7 @@ FusedStatistics fusedFrom(const std::shared_ptr<const RoadMap>& map, PathDrive& 
     const double theta0 = 0.9 * run;
     for (int k = 0; k < steps; ++k) {
       const Eigen::Vector2d target = drive.truth[k];
-      const double theta = theta0 + 0.08 * options.off_road.Ts * k;
-      const Eigen::Vector2d uav1 =
-          target + 500.0 * Eigen::Vector2d(std::cos(theta), std::sin(theta));
-      const Eigen::Vector2d uav2 =
-          target + 500.0 * Eigen::Vector2d(-std::sin(theta), std::cos(theta));
+      const auto [uav1, uav2] = test::orbitingUavs(target, theta0, options.off_road.Ts, k);
       road1.step(radar1.sample(target, uav1), uav1, radar1.noiseCovariance());
       road2.step(radar2.sample(target, uav2), uav2, radar2.noiseCovariance());
       if (k < from_step || !road1.hasTrack() || !road2.hasTrack()) continue;
