@@ -11,6 +11,7 @@ add_library(tracking STATIC
   road_hypothesis.cpp
   road_hypotheses.cpp
   road_prediction.cpp
+  turn_prior.cpp
   road_tracker.cpp
 )
 add_library(standoff::tracking ALIAS tracking)

@@ -1,5 +1,7 @@
 #include "tracking/road_hypotheses.h"
 
+#include "tracking/turn_prior.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -71,7 +73,7 @@ bool RoadHypotheses::add(const RoadHypothesis& h) {
 }
 
 void RoadHypotheses::splitAtLaneEnds(const RoadMap& map, double merge_distance_m,
-                                     double stop_line_probability) {
+                                     double stop_line_probability, double turn_sigma_rad) {
   for (int pass = 0; pass < kMaxSplitPasses; ++pass) {
     int out = 0;
     bool split = false;
@@ -91,12 +93,14 @@ void RoadHypotheses::splitAtLaneEnds(const RoadMap& map, double merge_distance_m
         scratch_[out++] = heldAtLineEnd(h, combined, lane.length_m, held);
         moving_weight -= held;
       }
-      const double share = moving_weight / lane.successors.size();
-      for (int next : lane.successors) {
+      int next[kMaxSuccessors];
+      double prior[kMaxSuccessors];
+      const int n = turnPrior(map, h.lane, turn_sigma_rad, kMaxSuccessors, next, prior);
+      for (int k = 0; k < n; ++k) {
         if (out >= static_cast<int>(scratch_.size())) break;
         RoadHypothesis child = h;
-        child.lane = next;
-        child.weight = share;
+        child.lane = next[k];
+        child.weight = moving_weight * prior[k];
         for (AlongEstimate& e : child.model) e.x(0) -= lane.length_m;
         scratch_[out++] = child;
       }

@@ -1,10 +1,10 @@
 #pragma once
 // The fixed-capacity set of road hypotheses (a variable-structure multiple model): a hypothesis
 // whose arc position passes its lane's end splits into one child per successor lane (weight
-// shared equally, s carried over) and, at the stop line of a lane entering a junction, a child
-// held at the line in the stopped model; children on the same lane near the same s merge
-// (moment matched, weights added), and the weakest beyond the capacity or below a weight floor
-// are pruned. Storage is inline: nothing here allocates.
+// shared by the turn prior of turn_prior.h, s carried over) and, at the stop line of a lane
+// entering a junction, a child held at the line in the stopped model; children on the same lane
+// near the same s merge (moment matched, weights added), and the weakest beyond the capacity or
+// below a weight floor are pruned. Storage is inline: nothing here allocates.
 #include <array>
 
 #include "tracking/road_hypothesis.h"
@@ -15,6 +15,7 @@ namespace standoff::tracking {
 class RoadHypotheses {
  public:
   static constexpr int kCapacity = 16;
+  static constexpr int kMaxSuccessors = 8;
 
   int size() const { return count_; }
   bool empty() const { return count_ == 0; }
@@ -33,7 +34,7 @@ class RoadHypotheses {
   // this child the track leaves the road until the off-road mode re-seeds it, tens of metres
   // off. A car that drives on takes the child's weight away within a few returns.
   void splitAtLaneEnds(const RoadMap& map, double merge_distance_m,
-                       double stop_line_probability = 0.0);
+                       double stop_line_probability = 0.0, double turn_sigma_rad = 1.4);
   // Keeps the max_count heaviest with weight >= min_weight (relative to the heaviest), and
   // renormalises. Weights must be finite and >= 0.
   void prune(int max_count, double min_weight);

@@ -3,14 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tracking/angles.h"
+#include "tracking/turn_prior.h"
 
 namespace standoff::tracking {
-namespace {
-
-double headingOf(const Eigen::Vector2d& t) { return std::atan2(t.y(), t.x()); }
-
-}  // namespace
 
 int likelySuccessor(const RoadMap& map, const RoadHypotheses& hypotheses, int lane) {
   const RoadLane& from = map.lane(lane);
@@ -24,11 +19,9 @@ int likelySuccessor(const RoadMap& map, const RoadHypotheses& hypotheses, int la
     if (w > best_weight) best = next, best_weight = w;
   }
   if (best >= 0) return best;
-  const double heading = headingOf(map.pointAt(lane, from.length_m).tangent);
   double best_turn = 1e9;
   for (int next : from.successors) {
-    const double turn = std::abs(
-        wrapAngle(headingOf(map.pointAt(next, map.lane(next).length_m).tangent) - heading));
+    const double turn = std::abs(turnAngle(map, lane, next));
     if (turn < best_turn) best = next, best_turn = turn;
   }
   return best;
@@ -46,16 +39,8 @@ int successorWeights(const RoadMap& map, const RoadHypotheses& hypotheses, int l
       if (hypotheses[h].lane == next[i]) weight[i] += hypotheses[h].weight;
     evidence += weight[i];
   }
-  if (!(evidence > 0)) {
-    // No hypothesis past the split yet: drivers go straight on more often than they turn,
-    // and turn back least.
-    const double heading = headingOf(map.pointAt(lane, from.length_m).tangent);
-    for (int i = 0; i < n; ++i) {
-      const double turn =
-          wrapAngle(headingOf(map.pointAt(next[i], map.lane(next[i]).length_m).tangent) - heading);
-      weight[i] = std::exp(-0.5 * turn * turn / (turn_sigma_rad * turn_sigma_rad));
-    }
-  }
+  // No hypothesis past the split yet: the turn prior.
+  if (!(evidence > 0)) return turnPrior(map, lane, turn_sigma_rad, max, next, weight);
   double total = 0;
   for (int i = 0; i < n; ++i) total += weight[i];
   for (int i = 0; i < n; ++i) weight[i] = total > 0 ? weight[i] / total : 1.0 / n;

@@ -21,9 +21,8 @@ struct RoadPredictionOptions {
   double alpha = 0.5;               // the along-road acceleration decays as exp(-alpha t)
   double speed_limit_factor = 1.2;  // drivers exceed limits by ~10 % (SUMO's speedFactor)
   double offset_decay_s = 2.0;      // the lateral offset of the estimate fades over this time
-  // Without evidence past a split, a successor's weight is exp(-turn^2 / (2 sigma^2)) of its
-  // heading change: 1 rad makes a right-angle turn 0.29 of straight on, a U-turn 0.007.
-  double turn_sigma_rad = 1.0;
+  // Without evidence past a split, a successor's weight is the turn prior (turn_prior.h).
+  double turn_sigma_rad = 1.4;
   // true: the prediction is the weighted mean over the branches at every junction ahead (the
   // least squared error when the turn is unknown); false: the most likely branch only.
   bool branch_mixture = true;

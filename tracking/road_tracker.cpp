@@ -104,6 +104,7 @@ std::string RoadTrackerOptions::validate() const {
     return "merge_distance_m must be finite and >= 0";
   if (!(p_lane_change >= 0 && p_lane_change <= 0.25)) return "p_lane_change must be in [0, 0.25]";
   if (!(p_stop_at_line >= 0 && p_stop_at_line < 1)) return "p_stop_at_line must be in [0, 1)";
+  if (!(turn_sigma_rad > 0 && turn_sigma_rad <= 10)) return "turn_sigma_rad must be in (0, 10]";
   if (!(std::isfinite(pull_away_mean_mps2) && std::abs(pull_away_mean_mps2) <= 10))
     return "pull_away_mean_mps2 must be in [-10, 10]";
   if (!(pull_away_sigma_mps2 >= 0 && pull_away_sigma_mps2 <= 10))
@@ -147,6 +148,7 @@ RoadTracker::RoadTracker(std::shared_ptr<const RoadMap> map, const RoadTrackerOp
   if (!map_) throw std::invalid_argument("RoadTracker: the road map is null");
   prediction_.Ts = options.off_road.Ts;
   prediction_.alpha = options.along_alpha;
+  prediction_.turn_sigma_rad = options.turn_sigma_rad;
   partners_.reserve(std::max(0, max_partners));
   fusion_scratch_.reserve(std::max(0, max_partners));
   disagreeing_.reserve(std::max(0, max_partners) + 1);
@@ -180,7 +182,8 @@ bool RoadTracker::step(const std::optional<Measurement>& z, const Eigen::Vector2
   }
   off_road_.predict();
   for (int i = 0; i < hypotheses_.size(); ++i) predictHypothesis(along_, hypotheses_[i]);
-  hypotheses_.splitAtLaneEnds(*map_, options_.merge_distance_m, options_.p_stop_at_line);
+  hypotheses_.splitAtLaneEnds(*map_, options_.merge_distance_m, options_.p_stop_at_line,
+                              options_.turn_sigma_rad);
 
   bool used = false;
   if (!valid) {

@@ -8,11 +8,12 @@
 //    quiet cruise_sigma_a and lively manoeuvre_sigma_a) and a stopped model (s constant,
 //    v = a = 0), with the p_* switch probabilities below (moving -> stopped only when the speed
 //    is nearly zero, road_hypothesis.h; stopped -> manoeuvre with the pull-away acceleration).
-//    Hypotheses split at lane ends into the successor lanes (weight shared equally; a braking
-//    one entering a junction also leaves a share stopped at the line, p_stop_at_line), merge
-//    when on the same lane within merge_distance_m, and are pruned to max_hypotheses. Their weights
-//    follow the radar likelihoods; the moving models' prior is truncated to v >= 0 (cars drive with
-//    the lane), which removes the hypotheses on the opposite lane once the speed is known.
+//    Hypotheses split at lane ends into the successor lanes (weight shared by the turn prior,
+//    turn_prior.h; a braking one entering a junction also leaves a share stopped at the line,
+//    p_stop_at_line), merge when on the same lane within merge_distance_m, and are pruned to
+//    max_hypotheses. Their weights follow the radar likelihoods; the moving models' prior is
+//    truncated to v >= 0 (cars drive with the lane), which removes the hypotheses on the opposite
+//    lane once the speed is known.
 //  - off-road: the paper's Singer EKF in the plane (parking lots, map errors, cars that leave
 //    the mapped roads), transitions p_road_to_off / p_off_to_road.
 // Interaction: before each step the off-road EKF is reset to the mixture of its estimate and the
@@ -87,6 +88,11 @@ struct RoadTrackerOptions {
   // The share of a braking hypothesis crossing a lane's end into a junction that stays stopped
   // at the line (road_hypotheses.h): a braking car's filter lags and would carry it over.
   double p_stop_at_line = 0.5;
+  // The turn prior (turn_prior.h) that shares a hypothesis's weight among the successors of
+  // its lane when it splits, and the prediction's branches before a split. 1.4 rad measured
+  // a little better than 1 (and clearly better than 0.7) for the 8 s prediction on four of five
+  // network shapes; a narrower prior also starves the hypothesis of a real U-turn.
+  double turn_sigma_rad = 1.4;
   double reseed_road_probability = 0.2;
   // The mode probability at which predictions follow the road instead of the Singer model.
   double predict_on_road_probability = 0.5;

@@ -1,0 +1,46 @@
+#include "tracking/turn_prior.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tracking/angles.h"
+
+namespace standoff::tracking {
+namespace {
+
+double headingOf(const Eigen::Vector2d& t) { return std::atan2(t.y(), t.x()); }
+
+// Junction paths are a few internal lanes long; the bound only guards against a cycle of
+// internal lanes in a malformed map.
+constexpr int kMaxInternalChain = 16;
+
+}  // namespace
+
+double turnAngle(const RoadMap& map, int from, int next) {
+  const double heading = headingOf(map.pointAt(from, map.lane(from).length_m).tangent);
+  int lane = next;
+  for (int k = 0; k < kMaxInternalChain; ++k) {
+    const RoadLane& l = map.lane(lane);
+    if (!l.internal) return wrapAngle(headingOf(map.pointAt(lane, 0).tangent) - heading);
+    if (l.successors.size() != 1) break;
+    lane = l.successors.front();
+  }
+  return wrapAngle(headingOf(map.pointAt(lane, map.lane(lane).length_m).tangent) - heading);
+}
+
+int turnPrior(const RoadMap& map, int lane, double turn_sigma_rad, int max, int* next,
+              double* weight) {
+  const RoadLane& from = map.lane(lane);
+  const int n = std::min<int>(max, static_cast<int>(from.successors.size()));
+  double total = 0;
+  for (int i = 0; i < n; ++i) {
+    next[i] = from.successors[i];
+    const double turn = turnAngle(map, lane, next[i]);
+    weight[i] = std::exp(-0.5 * turn * turn / (turn_sigma_rad * turn_sigma_rad));
+    total += weight[i];
+  }
+  for (int i = 0; i < n; ++i) weight[i] = total > 0 ? weight[i] / total : 1.0 / n;
+  return n;
+}
+
+}  // namespace standoff::tracking

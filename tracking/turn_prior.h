@@ -1,0 +1,26 @@
+#pragma once
+// Which way a car leaves the end of a lane, before any return says so: drivers go straight on
+// more often than they turn, and turn back least. A successor's prior weight is
+// exp(-turn^2 / (2 sigma^2)) of the heading change of the manoeuvre it starts (sigma = 1.4 rad
+// makes a right-angle turn 0.53 of straight on, a U-turn 0.08), normalised over the lane's
+// successors.
+//
+// The manoeuvre is measured from the end of the lane to the start of the first normal lane the
+// successor leads to: SUMO cuts a junction's path into several internal lanes (a left turn or
+// a U-turn often starts with a short straight piece), so the successor's own end would call a
+// U-turn a right angle and a left turn straight on.
+#include "tracking/road_map.h"
+
+namespace standoff::tracking {
+
+// Heading change [rad, (-pi, pi]] from the end of `from` to the start of the normal lane that
+// its successor `next` leads to (through internal lanes with one successor each; where the path
+// branches again or ends, the end of the last lane reached).
+double turnAngle(const RoadMap& map, int from, int next);
+
+// Writes the first min(max, successors) successors of `lane` and their prior probabilities
+// (summing to 1); returns the count (0 at a dead end). Allocates nothing.
+int turnPrior(const RoadMap& map, int lane, double turn_sigma_rad, int max, int* next,
+              double* weight);
+
+}  // namespace standoff::tracking
