@@ -128,7 +128,10 @@ TRACKING_COLUMNS = [
     ("mean_phase_error_deg", "nmpc", "NMPC phase (deg)"),
     ("mean_phase_error_deg", "lvfg", "LVFG phase (deg)"),
     ("max_standoff_error_m", "nmpc", "NMPC worst route's max (m)"),
+    ("p99_standoff_error_m", "nmpc", "NMPC worst route's p99 (m)"),
 ]
+# Columns that show the worst route rather than the mean over routes.
+WORST_COLUMNS = ("max_standoff_error_m", "p99_standoff_error_m")
 
 
 def tracking_batch(b, net, model):
@@ -161,7 +164,7 @@ def tracking_table(b):
             reports[model] = report
             row = [net, model]
             for key, law, _ in TRACKING_COLUMNS:
-                if key == "max_standoff_error_m":
+                if key in WORST_COLUMNS:
                     row.append(fmt(worst(b, name, key, law)))
                 else:
                     row.append(cell(metric(report, key, law)))
@@ -171,7 +174,7 @@ def tracking_table(b):
             change = {}
             for key, law, _ in TRACKING_COLUMNS:
                 s_, r_ = mean_of(reports["singer"], key, law), mean_of(reports["road"], key, law)
-                if key in ("target_nees", "max_standoff_error_m") or not s_ or r_ is None:
+                if key == "target_nees" or key in WORST_COLUMNS or not s_ or r_ is None:
                     row.append("")
                     continue
                 change[(key, law)] = 100 * (r_ - s_) / s_
@@ -419,10 +422,16 @@ def main():
               "candidate reason, not yet measured: the NMPC flies against the predicted car over "
               "8 s, where the road prediction is no better than Singer's there, and the "
               "mixture's mean over the branches jumps as their weights change.")
-        w("- The 8 s prediction gains least where junctions have many branches (spider): the "
-          "tracker cannot know which way the driver turns before the car shows it, and the "
-          "mixture's mean lies between the branches. Lights and queues ahead are not known "
-          "either: a car braking for a red light is predicted to keep its speed profile.")
+        gains = [(c[("prediction_rmse_m.8", "nmpc")], net) for net, c, _ in changes
+                 if ("prediction_rmse_m.8", "nmpc") in c]
+        if gains:
+            least, least_net = max(gains)
+            w(f"- The 8 s prediction gains least on {least_net} ({least:+.0f} %). Most of what "
+              "is left is the driver's future: the tracker cannot know which way the driver "
+              "turns before the car shows it (the mixture's mean lies between the branches), nor "
+              "the lights and queues ahead. The estimate adds to it: a car braking for a red "
+              "light is predicted at its speed until the filter sees it brake, which with the "
+              "radars' 17-30 m cross-range noise takes seconds.")
     for net, _ in TRACKING_NETWORKS:
         for model in ("singer", "road"):
             name, _ = tracking_batch(b, net, model)
