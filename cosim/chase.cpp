@@ -140,6 +140,7 @@ class RecordObserver : public ChaseObserver {
   RecordObserver(const ChaseRequest& r, std::ostream& ts, LiveVideo* video)
       : request_(r), ts_(ts), video_(video) {}
   void onStep(const ChaseStep& step) override {
+    const auto t_rows = Clock::now();
     rows_.clear();
     for (const LawStep& law : step.laws) {
       const Team& team = law.team;
@@ -155,6 +156,7 @@ class RecordObserver : public ChaseObserver {
     }
     for (const auto& row : rows_) record::writeTimeseriesRow(ts_, row);
     if (!ts_) throw OutputError("timeseries.csv: write failed (disk full?)");
+    recording_s_ += secondsSince(t_rows);
     if (!video_) return;
     const auto tv = Clock::now();
     try {
@@ -166,6 +168,7 @@ class RecordObserver : public ChaseObserver {
     render_s_ += secondsSince(tv);
   }
   double renderSeconds() const { return render_s_; }
+  double recordingSeconds() const { return recording_s_; }
 
  private:
   const ChaseRequest& request_;
@@ -173,6 +176,7 @@ class RecordObserver : public ChaseObserver {
   LiveVideo* video_;
   std::vector<record::TimeseriesRow> rows_;
   double render_s_ = 0;
+  double recording_s_ = 0;
 };
 
 // What the drive was like, for the summary's "target" object.
@@ -209,7 +213,10 @@ class ProgressObserver : public ChaseObserver {
 // Wall time per part of the run, for summary.json's timing_s.
 struct Timing {
   Clock::time_point start = Clock::now();
-  double traffic = 0, guidance = 0, render = 0;
+  // startup: checking the inputs, reading the network and building the road map, preparing
+  // the output folder (not SUMO's own start: that is traffic); recording: timeseries.csv and
+  // the replay files.
+  double startup = 0, traffic = 0, guidance = 0, recording = 0, render = 0;
 };
 
 }  // namespace
@@ -380,6 +387,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
   common::writeFileAtomically(folder.staged("scenario.yaml").string(), scenarioToYaml(s));
 
   std::vector<std::string> generated_routes;
+  timing.startup += secondsSince(timing.start);
   auto t0 = Clock::now();
   const std::unique_ptr<TrafficSource> source = startTraffic(r, in, sumo_dir, generated_routes);
   timing.traffic += secondsSince(t0);
@@ -387,7 +395,9 @@ nlohmann::json runChase(const ChaseRequest& r) {
   const auto placement =
       initialPlacement(source->current().position, s, deriveSeed(r.seed, SeedStream::Placement));
   // A TraCI server's network is known only now.
+  const auto t_map = Clock::now();
   if (!p.road_map) p.road_map = runRoadMap(s, in);
+  timing.startup += secondsSince(t_map);
   const TrackerModel tracker = flownTrackerModel(s.tracker.model, p.road_map != nullptr);
   const std::string tracking_note = trackerFallbackNote(s.tracker.model, tracker);
   if (r.notice && !tracking_note.empty()) r.notice(tracking_note);
@@ -412,12 +422,15 @@ nlohmann::json runChase(const ChaseRequest& r) {
   timing.traffic += loop.traffic_s;
   timing.guidance += loop.guidance_s;
   timing.render += record.renderSeconds();
+  timing.recording += record.recordingSeconds();
   const double sumo_end = source->targetDepartTime() + loop.last.t + s.control.Ts;
   source->close();
   ts.close();
   if (!ts) throw OutputError("timeseries.csv: write failed (disk full?)");
   finishVideo(r, video.get(), timing);
+  const auto t_replay = Clock::now();
   writeReplay(r, in, *source, sumo_dir, generated_routes, sumo_end);
+  timing.recording += secondsSince(t_replay);
 
   double estimation_s = 0;
   for (const Team& team : teams) estimation_s += team.estimationSeconds();
@@ -425,10 +438,9 @@ nlohmann::json runChase(const ChaseRequest& r) {
   summary["network"]["path"] = folder.publishedPath(in.net_path);
   summary["tracking_model"] = trackerModelName(tracker);
   drawFigures(r, folder, summary, timing);
-  summary["timing_s"] = {{"traffic", timing.traffic},
-                         {"estimation", estimation_s},
-                         {"guidance", timing.guidance},
-                         {"render", timing.render},
+  summary["timing_s"] = {{"startup", timing.startup},          {"traffic", timing.traffic},
+                         {"estimation", estimation_s},         {"guidance", timing.guidance},
+                         {"recording", timing.recording},      {"render", timing.render},
                          {"total", secondsSince(timing.start)}};
   // A path or vehicle id that is not UTF-8 must not fail a finished run: JSON needs UTF-8.
   common::writeFileAtomically(

@@ -60,8 +60,17 @@ TEST(RunE2E, BothLawsOnTheBundledNetworkWriteTheContractOutputs) {
   }
   // Hard limits: the NMPC plan lies inside the box, so its commands never break the limits.
   EXPECT_EQ(s["guidance"]["nmpc"]["limit_violation_frac"].get<double>(), 0.0);
-  for (const char* key : {"traffic", "estimation", "guidance", "render", "total"})
-    EXPECT_TRUE(s["timing_s"].contains(key)) << key;
+  // The parts are disjoint spans of the run, so they add up to no more than its total.
+  double parts = 0;
+  for (const char* key :
+       {"startup", "traffic", "estimation", "guidance", "recording", "render", "total"}) {
+    ASSERT_TRUE(s["timing_s"].contains(key)) << key;
+    EXPECT_GE(s["timing_s"][key].get<double>(), 0.0) << key;
+    if (std::string(key) != "total") parts += s["timing_s"][key].get<double>();
+  }
+  EXPECT_GT(s["timing_s"]["startup"].get<double>(), 0.0);
+  EXPECT_GT(s["timing_s"]["recording"].get<double>(), 0.0);
+  EXPECT_LE(parts, s["timing_s"]["total"].get<double>() + 1e-3);
 
   const auto rows = record::readTimeseries(dir + "/timeseries.csv");
   EXPECT_EQ(rows.size(),
