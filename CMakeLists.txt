@@ -28,15 +28,14 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # bin/), so the build tree runs exactly like an installed prefix (common/resources.h).
 set(STANDOFF_RESOURCES
   sumo_net/default/urban.net.xml.gz
-  render/figures.py
-  render/boxplot.py)
+  render/figures.py)
 foreach(resource ${STANDOFF_RESOURCES})
   get_filename_component(name ${resource} NAME)
   configure_file(${resource} ${CMAKE_BINARY_DIR}/share/standoff/${name} COPYONLY)
 endforeach()
 
 # Modules: dependencies point one way (tracking, guidance <- cosim -> render; sumo_net used by both;
-# batch runs `standoff run` as processes and needs only common, render's script runner and cosim's
+# batch runs `standoff run` as processes and needs only common, render's box plot and cosim's
 # seed streams; common is the leaf every module may use, options the header-only key declarations
 # that tracking and guidance build their scenario sections with).
 add_subdirectory(common)

@@ -1,6 +1,6 @@
 # batch: many chases as `standoff run` worker processes (common/subprocess.h), runs.jsonl with
 # resume, shard merge, sweep, report. It needs no simulation code: from cosim only the seed
-# streams and the duration bound (headers, hence PRIVATE), from render the script runner.
+# streams and the duration bound (headers, hence PRIVATE), from render the box plot.
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(batch STATIC

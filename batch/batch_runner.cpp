@@ -179,7 +179,7 @@ nlohmann::json writeReports(const std::string& dir, const std::vector<int>& expe
   const std::string log_path = dir + "/runs.jsonl";
   const std::vector<nlohmann::json> records = deduplicateRuns(readRunLog(log_path).records);
   const nlohmann::json report = buildReport(records, expected_runs);
-  figure_warning = writeBoxplot(log_path, dir + "/report_boxplot.png");
+  figure_warning = writeBoxplot(records, dir + "/report_boxplot.png");
   common::writeFileAtomically(dir + "/report.json", reportJsonText(report));
   common::writeFileAtomically(
       dir + "/report.md",

@@ -2,6 +2,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
 add_library(render STATIC
+  box_plot.cpp
   camera.cpp
   chase_renderer.cpp
   chase_video.cpp

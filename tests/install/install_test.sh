@@ -18,7 +18,7 @@ fi
 
 mkdir "$work/elsewhere"
 cd "$work/elsewhere"
-env -u STANDOFF_DEFAULT_NET -u STANDOFF_FIGURES_SCRIPT -u STANDOFF_BOXPLOT_SCRIPT \
+env -u STANDOFF_DEFAULT_NET -u STANDOFF_FIGURES_SCRIPT \
   "$prefix/bin/standoff" run --duration 20 --set control.warmup_s=5 --set traffic.period_s=0 \
   --video --size 320x240 --figures --no-progress --out run
 for f in run/summary.json run/chase.mp4 run/figures/trajectories.png run/sumo/run.sumocfg; do
