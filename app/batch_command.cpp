@@ -121,6 +121,7 @@ int execute(BatchArgs& a) {
   for (const std::string& s : a.sets) o.run_args.insert(o.run_args.end(), {"--set", s});
   if (const char* hook = std::getenv("STANDOFF_BATCH_FAIL_RUN"); hook && *hook)
     o.forced_failure_run = std::atoi(hook);
+  o.worker_main = [](const std::vector<std::string>& argv) { return standoffMain(argv); };
   if (const std::string bad = o.validate(); !bad.empty()) {
     printError(bad);
     return kExitBadInput;

@@ -1,6 +1,8 @@
 #pragma once
 // Each `standoff` sub-command registers its options on the parser and returns the action to run.
 #include <functional>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -22,5 +24,10 @@ Action addMergeCommand(CLI::App& app);
 
 // Prints "standoff: <message>" on stderr (one line).
 void printError(const std::string& message);
+
+// The whole program: parses argv (argv[0] the program's name) and runs its sub-command;
+// returns the exit status. main() is this; the batch's workers call it in a fork.
+int standoffMain(int argc, char** argv);
+int standoffMain(const std::vector<std::string>& args);
 
 }  // namespace standoff::app

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "app/commands.h"
 
@@ -16,10 +17,7 @@ void printError(const std::string& message) {
   std::fprintf(stderr, "standoff: %s\n", line.c_str());
 }
 
-}  // namespace standoff::app
-
-int main(int argc, char** argv) {
-  using namespace standoff::app;
+int standoffMain(int argc, char** argv) {
   // A closed ffmpeg pipe or TraCI socket must surface as an error, not kill the process.
   std::signal(SIGPIPE, SIG_IGN);
   // SUMO looks for its XML schemas under SUMO_HOME; without it, it would try the network.
@@ -50,3 +48,14 @@ int main(int argc, char** argv) {
   }
   return kExitBadInput;
 }
+
+int standoffMain(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  return standoffMain(static_cast<int>(args.size()), argv.data());
+}
+
+}  // namespace standoff::app
+
+int main(int argc, char** argv) { return standoff::app::standoffMain(argc, argv); }

@@ -1,6 +1,7 @@
 #pragma once
 // What one `standoff batch` (or one shard of it, or one value of a sweep) runs.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,11 @@ struct BatchOptions {
   double run_timeout_s = 0;
   std::string out_dir;     // DIR: runs.jsonl, batch.json, report.*, runs/run-<i>/
   std::string executable;  // binary whose `run` sub-command is spawned; "" = this process's
+  // This program's own entry point (argv as main() gets it), set by the CLI. With it, and no
+  // `executable`, a worker is a fork of this process that calls it, not a new process of the
+  // same binary: that saves loading standoff's ~260 shared libraries again for every run and
+  // for the preflight (~0.2 s each on this machine).
+  std::function<int(const std::vector<std::string>& argv)> worker_main;
   // Arguments forwarded to every `standoff run` after `run --seed S --out D --duration T
   // --no-progress`, e.g. {"--guidance", "both", "--set", "nmpc.horizon=8"}.
   std::vector<std::string> run_args;

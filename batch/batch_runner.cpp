@@ -41,13 +41,16 @@ struct Worker {
 // stdout to /dev/null and stderr to `stderr_path`; the worker leads its own process group (a
 // terminal's Ctrl-C reaches only the batch, which then stops the workers itself) and is killed by
 // the kernel if the batch dies, so a SIGKILL'ed batch leaves no orphan simulations behind.
-common::Subprocess startWorker(const std::vector<std::string>& argv,
+common::Subprocess startWorker(const BatchOptions& o, const std::vector<std::string>& argv,
                                const std::string& stderr_path) {
   common::SubprocessOptions options;
   options.stdout_to = common::OutputTarget::null();
   options.stderr_to = common::OutputTarget::file(stderr_path);
   options.own_process_group = true;
   options.die_with_parent = true;
+  if (o.executable.empty() && o.worker_main)
+    return common::Subprocess::forkCall(
+        argv.front(), [&o, &argv] { return o.worker_main(argv); }, options);
   return common::Subprocess::spawn(argv, options);
 }
 
@@ -76,7 +79,7 @@ void preflight(const BatchOptions& o, const std::string& exe) {
   std::string message;
   try {
     // An --osm conversion may take a while, never forever.
-    exit = startWorker(argv, dir + "/stderr.log").wait(600);
+    exit = startWorker(o, argv, dir + "/stderr.log").wait(600);
     message = lastNonEmptyLine(dir + "/stderr.log");
   } catch (const common::SubprocessError& e) {
     exit = common::ProcessExit{false, 127, 0, false};
@@ -250,7 +253,7 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
       if (ec) throw BatchError(dir + ": cannot create: " + ec.message());
       Worker w{run, seed, dir, {}, Clock::now(), false};
       try {
-        w.process = startWorker(workerArgv(o, exe, run, seed, dir), dir + "/stderr.log");
+        w.process = startWorker(o, workerArgv(o, exe, run, seed, dir), dir + "/stderr.log");
       } catch (const common::SubprocessError& e) {
         // Recorded like a worker that failed: the batch goes on (fork may fail only briefly).
         const nlohmann::json record = failedRecord(w, e.what());

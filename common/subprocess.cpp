@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -31,6 +32,7 @@ struct ChildFailure {
 struct ChildPlan {
   const char* program = nullptr;
   char* const* argv = nullptr;
+  const std::function<int()>* body = nullptr;  // forkCall: run this instead of program
   const SubprocessOptions* options = nullptr;
   int input_fd = -1;    // child's end of the input socket, or -1
   int capture_fd = -1;  // write end of the capture pipe, or -1
@@ -102,6 +104,18 @@ bool redirectOutput(const OutputTarget& to, int target_fd, int capture_fd) {
     failChild(plan, ChildStage::OpenStdout);
   if (!redirectOutput(o.stderr_to, STDERR_FILENO, plan.capture_fd))
     failChild(plan, ChildStage::OpenStderr);
+  if (plan.body) {
+    // What exec would have closed (close-on-exec), closed by hand; this also closes the error
+    // pipe, which tells the parent the child started.
+    ::close_range(3, ~0U, 0);
+    int status = 1;
+    try {
+      status = (*plan.body)();
+    } catch (...) {
+    }
+    std::fflush(nullptr);
+    ::_exit(status);
+  }
   ::execv(plan.program, plan.argv);
   failChild(plan, ChildStage::Exec);
 }
@@ -165,7 +179,23 @@ Subprocess Subprocess::spawn(const std::vector<std::string>& argv,
   std::vector<char*> c_argv;
   for (const std::string& a : argv) c_argv.push_back(const_cast<char*>(a.c_str()));
   c_argv.push_back(nullptr);
+  return start(name, program.c_str(), c_argv.data(), nullptr, options);
+}
 
+Subprocess Subprocess::forkCall(const std::string& name, const std::function<int()>& body,
+                                const SubprocessOptions& options) {
+  if (options.stdout_to.kind == OutputTarget::Kind::SameAsStdout)
+    throw SubprocessError(name + ": stdout cannot be sent to itself");
+  if (options.stdout_to.kind == OutputTarget::Kind::Capture &&
+      options.stderr_to.kind == OutputTarget::Kind::Capture)
+    throw SubprocessError(name + ": only one of stdout and stderr can be captured");
+  // Buffered output would be written twice, by the parent and by the child.
+  std::fflush(nullptr);
+  return start(name, nullptr, nullptr, &body, options);
+}
+
+Subprocess Subprocess::start(const std::string& name, const char* program, char* const* argv,
+                             const std::function<int()>* body, const SubprocessOptions& options) {
   int input[2] = {-1, -1}, capture[2] = {-1, -1}, errors[2] = {-1, -1};
   auto closeAll = [&] {
     for (int* fds : {input, capture, errors}) {
@@ -182,8 +212,9 @@ Subprocess Subprocess::spawn(const std::vector<std::string>& argv,
     throw SubprocessError(name + ": cannot be started: " + why);
   }
   ChildPlan plan;
-  plan.program = program.c_str();
-  plan.argv = c_argv.data();
+  plan.program = program;
+  plan.argv = argv;
+  plan.body = body;
   plan.options = &options;
   plan.input_fd = input[1];
   plan.capture_fd = capture[1];

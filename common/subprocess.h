@@ -9,6 +9,7 @@
 #include <sys/types.h>
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -63,6 +64,16 @@ class Subprocess {
   // Starts argv[0] (looked up on PATH unless it holds a '/') with argv. Throws SubprocessError.
   static Subprocess spawn(const std::vector<std::string>& argv,
                           const SubprocessOptions& options = {});
+  // Forks and runs body() in the child instead of a program, with the same options (stdin,
+  // redirections, process group, death with the parent, default signal dispositions); the
+  // child then ends with body's return value (1 when it throws) without running this process's
+  // exit handlers, and holds no descriptor of the parent beyond stdin, stdout and stderr. It
+  // saves a program's start-up (standoff's dynamic libraries take ~0.2 s to load) where the
+  // child would only exec this same program. Only from a single-threaded process: the child
+  // runs ordinary code, so no other thread may hold a lock at fork. `name` names the child in
+  // errors. Throws SubprocessError.
+  static Subprocess forkCall(const std::string& name, const std::function<int()>& body,
+                             const SubprocessOptions& options = {});
 
   Subprocess() = default;
   Subprocess(Subprocess&& other) noexcept;
@@ -95,6 +106,8 @@ class Subprocess {
   void kill() const;
 
  private:
+  static Subprocess start(const std::string& name, const char* program, char* const* argv,
+                          const std::function<int()>* body, const SubprocessOptions& options);
   void signal(int sig) const;
   void release() noexcept;
 

@@ -4,9 +4,13 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <fcntl.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,6 +24,59 @@ std::string tempPath(const std::string& name) {
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST(SubprocessForkCall, EndsWithTheBodysStatusAndItsOutputGoesWhereAsked) {
+  const std::string err = tempPath("fork_call_stderr");
+  SubprocessOptions options;
+  options.stderr_to = OutputTarget::file(err);
+  Subprocess child = Subprocess::forkCall(
+      "body",
+      [] {
+        std::fprintf(stderr, "from the child\n");
+        return 7;
+      },
+      options);
+  const ProcessExit exit = child.wait(30);
+  EXPECT_FALSE(exit.signalled);
+  EXPECT_EQ(exit.exit_code, 7);
+  EXPECT_EQ(readFile(err), "from the child\n");
+  std::filesystem::remove(err);
+}
+
+TEST(SubprocessForkCall, AThrowingBodyEndsWithStatusOne) {
+  Subprocess child =
+      Subprocess::forkCall("body", []() -> int { throw std::runtime_error("no"); }, {});
+  EXPECT_EQ(child.wait(30).exit_code, 1);
+}
+
+TEST(SubprocessForkCall, TheChildHoldsNoDescriptorOfTheParent) {
+  // As exec would close them: a worker must not keep the batch's files (runs.jsonl and its
+  // lock) or another worker's pipes open.
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const int parent_fd = fds[1];
+  Subprocess child = Subprocess::forkCall(
+      "body", [parent_fd] { return ::fcntl(parent_fd, F_GETFD) == -1 ? 0 : 1; }, {});
+  EXPECT_EQ(child.wait(30).exit_code, 0);
+  ::close(fds[0]);
+  ::close(fds[1]);
+}
+
+TEST(SubprocessForkCall, TerminateEndsItsWholeGroup) {
+  SubprocessOptions options;
+  options.own_process_group = true;
+  Subprocess child = Subprocess::forkCall(
+      "body",
+      [] {
+        ::pause();
+        return 0;
+      },
+      options);
+  child.terminate();
+  const ProcessExit exit = child.wait(30);
+  EXPECT_TRUE(exit.signalled);
+  EXPECT_EQ(exit.signal, SIGTERM);
 }
 
 TEST(Subprocess, ReportsTheExitCode) {
