@@ -4,7 +4,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 #include <zlib.h>
@@ -56,11 +55,19 @@ std::string readPossiblyGzippedFile(const std::string& path, const std::string& 
 
   std::ifstream in(path, std::ios::binary);
   if (!in) throw fileError(what, path, "cannot be opened: " + std::string(std::strerror(errno)));
-  std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Block reads into a buffer sized once: a character-by-character istreambuf_iterator copy
+  // spent a tenth of a 26 MB network's parse growing the string. The size is only a hint.
+  std::string contents;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec) contents.reserve(static_cast<size_t>(size));
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    contents.append(buffer, static_cast<size_t>(in.gcount()));
+    // A gzipped file is read again through zlib: stop copying its compressed bytes.
+    if (contents.size() >= 2 && looksGzipped(contents)) return readGzipped(path, what);
+  }
   if (in.bad()) throw fileError(what, path, "read error: " + std::string(std::strerror(errno)));
-  if (!looksGzipped(contents)) return contents;
-  contents.clear();
-  return readGzipped(path, what);
+  return contents;
 }
 
 }  // namespace standoff::sumo_net

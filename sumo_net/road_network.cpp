@@ -31,6 +31,7 @@ class NetParser {
     }
     RoadNetwork net;
     net.path = path_;
+    reserveFor(*root, &net);
     for (const auto* child = root->FirstChildElement(); child != nullptr;
          child = child->NextSiblingElement()) {
       const char* name = child->Name();
@@ -51,6 +52,22 @@ class NetParser {
   }
 
  private:
+  // A city's network has tens of thousands of edges and connections: growing the vectors by
+  // doubling moved every Edge (its lanes and shapes) about twice.
+  static void reserveFor(const tinyxml2::XMLElement& root, RoadNetwork* net) {
+    size_t edges = 0, junctions = 0, connections = 0;
+    for (const auto* child = root.FirstChildElement(); child != nullptr;
+         child = child->NextSiblingElement()) {
+      const char* name = child->Name();
+      edges += std::strcmp(name, "edge") == 0;
+      junctions += std::strcmp(name, "junction") == 0;
+      connections += std::strcmp(name, "connection") == 0;
+    }
+    net->edges.reserve(edges);
+    net->junctions.reserve(junctions);
+    net->connections.reserve(connections);
+  }
+
   std::runtime_error error(const std::string& problem) const {
     return std::runtime_error(std::string(kWhat) + " '" + path_ + "': " + problem);
   }
