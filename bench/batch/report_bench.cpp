@@ -1,8 +1,11 @@
 // The batch's report (runs.jsonl read back, report.json, report.md and the box plot, as a batch
 // writes them at its end) over synthetic batches of 100 to 4,000 runs: the time must grow
 // linearly with the runs (benchmark's complexity fit, BigO ~ N) so that a 1,000-run batch
-// stays cheap to report.
+// stays cheap to report. peak_rss_MiB is the process's peak resident set after each size; the
+// sizes run in increasing order, so it is the peak of the largest report so far (memory must
+// grow linearly too).
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -59,6 +62,9 @@ void BM_BatchReport(benchmark::State& state) {
   }
   if (!figure_warning.empty()) state.SkipWithError(figure_warning.c_str());
   state.SetComplexityN(runs);
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_MiB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
   fs::remove_all(dir);
 }
 BENCHMARK(BM_BatchReport)
