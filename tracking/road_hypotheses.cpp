@@ -1,7 +1,5 @@
 #include "tracking/road_hypotheses.h"
 
-#include "tracking/turn_prior.h"
-
 #include <algorithm>
 #include <cmath>
 
@@ -93,9 +91,9 @@ void RoadHypotheses::splitAtLaneEnds(const RoadMap& map, double merge_distance_m
         scratch_[out++] = heldAtLineEnd(h, combined, lane.length_m, held);
         moving_weight -= held;
       }
-      int next[kMaxSuccessors];
-      double prior[kMaxSuccessors];
-      const int n = turnPrior(map, h.lane, turn_sigma_rad, kMaxSuccessors, next, prior);
+      int next[kMaxTurnSuccessors];
+      double prior[kMaxTurnSuccessors];
+      const int n = turnPrior(map, h.lane, turn_sigma_rad, kMaxTurnSuccessors, next, prior);
       for (int k = 0; k < n; ++k) {
         if (out >= static_cast<int>(scratch_.size())) break;
         RoadHypothesis child = h;

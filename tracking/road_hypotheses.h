@@ -9,13 +9,13 @@
 
 #include "tracking/road_hypothesis.h"
 #include "tracking/road_map.h"
+#include "tracking/turn_prior.h"
 
 namespace standoff::tracking {
 
 class RoadHypotheses {
  public:
   static constexpr int kCapacity = 16;
-  static constexpr int kMaxSuccessors = 8;
 
   int size() const { return count_; }
   bool empty() const { return count_ == 0; }
@@ -34,7 +34,8 @@ class RoadHypotheses {
   // this child the track leaves the road until the off-road mode re-seeds it, tens of metres
   // off. A car that drives on takes the child's weight away within a few returns.
   void splitAtLaneEnds(const RoadMap& map, double merge_distance_m,
-                       double stop_line_probability = 0.0, double turn_sigma_rad = 1.4);
+                       double stop_line_probability = 0.0,
+                       double turn_sigma_rad = kDefaultTurnSigmaRad);
   // Keeps the max_count heaviest with weight >= min_weight (relative to the heaviest), and
   // renormalises. Weights must be finite and >= 0.
   void prune(int max_count, double min_weight);

@@ -50,7 +50,6 @@ int successorWeights(const RoadMap& map, const RoadHypotheses& hypotheses, int l
 namespace {
 
 constexpr int kMaxBranches = 12;
-constexpr int kMaxSuccessors = 8;
 
 struct Branch {
   int lane;
@@ -85,10 +84,10 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
       for (int b = 0; b < count; ++b) {
         Branch& br = branches[b];
         while (br.s > map.lane(br.lane).length_m) {
-          int next[kMaxSuccessors];
-          double weight[kMaxSuccessors];
+          int next[kMaxTurnSuccessors];
+          double weight[kMaxTurnSuccessors];
           const int n = successorWeights(map, hypotheses, br.lane, options.turn_sigma_rad,
-                                         kMaxSuccessors, next, weight);
+                                         kMaxTurnSuccessors, next, weight);
           if (n == 0) break;  // dead end: pointAt extends the last segment
           br.s -= map.lane(br.lane).length_m;
           int best = 0;

@@ -6,6 +6,7 @@
 
 #include "tracking/road_hypotheses.h"
 #include "tracking/road_map.h"
+#include "tracking/turn_prior.h"
 
 namespace standoff::tracking {
 
@@ -22,7 +23,7 @@ struct RoadPredictionOptions {
   double speed_limit_factor = 1.2;  // drivers exceed limits by ~10 % (SUMO's speedFactor)
   double offset_decay_s = 2.0;      // the lateral offset of the estimate fades over this time
   // Without evidence past a split, a successor's weight is the turn prior (turn_prior.h).
-  double turn_sigma_rad = 1.4;
+  double turn_sigma_rad = kDefaultTurnSigmaRad;
   // true: the prediction is the weighted mean over the branches at every junction ahead (the
   // least squared error when the turn is unknown); false: the most likely branch only.
   bool branch_mixture = true;

@@ -89,10 +89,8 @@ struct RoadTrackerOptions {
   // at the line (road_hypotheses.h): a braking car's filter lags and would carry it over.
   double p_stop_at_line = 0.5;
   // The turn prior (turn_prior.h) that shares a hypothesis's weight among the successors of
-  // its lane when it splits, and the prediction's branches before a split. 1.4 rad measured
-  // a little better than 1 (and clearly better than 0.7) for the 8 s prediction on four of five
-  // network shapes; a narrower prior also starves the hypothesis of a real U-turn.
-  double turn_sigma_rad = 1.4;
+  // its lane when it splits, and the prediction's branches before a split.
+  double turn_sigma_rad = kDefaultTurnSigmaRad;
   double reseed_road_probability = 0.2;
   // The mode probability at which predictions follow the road instead of the Singer model.
   double predict_on_road_probability = 0.5;

@@ -13,6 +13,15 @@
 
 namespace standoff::tracking {
 
+// The prior's width: 1.4 rad measured a little better than 1 (and clearly better than 0.7) for
+// the 8 s prediction on four of five network shapes; a narrower prior also starves the
+// hypothesis of a real U-turn. The one default of RoadTrackerOptions, RoadPredictionOptions and
+// RoadHypotheses::splitAtLaneEnds.
+inline constexpr double kDefaultTurnSigmaRad = 1.4;
+// The successors of one lane that the prior, the split and the prediction consider (SUMO's
+// lanes have a handful; the rest of a lane with more would get no share).
+inline constexpr int kMaxTurnSuccessors = 8;
+
 // Heading change [rad, (-pi, pi]] from the end of `from` to the start of the normal lane that
 // its successor `next` leads to (through internal lanes with one successor each; where the path
 // branches again or ends, the end of the last lane reached).
