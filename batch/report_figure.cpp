@@ -19,13 +19,14 @@ struct Law {
 // matplotlib's tab:blue and tab:orange, as the run figures use.
 constexpr Law kLaws[] = {{"nmpc", "NMPC", {180, 119, 31}}, {"lvfg", "LVFG", {14, 127, 255}}};
 
-render::BoxPanel panelOf(const std::vector<nlohmann::json>& ok, const char* metric,
+render::BoxPanel panelOf(const std::vector<const nlohmann::json*>& ok, const char* metric,
                          const char* label) {
   render::BoxPanel panel;
   panel.y_label = label;
   for (const Law& law : kLaws) {
     render::BoxSeries s;
-    for (const nlohmann::json& r : ok) {
+    for (const nlohmann::json* record : ok) {
+      const nlohmann::json& r = *record;
       const nlohmann::json* g = r.contains("guidance") && r["guidance"].contains(law.key)
                                     ? &r["guidance"][law.key]
                                     : nullptr;
@@ -45,9 +46,9 @@ render::BoxPanel panelOf(const std::vector<nlohmann::json>& ok, const char* metr
 }  // namespace
 
 std::string writeBoxplot(const std::vector<nlohmann::json>& records, const std::string& png_path) {
-  std::vector<nlohmann::json> ok;
+  std::vector<const nlohmann::json*> ok;  // the successful runs, not copies of them
   for (const nlohmann::json& r : records)
-    if (r.is_object() && r.value("status", "") == "ok") ok.push_back(r);
+    if (r.is_object() && r.value("status", "") == "ok") ok.push_back(&r);
   const std::vector<render::BoxPanel> panels = {
       panelOf(ok, "mean_standoff_error_m", "mean standoff error [m]"),
       panelOf(ok, "mean_phase_error_deg", "mean phase error [deg]")};

@@ -148,6 +148,15 @@ bool isExecutable(const std::string& path) {
          ::access(path.c_str(), X_OK) == 0;
 }
 
+// The output choices no child can have, refused before anything is started.
+void checkOutputs(const std::string& name, const SubprocessOptions& options) {
+  if (options.stdout_to.kind == OutputTarget::Kind::SameAsStdout)
+    throw SubprocessError(name + ": stdout cannot be sent to itself");
+  if (options.stdout_to.kind == OutputTarget::Kind::Capture &&
+      options.stderr_to.kind == OutputTarget::Kind::Capture)
+    throw SubprocessError(name + ": only one of stdout and stderr can be captured");
+}
+
 void sleepSeconds(double s) {
   timespec ts{static_cast<time_t>(s), static_cast<long>((s - static_cast<time_t>(s)) * 1e9)};
   ::nanosleep(&ts, nullptr);
@@ -165,11 +174,7 @@ Subprocess Subprocess::spawn(const std::vector<std::string>& argv,
                              const SubprocessOptions& options) {
   if (argv.empty()) throw SubprocessError("cannot start a program: empty command line");
   const std::string& name = argv.front();
-  if (options.stdout_to.kind == OutputTarget::Kind::SameAsStdout)
-    throw SubprocessError(name + ": stdout cannot be sent to itself");
-  if (options.stdout_to.kind == OutputTarget::Kind::Capture &&
-      options.stderr_to.kind == OutputTarget::Kind::Capture)
-    throw SubprocessError(name + ": only one of stdout and stderr can be captured");
+  checkOutputs(name, options);
   const std::string program = findOnPath(name);
   if (program.empty())
     throw SubprocessError(
@@ -184,11 +189,7 @@ Subprocess Subprocess::spawn(const std::vector<std::string>& argv,
 
 Subprocess Subprocess::forkCall(const std::string& name, const std::function<int()>& body,
                                 const SubprocessOptions& options) {
-  if (options.stdout_to.kind == OutputTarget::Kind::SameAsStdout)
-    throw SubprocessError(name + ": stdout cannot be sent to itself");
-  if (options.stdout_to.kind == OutputTarget::Kind::Capture &&
-      options.stderr_to.kind == OutputTarget::Kind::Capture)
-    throw SubprocessError(name + ": only one of stdout and stderr can be captured");
+  checkOutputs(name, options);
   // Buffered output would be written twice, by the parent and by the child.
   std::fflush(nullptr);
   return start(name, nullptr, nullptr, &body, options);
