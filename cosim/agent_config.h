@@ -9,6 +9,7 @@
 #include "tracking/ekf.h"
 #include "tracking/radar.h"
 #include "tracking/road_map.h"
+#include "tracking/road_signals.h"
 
 namespace standoff::cosim {
 
@@ -22,6 +23,8 @@ struct AgentConfig {
   // The run's road network as the road tracker sees it; shared by every agent of every team
   // (read-only). Null unless the tracker is road.
   std::shared_ptr<const tracking::RoadMap> road_map;
+  // Its fixed-time traffic lights (tracking.signals); null when none is known.
+  std::shared_ptr<const tracking::RoadSignals> road_signals;
   bool predict_along_road = true;  // the road tracker's prediction (tracking.prediction)
   int id = 0;  // slot number; slots are numbered counter-clockwise round the circle
   int team_size = 2;

@@ -27,6 +27,7 @@
 #include "cosim/run_inputs.h"
 #include "cosim/run_progress.h"
 #include "cosim/run_road_map.h"
+#include "cosim/run_signals.h"
 #include "cosim/scratch_dir.h"
 #include "cosim/seeds.h"
 #include "cosim/summary_json.h"
@@ -397,12 +398,14 @@ nlohmann::json runChase(const ChaseRequest& r) {
   // A TraCI server's network is known only now.
   const auto t_map = Clock::now();
   if (!p.road_map) p.road_map = runRoadMap(s, in);
-  timing.startup += secondsSince(t_map);
   const TrackerModel tracker = flownTrackerModel(s.tracker.model, p.road_map != nullptr);
   const std::string tracking_note = trackerFallbackNote(s.tracker.model, tracker);
   if (r.notice && !tracking_note.empty()) r.notice(tracking_note);
+  const auto signals = runSignals(s, tracker == TrackerModel::Road ? p.road_map.get() : nullptr,
+                                  source->signalFacts());
+  timing.startup += secondsSince(t_map);
   std::vector<Team> teams;
-  for (Law law : r.laws) teams.emplace_back(s, law, placement, r.seed, p.road_map);
+  for (Law law : r.laws) teams.emplace_back(s, law, placement, r.seed, p.road_map, signals);
 
   if (!r.video.path.empty() && !in.network)
     throw InputError("--video needs a road network (give --net)");
@@ -437,6 +440,11 @@ nlohmann::json runChase(const ChaseRequest& r) {
   nlohmann::json summary = summaryJson(r, in, *source, loop, drive, teams, measured);
   summary["network"]["path"] = folder.publishedPath(in.net_path);
   summary["tracking_model"] = trackerModelName(tracker);
+  // The traffic lights the road prediction knew (0: none, or tracking.signals off); null when
+  // the UAVs flew another tracker.
+  summary["tracking_signals"] = tracker == TrackerModel::Road
+                                    ? nlohmann::json(signals ? signals->programCount() : 0)
+                                    : nlohmann::json(nullptr);
   drawFigures(r, folder, summary, timing);
   summary["timing_s"] = {{"startup", timing.startup},          {"traffic", timing.traffic},
                          {"estimation", estimation_s},         {"guidance", timing.guidance},

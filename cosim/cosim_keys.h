@@ -59,6 +59,9 @@ struct TrackingSection {
   // standoff error on four of five networks but a 120 m excursion on the fifth
   // (docs/contract.md): not yet a better default.
   TrackerPrediction prediction = TrackerPrediction::Road;
+  // true: the road prediction knows the fixed-time traffic lights' programs as SUMO runs them
+  // (tracking/road_signals.h): a car waits at red, a stopped one pulls away at green.
+  bool signals = true;
 
   static const std::vector<options::Key<TrackingSection>>& keys() {
     using S = TrackingSection;
@@ -70,6 +73,9 @@ struct TrackingSection {
          "the road tracker's prediction of the car (guidance, prediction metrics): road: along "
          "the lanes through junctions; singer: the Singer model from the road-constrained "
          "estimate"},
+        {"signals", &S::signals,
+         "the road prediction knows the fixed-time traffic lights' programs (a car waits at red "
+         "and pulls away at green); false: every junction is passed as if it had no light"},
     };
     return k;
   }

@@ -15,6 +15,7 @@ struct LibsumoApi {
   using Edge = libsumo::Edge;
   using Lane = libsumo::Lane;
   using VehicleType = libsumo::VehicleType;
+  using TrafficLight = libsumo::TrafficLight;
 };
 
 // Loads the simulation; throws SimulationError("SUMO could not load: <SUMO's reason>").

@@ -41,6 +41,7 @@ class SumoSource : public TrafficSource {
       throw SimulationError(std::string("SUMO failed: ") + e.what());
     }
     readTruth();
+    readSignals();
   }
 
   const TargetTruth& advance(double dt) override {
@@ -71,6 +72,7 @@ class SumoSource : public TrafficSource {
   double targetDepartTime() const override { return depart_time_; }
   double targetInsertionTime() const override { return insertion_time_; }
   double targetSpeedFactor() const override { return speed_factor_; }
+  std::vector<SignalFacts> signalFacts() const override { return signals_; }
 
   void close() override {
     if (closed_) return;
@@ -91,6 +93,43 @@ class SumoSource : public TrafficSource {
   void setStepLength(double step_s) { step_s_ = step_s; }
 
  private:
+  // What the lights' programs say at the chase's start (TrafficSource::signalFacts).
+  void readSignals() {
+    try {
+      const double now = Api::Simulation::getTime();
+      for (const std::string& id : Api::TrafficLight::getIDList()) {
+        const std::string program = Api::TrafficLight::getProgram(id);
+        for (const auto& logic : Api::TrafficLight::getAllProgramLogics(id)) {
+          if (logic.programID != program) continue;
+          SignalFacts facts;
+          if (fixedTimeFacts(id, logic, now, facts)) signals_.push_back(std::move(facts));
+        }
+      }
+    } catch (const std::exception& e) {
+      throw SimulationError(std::string("SUMO failed reading its traffic lights: ") + e.what());
+    }
+  }
+
+  template <class Logic>
+  static bool fixedTimeFacts(const std::string& id, const Logic& logic, double now,
+                             SignalFacts& facts) {
+    constexpr int kStatic = 0;  // libsumo::TRAFFICLIGHT_TYPE_STATIC
+    if (logic.type != kStatic || logic.phases.empty()) return false;
+    facts.id = id;
+    for (const auto& phase : logic.phases) {
+      if (!phase || !phase->next.empty() || !(phase->duration > 0)) return false;
+      facts.phases.push_back({phase->duration, phase->state});
+    }
+    facts.phase = Api::TrafficLight::getPhase(id);
+    facts.remaining_s = Api::TrafficLight::getNextSwitch(id) - now;
+    if (facts.phase < 0 || facts.phase >= static_cast<int>(facts.phases.size())) return false;
+    const auto links = Api::TrafficLight::getControlledLinks(id);
+    for (std::size_t i = 0; i < links.size(); ++i)
+      for (const auto& link : links[i])
+        facts.links.push_back({static_cast<int>(i), link.fromLane, link.viaLane, link.toLane});
+    return true;
+  }
+
   void stepUntil(double sumo_time) {
     try {
       while (Api::Simulation::getTime() + 1e-9 < sumo_time) Api::Simulation::step();
@@ -350,6 +389,7 @@ class SumoSource : public TrafficSource {
   DriveEnd end_ = DriveEnd::Running;
   double depart_time_ = 0;
   double insertion_time_ = 0;
+  std::vector<SignalFacts> signals_;
   double speed_factor_ = std::nan("");
   double odometer_m_ = 0;
   std::vector<std::string> driven_edges_;

@@ -12,12 +12,16 @@ namespace standoff::cosim {
 // The one place where the scenario's sections become the modules' runtime options: control.Ts
 // is every module's period, and uav/standoff reach the NMPC, the LVFG and the aircraft alike.
 AgentConfig agentConfig(const Scenario& s, Law law, int id,
-                        std::shared_ptr<const tracking::RoadMap> road_map) {
+                        std::shared_ptr<const tracking::RoadMap> road_map,
+                        std::shared_ptr<const tracking::RoadSignals> signals) {
   AgentConfig c;
   c.law = law;
   // Road without a map: singer (runChase tells the user, trackerFallbackNote).
   c.tracker = flownTrackerModel(s.tracker.model, road_map != nullptr);
-  if (c.tracker == TrackerModel::Road) c.road_map = std::move(road_map);
+  if (c.tracker == TrackerModel::Road) {
+    c.road_map = std::move(road_map);
+    c.road_signals = std::move(signals);
+  }
   c.predict_along_road = s.tracker.prediction == TrackerPrediction::Road;
   c.id = id;
   c.team_size = s.uav.count;
@@ -60,7 +64,8 @@ int64_t faultStep(double fault_at_s, double Ts) {
 }
 
 Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& initial,
-           uint64_t seed, std::shared_ptr<const tracking::RoadMap> road_map)
+           uint64_t seed, std::shared_ptr<const tracking::RoadMap> road_map,
+           std::shared_ptr<const tracking::RoadSignals> signals)
     : law_(law),
       link_(s.uav.count, s.link, deriveSeed(seed, SeedStream::Link), s.nmpc.horizon),
       lost_(s.uav.count, false),
@@ -68,7 +73,7 @@ Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& in
       fault_step_(faultStep(s.fault.at_s, s.control.Ts)) {
   for (int i = 0; i < s.uav.count; ++i)
     // Radar streams depend on the seed and the slot only, so both laws see the same noise.
-    agents_.emplace_back(agentConfig(s, law, i, road_map), initial[i],
+    agents_.emplace_back(agentConfig(s, law, i, road_map, signals), initial[i],
                          deriveSeed(seed, SeedStream::Radar, i));
   decisions_.resize(s.uav.count);
   outbox_.plan.setZero(2, s.nmpc.horizon);

@@ -17,16 +17,18 @@ namespace standoff::cosim {
 
 // The module options of agent `id` of a team flying `law`, from the scenario. road_map is the
 // run's network for the road tracker (built once per run, shared); without one, tracking.model =
-// road tracks with singer.
+// road tracks with singer. signals are its traffic lights (cosim/run_signals.h), may be null.
 AgentConfig agentConfig(const Scenario& s, Law law, int id,
-                        std::shared_ptr<const tracking::RoadMap> road_map = nullptr);
+                        std::shared_ptr<const tracking::RoadMap> road_map = nullptr,
+                        std::shared_ptr<const tracking::RoadSignals> signals = nullptr);
 // The control step at which fault.at_s takes effect; overflow-free (a huge at_s: never).
 int64_t faultStep(double fault_at_s, double Ts);
 
 class Team {
  public:
   Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& initial, uint64_t seed,
-       std::shared_ptr<const tracking::RoadMap> road_map = nullptr);
+       std::shared_ptr<const tracking::RoadMap> road_map = nullptr,
+       std::shared_ptr<const tracking::RoadSignals> signals = nullptr);
 
   // One control step at the true target position; returns each agent's decision (a lost
   // agent's entry keeps its last one). The agents' states before flying are available through

@@ -19,6 +19,7 @@ struct LibtraciApi {
   using Edge = libtraci::Edge;
   using Lane = libtraci::Lane;
   using VehicleType = libtraci::VehicleType;
+  using TrafficLight = libtraci::TrafficLight;
 };
 
 // The oldest TraCI API level whose commands we use (SUMO 1.0 answers 18; 1.15 answers 20).

@@ -29,7 +29,8 @@ std::unique_ptr<tracking::TargetTracker> makeRoad(const AgentConfig& c) {
   // is the road models' too).
   options.off_road = c.ekf;
   options.predict_along_road = c.predict_along_road;
-  return std::make_unique<tracking::RoadTracker>(c.road_map, options, c.team_size - 1);
+  return std::make_unique<tracking::RoadTracker>(c.road_map, options, c.team_size - 1,
+                                                 c.road_signals);
 }
 
 // One line per estimator (its name is in the TrackerModel table, cosim/tracker_model.h).

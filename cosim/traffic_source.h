@@ -27,6 +27,23 @@ struct TargetTruth {
 
 enum class DriveEnd { Running, Arrived, Teleported };
 
+// A traffic light whose program runs on fixed times, as SUMO ran it when the chase began.
+struct SignalFacts {
+  struct Phase {
+    double duration_s = 0;
+    std::string state;  // one signal character per link index
+  };
+  struct Link {
+    int index = 0;                             // into each phase's state
+    std::string from_lane, via_lane, to_lane;  // via_lane empty without internal lanes
+  };
+  std::string id;
+  std::vector<Phase> phases;
+  int phase = 0;           // shown at chase time 0
+  double remaining_s = 0;  // until it switches
+  std::vector<Link> links;
+};
+
 // What a SUMO server says about itself once we are connected (a TraCI source only).
 struct ServerFacts {
   std::string address;   // "--traci HOST:PORT", for messages
@@ -99,6 +116,10 @@ class TrafficSource {
   // it departed (SUMO's depart time), and the speed factor SUMO drew for it. NaN if unknown.
   virtual double targetInsertionTime() const { return targetDepartTime(); }
   virtual double targetSpeedFactor() const { return std::nan(""); }
+  // The fixed-time traffic lights as they stood when the chase began (after start()); lights
+  // whose phases depend on the traffic (actuated, delay-based) or jump (a phase's "next") are
+  // left out. Empty without SUMO.
+  virtual std::vector<SignalFacts> signalFacts() const { return {}; }
   virtual void close() {}
 };
 

@@ -10,6 +10,7 @@ add_library(tracking STATIC
   road_map.cpp
   road_hypothesis.cpp
   road_hypotheses.cpp
+  road_signals.cpp
   road_prediction.cpp
   turn_prior.cpp
   road_tracker.cpp

@@ -50,6 +50,9 @@ RoadMap::RoadMap(std::vector<RoadLane> lanes, std::vector<RoadJunction> junction
                  double cell_size_m)
     : lanes_(std::move(lanes)), junctions_(std::move(junctions)) {
   for (RoadLane& lane : lanes_) prepare(lane, laneCount(), static_cast<int>(junctions_.size()));
+  for (RoadLane& lane : lanes_) lane.predecessors.clear();
+  for (int i = 0; i < laneCount(); ++i)
+    for (int next : lanes_[i].successors) lanes_[next].predecessors.push_back(i);
   index_ = RoadIndex(segmentsOf(lanes_), cell_size_m);
 }
 

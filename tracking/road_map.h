@@ -23,9 +23,11 @@ struct RoadLane {
   int end_junction = -1;        // index into the junctions the lane ends at, or -1
   std::vector<int> successors;  // lane indices
 
-  // Filled by RoadMap: arc[i] = distance along the lane to points[i]; length_m = arc.back().
+  // Filled by RoadMap: arc[i] = distance along the lane to points[i]; length_m = arc.back();
+  // the lanes whose successors include this one.
   std::vector<double> arc;
   double length_m = 0;
+  std::vector<int> predecessors;
 };
 
 struct RoadJunction {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tracking/turn_prior.h"
 
@@ -50,58 +51,160 @@ int successorWeights(const RoadMap& map, const RoadHypotheses& hypotheses, int l
 namespace {
 
 constexpr int kMaxBranches = 12;
+constexpr double kNever = std::numeric_limits<double>::infinity();
+// Radar returns do not place a car to better than ~10 m along the road.
+constexpr double kNearLineM = 10.0;
 
 struct Branch {
   int lane;
   double s, v, a, weight;
+  // Waiting (at a line, or stopped in a queue) until chase time go_at_s; then, when
+  // hold_next >= 0, the car enters that successor from the line. Not waiting: go_at_s = -inf.
+  double go_at_s = -kNever;
+  int hold_next = -1;
+  bool launching = false;  // pulling away: constant acceleration up to the lane's limit
 };
+
+// Whether a car reaching the end of `lane` towards `next` at chase time t, at speed v, must
+// wait there, and until when.
+bool mustWait(const RoadSignals* signals, const RoadPredictionOptions& options, int lane, int next,
+              double t, double v, double* go_at) {
+  if (!signals) return false;
+  const SignalState state = signals->state(lane, next, t);
+  // Yellow: the car passes when, at the onset, it was already closer to the line than its
+  // braking distance v^2 / (2 b) (at constant speed: since < v / (2 b)).
+  const bool stops = state.aspect == SignalAspect::Stop ||
+                     (state.aspect == SignalAspect::Yellow &&
+                      state.since_s >= v / (2.0 * options.yellow_decel_mps2));
+  if (!stops) return false;
+  *go_at = signals->nextGo(lane, next, t);
+  return true;
+}
+
+// A car stopped `to_line` metres before the end of `lane` at chase time t, heading for its
+// successor `toward` (-1: unknown): when it may pull away, or never (kNever) when no known
+// light is in front of it.
+double stoppedGoAt(const RoadMap& map, const RoadSignals* signals,
+                   const RoadPredictionOptions& options, int lane, int toward, double to_line,
+                   double t) {
+  if (!signals || !signals->controlsLaneEnd(lane)) return kNever;
+  // Towards the given successor, or else the likeliest by the turn prior.
+  if (toward < 0) {
+    int next[kMaxTurnSuccessors];
+    double weight[kMaxTurnSuccessors];
+    const int n = turnPrior(map, lane, options.turn_sigma_rad, kMaxTurnSuccessors, next, weight);
+    if (n == 0) return kNever;
+    int best = 0;
+    for (int i = 1; i < n; ++i)
+      if (weight[i] > weight[best]) best = i;
+    toward = next[best];
+  }
+  const double queue_s = std::max(0.0, to_line) / options.start_wave_mps;
+  const SignalState state = signals->state(lane, toward, t);
+  switch (state.aspect) {
+    case SignalAspect::Unknown:
+      return kNever;
+    case SignalAspect::Go:  // green for since_s already: the start wave is on its way
+      return t + std::max(0.0, queue_s - state.since_s);
+    default:
+      return signals->nextGo(lane, toward, t) + queue_s;
+  }
+}
+
+void move(const RoadMap& map, const RoadPredictionOptions& options, double decay, double t,
+          Branch& br) {
+  if (br.go_at_s > t) return;  // waiting
+  if (br.go_at_s > -kNever) {
+    br.go_at_s = -kNever;
+    br.launching = true;
+    br.a = 0;
+    if (br.hold_next >= 0) br.s -= map.lane(br.lane).length_m, br.lane = br.hold_next;
+    br.hold_next = -1;
+  }
+  const double limit = map.lane(br.lane).speed_limit_mps;
+  if (br.launching) {
+    br.v += options.launch_accel_mps2 * options.Ts;
+    if (br.v >= limit) br.v = limit, br.launching = false;
+    br.s += br.v * options.Ts;
+    return;
+  }
+  const double cap = options.speed_limit_factor * limit;
+  br.v = std::max(0.0, br.v + br.a * options.Ts);
+  // Over the limit (entering a slower lane or a turn): the driver brakes towards it.
+  if (br.v > cap) br.v = cap + 0.5 * (br.v - cap), br.a = std::min(br.a, 0.0);
+  br.a *= decay;
+  br.s += br.v * options.Ts;
+}
 
 }  // namespace
 
 void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
-                      const RoadPredictionStart& start, const RoadPredictionOptions& options,
+                      const RoadSignals* signals, const RoadPredictionStart& start,
+                      const RoadPredictionOptions& options,
                       Eigen::Ref<Eigen::Matrix2Xd> positions) {
   Branch branches[kMaxBranches];
   int count = 1;
   branches[0] = {start.lane, start.s, start.stopped ? 0.0 : std::max(0.0, start.v),
                  start.stopped ? 0.0 : start.a, 1.0};
+  // A car stopped, or so slow that it is in a queue (the filter sees a pull-away seconds late),
+  // in front of a known light waits for green and for the queue ahead of it. The likeliest
+  // hypothesis may have crossed into the junction while the car waits at its line (the filter
+  // lags the braking): a stopped car within kNearLineM of an internal lane's start, or short of
+  // it, is taken as waiting at the light of the way into that lane.
+  if (start.stopped || start.v < options.queue_speed_mps) {
+    int lane = start.lane, toward = -1;
+    double to_line = map.lane(lane).length_m - start.s;
+    if (start.s < kNearLineM && map.lane(lane).internal && map.lane(lane).predecessors.size() == 1)
+      toward = lane, lane = map.lane(lane).predecessors[0], to_line = std::max(0.0, -start.s);
+    const double go_at = stoppedGoAt(map, signals, options, lane, toward, to_line, start.t_s);
+    if (start.stopped || go_at < kNever) {
+      Branch& br = branches[0];
+      br.go_at_s = go_at, br.a = 0;
+      if (toward >= 0) br.lane = lane, br.s = map.lane(lane).length_m - to_line;
+    }
+  }
   const double decay = std::exp(-options.alpha * options.Ts);
   const double offset_decay = std::exp(-options.Ts / options.offset_decay_s);
   Eigen::Vector2d offset = start.offset;
   for (Eigen::Index k = 0; k < positions.cols(); ++k) {
+    const double t = start.t_s + static_cast<double>(k) * options.Ts;
     if (k > 0) {
       offset *= offset_decay;
-      for (int b = 0; b < count; ++b) {
-        Branch& br = branches[b];
-        const double cap = options.speed_limit_factor * map.lane(br.lane).speed_limit_mps;
-        br.v = std::max(0.0, br.v + br.a * options.Ts);
-        // Over the limit (entering a slower lane or a turn): the driver brakes towards it.
-        if (br.v > cap) br.v = cap + 0.5 * (br.v - cap), br.a = std::min(br.a, 0.0);
-        br.a *= decay;
-        br.s += br.v * options.Ts;
-      }
+      for (int b = 0; b < count; ++b) move(map, options, decay, t, branches[b]);
       // Lane ends, for the branches spawned here too (count grows inside the loop).
       for (int b = 0; b < count; ++b) {
         Branch& br = branches[b];
-        while (br.s > map.lane(br.lane).length_m) {
+        while (br.hold_next < 0 && br.s > map.lane(br.lane).length_m) {
           int next[kMaxTurnSuccessors];
           double weight[kMaxTurnSuccessors];
           const int n = successorWeights(map, hypotheses, br.lane, options.turn_sigma_rad,
                                          kMaxTurnSuccessors, next, weight);
           if (n == 0) break;  // dead end: pointAt extends the last segment
-          br.s -= map.lane(br.lane).length_m;
+          const double length = map.lane(br.lane).length_m;
           int best = 0;
           for (int i = 1; i < n; ++i)
             if (weight[i] > weight[best]) best = i;
           // The most likely branch continues this one; with the mixture on, the others become
           // branches of their own while there is room (without room their weight stays here).
+          // A branch whose light says wait stays at the line.
           double spawned = 0;
           for (int i = 0; i < n && options.branch_mixture; ++i) {
             if (i == best || count >= kMaxBranches) continue;
-            branches[count++] = {next[i], br.s, br.v, br.a, br.weight * weight[i]};
+            Branch spawn{next[i], br.s - length, br.v, br.a, br.weight * weight[i]};
+            spawn.launching = br.launching;
+            double go_at = 0;
+            if (mustWait(signals, options, br.lane, next[i], t, br.v, &go_at))
+              spawn = {br.lane, length, 0, 0, spawn.weight, go_at, next[i]};
+            branches[count++] = spawn;
             spawned += weight[i];
           }
           br.weight *= 1.0 - spawned;
+          double go_at = 0;
+          if (mustWait(signals, options, br.lane, next[best], t, br.v, &go_at)) {
+            br = {br.lane, length, 0, 0, br.weight, go_at, next[best]};
+            break;
+          }
+          br.s -= length;
           br.lane = next[best];
         }
       }

@@ -1,11 +1,13 @@
 #pragma once
 // Road-aware open-loop prediction: the car is carried along its lane and through junctions, on
 // every branch weighted by its probability (or on the most likely one), with its speed shaped by
-// the lanes' speed limits; a stopped car stays.
+// the lanes' speed limits and, where they are known, by the traffic lights; a stopped car stays
+// (or, at a known light, waits for green and for the queue ahead of it).
 #include <Eigen/Core>
 
 #include "tracking/road_hypotheses.h"
 #include "tracking/road_map.h"
+#include "tracking/road_signals.h"
 #include "tracking/turn_prior.h"
 
 namespace standoff::tracking {
@@ -15,6 +17,7 @@ struct RoadPredictionStart {
   double s = 0, v = 0, a = 0;    // along the lane
   Eigen::Vector2d offset{0, 0};  // estimate minus its lane point, fades out
   bool stopped = false;
+  double t_s = 0;  // chase time of the start (what the traffic lights show then)
 };
 
 struct RoadPredictionOptions {
@@ -27,6 +30,17 @@ struct RoadPredictionOptions {
   // true: the prediction is the weighted mean over the branches at every junction ahead (the
   // least squared error when the turn is unknown); false: the most likely branch only.
   bool branch_mixture = true;
+  // With traffic lights known (road_signals.h): a branch reaching a line that shows red, or
+  // yellow too late to pass (it could still brake at yellow_decel_mps2), waits there for green;
+  // a stopped car waits for green and for the queue in front of it, which starts from the line
+  // at start_wave_mps (the start-up shock wave of a signal queue is 4-6 m/s). Both then pull
+  // away at launch_accel_mps2 up to the lane's limit (SUMO's passenger car: 2.6 accel, 4.5 decel).
+  double launch_accel_mps2 = 2.6;
+  double yellow_decel_mps2 = 4.5;
+  double start_wave_mps = 5.0;
+  // Slower than this (and not stopped) in front of a known light, the car is taken as in its
+  // queue: the filter lags a pull-away by seconds (radar cross-range noise is ~20 m at 500 m).
+  double queue_speed_mps = 2.0;
 };
 
 // The successor a car at the end of `lane` most likely takes: the one the hypotheses already
@@ -38,9 +52,10 @@ int likelySuccessor(const RoadMap& map, const RoadHypotheses& hypotheses, int la
 int successorWeights(const RoadMap& map, const RoadHypotheses& hypotheses, int lane,
                      double turn_sigma_rad, int max, int* next, double* weight);
 
-// Column k of positions = the position k periods ahead (k = 0 is the start itself).
+// Column k of positions = the position k periods ahead (k = 0 is the start itself). signals may
+// be null (no light known: every line is passed).
 void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
-                      const RoadPredictionStart& start, const RoadPredictionOptions& options,
-                      Eigen::Ref<Eigen::Matrix2Xd> positions);
+                      const RoadSignals* signals, const RoadPredictionStart& start,
+                      const RoadPredictionOptions& options, Eigen::Ref<Eigen::Matrix2Xd> positions);
 
 }  // namespace standoff::tracking

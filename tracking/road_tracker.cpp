@@ -140,8 +140,9 @@ const RoadTrackerOptions& checked(const RoadTrackerOptions& options) {
 }  // namespace
 
 RoadTracker::RoadTracker(std::shared_ptr<const RoadMap> map, const RoadTrackerOptions& options,
-                         int max_partners)
+                         int max_partners, std::shared_ptr<const RoadSignals> signals)
     : map_(std::move(map)),
+      signals_(std::move(signals)),
       options_(checked(options)),
       along_(makeAlongModels(alongModelOptions(options))),
       off_road_(options.off_road) {
@@ -162,6 +163,8 @@ double RoadTracker::lateralVariance(int lane) const {
 
 bool RoadTracker::step(const std::optional<Measurement>& z, const Eigen::Vector2d& uav_pos,
                        const Eigen::Matrix2d& R) {
+  // The chase clock, for the traffic lights: one step per period from time 0.
+  time_s_ = static_cast<double>(steps_++) * options_.off_road.Ts;
   const bool valid = z.has_value() && allFinite(*z, uav_pos, R);
   if (!off_road_.initialised()) {
     if (!valid || off_road_.update(*z, uav_pos, R) != UpdateStatus::Initialised) return false;
@@ -472,7 +475,8 @@ void RoadTracker::predictPositions(const TargetVector& x,
   start.a = Eigen::Vector2d(x(kPosX + 2), x(kPosY + 2)).dot(pose.tangent);
   start.offset = p - pose.position;
   start.stopped = h.probability[kStopped] > 0.5;
-  predictAlongRoad(*map_, hypotheses_, start, prediction_, positions);
+  start.t_s = time_s_;
+  predictAlongRoad(*map_, hypotheses_, signals_.get(), start, prediction_, positions);
 }
 
 }  // namespace standoff::tracking

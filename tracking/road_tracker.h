@@ -29,7 +29,9 @@
 // to the measurement noise and to the Cartesian track's covariance across the lane.
 // Prediction (road_prediction.h): the fused estimate projected onto the likeliest hypothesis
 // lane near it, carried along the lanes as a mixture over the branches at the junctions ahead,
-// speeds capped by the lane limits, a stopped car staying; the Singer prediction off the road.
+// speeds capped by the lane limits, a stopped car staying; where the lights' programs are known
+// (road_signals.h) a car waits at red and a stopped one pulls away at green; the Singer
+// prediction off the road.
 // Output: localTrack() is the mixture's moments as the 6-state Cartesian Track, so the existing
 // two-track fusion and covariance intersection fuse it. The lateral error is common to all UAVs
 // watching the same car, so fuse() takes it out of the tracks before fusing and adds it back once.
@@ -46,6 +48,7 @@
 #include "tracking/road_hypotheses.h"
 #include "tracking/road_map.h"
 #include "tracking/road_prediction.h"
+#include "tracking/road_signals.h"
 #include "tracking/target_tracker.h"
 
 namespace standoff::tracking {
@@ -104,9 +107,11 @@ struct RoadTrackerOptions {
 
 class RoadTracker : public TargetTracker {
  public:
-  // Throws std::invalid_argument when the options are invalid or the map is null.
+  // Throws std::invalid_argument when the options are invalid or the map is null. signals (may
+  // be null) are the map's traffic lights (road_signals.h); step() is then called once per
+  // period from chase time 0, the clock they are read on.
   RoadTracker(std::shared_ptr<const RoadMap> map, const RoadTrackerOptions& options,
-              int max_partners);
+              int max_partners, std::shared_ptr<const RoadSignals> signals = nullptr);
 
   bool step(const std::optional<Measurement>& z, const Eigen::Vector2d& uav_pos,
             const Eigen::Matrix2d& R) override;
@@ -135,12 +140,15 @@ class RoadTracker : public TargetTracker {
   double commonLateral(Eigen::Vector2d& normal) const;
 
   std::shared_ptr<const RoadMap> map_;
+  std::shared_ptr<const RoadSignals> signals_;
   RoadTrackerOptions options_;
   AlongModels along_;
   RoadPredictionOptions prediction_;
   Ekf off_road_;
   RoadHypotheses hypotheses_;
   double road_probability_ = 0;
+  long long steps_ = 0;
+  double time_s_ = 0;  // chase time of the current period
   Track road_track_, local_track_;
   std::vector<Track> partners_;
   mutable std::vector<Track> fusion_scratch_;  // partners without the common lateral error

@@ -87,6 +87,7 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"fusion.enabled", "false"},
       {"tracking.model", "singer"},
       {"tracking.prediction", "singer"},
+      {"tracking.signals", "false"},
       {"uav.count", "3"},
       {"uav.v0", "35"},
       {"uav.vmax", "9"},
@@ -155,6 +156,7 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
   EXPECT_EQ(back.radar.sigma_r_m, (std::vector<double>{1, 2, 3}));
   EXPECT_EQ(back.uav.count, 3);
   EXPECT_DOUBLE_EQ(back.control.Ts, 0.4);
+  EXPECT_FALSE(back.tracker.signals);
   EXPECT_FALSE(back.fusion.enabled);
   EXPECT_EQ(back.name, "every key");
 }

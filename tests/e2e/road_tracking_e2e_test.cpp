@@ -30,6 +30,8 @@ TEST(RoadTracking, BundledNetworkRunsBothLawsOnTheRoadTracker) {
       EXPECT_TRUE(m["prediction_rmse_m"][horizon].is_number()) << law << " " << horizon;
     EXPECT_LT(m["mean_standoff_error_m"].get<double>(), 60.0) << law;
   }
+  // The bundled network's 39 fixed-time traffic lights, read from SUMO, reach the prediction.
+  EXPECT_EQ(s["tracking_signals"], 39);
   // The effective scenario names the model, so --config DIR/scenario.yaml repeats the run.
   EXPECT_NE(readFile(dir + "/scenario.yaml").find("model: \"road\""), std::string::npos);
 }
@@ -46,6 +48,24 @@ TEST(RoadTracking, RoadIsTheDefaultAndSingerIsChosenAndRecorded) {
                   kShortRun + " --out " + singer);
   ASSERT_EQ(s.exit_code, 0) << s.err;
   EXPECT_EQ(readJson(singer + "/summary.json")["tracking_model"], "singer");
+  EXPECT_TRUE(readJson(singer + "/summary.json")["tracking_signals"].is_null());
+}
+
+TEST(RoadTracking, WithoutTheLightsThePredictionKnowsNoneAndPredictsOtherwise) {
+  const std::string lit = freshDir("road_lights");
+  const std::string dark = freshDir("road_no_lights");
+  const std::string args = std::string("run --seed 2 --guidance lvfg ") + kShortRun;
+  ASSERT_EQ(runStandoff(args + " --out " + lit).exit_code, 0);
+  const CliResult r = runStandoff(args + " --set tracking.signals=false --out " + dark);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json on = readJson(lit + "/summary.json");
+  const nlohmann::json off = readJson(dark + "/summary.json");
+  EXPECT_GT(on["tracking_signals"].get<int>(), 0);
+  EXPECT_EQ(off["tracking_signals"], 0);
+  // The same drive and returns; the lights change the prediction, not the estimate.
+  EXPECT_EQ(on["guidance"]["lvfg"]["target_rmse_m"], off["guidance"]["lvfg"]["target_rmse_m"]);
+  EXPECT_NE(on["guidance"]["lvfg"]["prediction_rmse_m"]["8"],
+            off["guidance"]["lvfg"]["prediction_rmse_m"]["8"]);
 }
 
 TEST(RoadTracking, TrajectoryWithoutANetworkFallsBackToSingerAndSaysSo) {

@@ -13,6 +13,8 @@ standoff_test(tracking_tests
     road_tracker_test.cpp
     road_tracker_consistency_test.cpp
     road_prediction_test.cpp
+    road_signals_test.cpp
+    road_prediction_signals_test.cpp
     turn_prior_test.cpp
     road_tracker_failure_modes_test.cpp
   LIBS tracking)

@@ -46,7 +46,7 @@ TEST(RoadPrediction, FollowsTheTurnAndItsSlowerLane) {
   start.s = 1;
   start.v = 12;  // too fast for the turn's 6.5 m/s
   Eigen::Matrix2Xd positions(2, 17);
-  predictAlongRoad(*map, hypotheses, start, RoadPredictionOptions{}, positions);
+  predictAlongRoad(*map, hypotheses, nullptr, start, RoadPredictionOptions{}, positions);
   // 8 s later the car is on the northern exit, not east of the junction.
   EXPECT_NEAR(positions(0, 16), 12.0, 1e-6);
   EXPECT_GT(positions(1, 16), 12.0);
@@ -82,8 +82,8 @@ TEST(RoadPrediction, BranchMixtureAveragesTheUnknownTurn) {
   RoadPredictionOptions mixture, straight;
   straight.branch_mixture = false;
   Eigen::Matrix2Xd mixed(2, 17), single(2, 17);
-  predictAlongRoad(*map, none, start, mixture, mixed);
-  predictAlongRoad(*map, none, start, straight, single);
+  predictAlongRoad(*map, none, nullptr, start, mixture, mixed);
+  predictAlongRoad(*map, none, nullptr, start, straight, single);
   EXPECT_NEAR(single(1, 16), 0.0, 1e-9);          // straight on, east
   EXPECT_NEAR(single(0, 16), 40.0, 1e-6);         // 80 m on: 40 to the stop line, 12 across, 28 on
   EXPECT_NEAR(mixed(1, 16), 0.0, 1e-6);           // left and right cancel
@@ -101,7 +101,7 @@ TEST(RoadPrediction, StoppedCarStays) {
   start.v = 3;
   start.stopped = true;
   Eigen::Matrix2Xd positions(2, 9);
-  predictAlongRoad(*map, hypotheses, start, RoadPredictionOptions{}, positions);
+  predictAlongRoad(*map, hypotheses, nullptr, start, RoadPredictionOptions{}, positions);
   EXPECT_NEAR((positions.col(8) - positions.col(0)).norm(), 0.0, 1e-9);
 }
 

@@ -1,6 +1,6 @@
 // RoadTracker's step(), fuse() and predictPositions() must not touch the heap, through splits
-// at a junction, merges, pruning and missed returns. malloc_counter.h interposes malloc for the
-// whole executable, so this is its own test program.
+// at a junction (with a traffic light), merges, pruning and missed returns. malloc_counter.h
+// interposes malloc for the whole executable, so this is its own test program.
 #include <cmath>
 #include <optional>
 
@@ -23,7 +23,13 @@ TEST(RoadTrackerAllocation, StepFuseAndPredictDoNotAllocate) {
   RadarOptions options;
   options.detection_probability = 0.8;
   Radar radar1(options, 1), radar2(options, 2);
-  RoadTracker tracker1(map, RoadTrackerOptions{}, 1), tracker2(map, RoadTrackerOptions{}, 1);
+  // tracker1 knows a light at the junction, so its predictions wait at red lines too.
+  auto signals = std::make_shared<RoadSignals>(map->laneCount());
+  const int light = signals->addProgram({"j", {{6, "rrr"}, {2, "yyy"}, {8, "GGG"}}, 0, 3});
+  const int in = map->findLane("in");
+  for (int i = 0; i < 3; ++i) signals->control(*map, in, map->lane(in).successors[i], light, i);
+  RoadTracker tracker1(map, RoadTrackerOptions{}, 1, signals);
+  RoadTracker tracker2(map, RoadTrackerOptions{}, 1);
   Eigen::Matrix2Xd positions(2, 21);
   Track fused;
   auto stepBoth = [&](int k) {
