@@ -110,8 +110,14 @@ namespace {
 
 // The transition matrix of this hypothesis: a moving model reaches the stopped one only with
 // the probability that its speed is nearly zero; the rest of that mass stays where it is.
-Eigen::Matrix3d stateTransition(const AlongModels& models, const RoadHypothesis& h) {
+Eigen::Matrix3d stateTransition(const AlongModels& models, const RoadHypothesis& h,
+                                double p_stop_to_move) {
   Eigen::Matrix3d T = models.transition;
+  if (p_stop_to_move >= 0) {
+    T.row(kStopped).setZero();
+    T(kStopped, kManoeuvre) = std::min(1.0, p_stop_to_move);
+    T(kStopped, kStopped) = 1.0 - T(kStopped, kManoeuvre);
+  }
   for (int i : {kCruise, kManoeuvre}) {
     const double v = h.model[i].x(1);
     const double sigma = std::sqrt(2.0 * std::max(h.model[i].P(1, 1), 1e-9));
@@ -126,8 +132,8 @@ Eigen::Matrix3d stateTransition(const AlongModels& models, const RoadHypothesis&
 
 }  // namespace
 
-void predictHypothesis(const AlongModels& models, RoadHypothesis& h) {
-  const Eigen::Matrix3d T = stateTransition(models, h);
+void predictHypothesis(const AlongModels& models, RoadHypothesis& h, double p_stop_to_move) {
+  const Eigen::Matrix3d T = stateTransition(models, h, p_stop_to_move);
   // The stopped model's state as the manoeuvre model takes it over: a stopped car can only pull
   // away forwards. Every other model is taken over as it is.
   AlongEstimate pulling_away = h.model[kStopped];

@@ -71,8 +71,10 @@ struct AlongModelOptions {
 
 AlongModels makeAlongModels(const AlongModelOptions& options);
 
-// IMM interaction and prediction of both models of h.
-void predictHypothesis(const AlongModels& models, RoadHypothesis& h);
+// IMM interaction and prediction of both models of h. p_stop_to_move >= 0 replaces the models'
+// stopped-to-moving probability for this period (a known light in front of the car: it cannot
+// start at red, and starts soon once its queue moves at green).
+void predictHypothesis(const AlongModels& models, RoadHypothesis& h, double p_stop_to_move = -1);
 
 // Measurement update of both models of h against a range/azimuth return; returns the log
 // likelihood of the return under the hypothesis (its models mixed by their probabilities,

@@ -52,8 +52,6 @@ namespace {
 
 constexpr int kMaxBranches = 12;
 constexpr double kNever = std::numeric_limits<double>::infinity();
-// Radar returns do not place a car to better than ~10 m along the road.
-constexpr double kNearLineM = 10.0;
 
 struct Branch {
   int lane;
@@ -81,33 +79,20 @@ bool mustWait(const RoadSignals* signals, const RoadPredictionOptions& options, 
   return true;
 }
 
-// A car stopped `to_line` metres before the end of `lane` at chase time t, heading for its
-// successor `toward` (-1: unknown): when it may pull away, or never (kNever) when no known
-// light is in front of it.
-double stoppedGoAt(const RoadMap& map, const RoadSignals* signals,
-                   const RoadPredictionOptions& options, int lane, int toward, double to_line,
-                   double t) {
-  if (!signals || !signals->controlsLaneEnd(lane)) return kNever;
-  // Towards the given successor, or else the likeliest by the turn prior.
-  if (toward < 0) {
-    int next[kMaxTurnSuccessors];
-    double weight[kMaxTurnSuccessors];
-    const int n = turnPrior(map, lane, options.turn_sigma_rad, kMaxTurnSuccessors, next, weight);
-    if (n == 0) return kNever;
-    int best = 0;
-    for (int i = 1; i < n; ++i)
-      if (weight[i] > weight[best]) best = i;
-    toward = next[best];
-  }
-  const double queue_s = std::max(0.0, to_line) / options.start_wave_mps;
-  const SignalState state = signals->state(lane, toward, t);
+// A car stopped at chase time t before the light `ahead`: when it may pull away (after green
+// and the start wave of the queue in front of it), or never (kNever) when no light is known.
+double stoppedGoAt(const RoadSignals* signals, const RoadPredictionOptions& options,
+                   const LightAhead& ahead, double t) {
+  if (!signals || ahead.lane < 0) return kNever;
+  const double queue_s = ahead.to_line_m / options.start_wave_mps;
+  const SignalState state = signals->state(ahead.lane, ahead.toward, t);
   switch (state.aspect) {
     case SignalAspect::Unknown:
       return kNever;
     case SignalAspect::Go:  // green for since_s already: the start wave is on its way
       return t + std::max(0.0, queue_s - state.since_s);
     default:
-      return signals->nextGo(lane, toward, t) + queue_s;
+      return signals->nextGo(ahead.lane, ahead.toward, t) + queue_s;
   }
 }
 
@@ -147,20 +132,16 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
   branches[0] = {start.lane, start.s, start.stopped ? 0.0 : std::max(0.0, start.v),
                  start.stopped ? 0.0 : start.a, 1.0};
   // A car stopped, or so slow that it is in a queue (the filter sees a pull-away seconds late),
-  // in front of a known light waits for green and for the queue ahead of it. The likeliest
-  // hypothesis may have crossed into the junction while the car waits at its line (the filter
-  // lags the braking): a stopped car within kNearLineM of an internal lane's start, or short of
-  // it, is taken as waiting at the light of the way into that lane.
-  if (start.stopped || start.v < options.queue_speed_mps) {
-    int lane = start.lane, toward = -1;
-    double to_line = map.lane(lane).length_m - start.s;
-    if (start.s < kNearLineM && map.lane(lane).internal && map.lane(lane).predecessors.size() == 1)
-      toward = lane, lane = map.lane(lane).predecessors[0], to_line = std::max(0.0, -start.s);
-    const double go_at = stoppedGoAt(map, signals, options, lane, toward, to_line, start.t_s);
-    if (start.stopped || go_at < kNever) {
+  // in front of a known light waits for green and for the queue ahead of it (at the line, when
+  // its hypothesis has crossed into the junction ahead of it: lightAhead).
+  if (signals && (start.stopped || start.v < options.queue_speed_mps)) {
+    const LightAhead ahead =
+        lightAhead(map, *signals, start.lane, start.s, options.turn_sigma_rad);
+    const double go_at = stoppedGoAt(signals, options, ahead, start.t_s);
+    if (go_at < kNever) {
       Branch& br = branches[0];
-      br.go_at_s = go_at, br.a = 0;
-      if (toward >= 0) br.lane = lane, br.s = map.lane(lane).length_m - to_line;
+      br.go_at_s = go_at, br.a = 0, br.v = 0;
+      br.lane = ahead.lane, br.s = map.lane(ahead.lane).length_m - ahead.to_line_m;
     }
   }
   const double decay = std::exp(-options.alpha * options.Ts);

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "tracking/turn_prior.h"
+
 namespace standoff::tracking {
 namespace {
 
@@ -123,6 +125,27 @@ double RoadSignals::nextGo(int from, int next, double t) const {
     start += program.phases[phase].duration_s;
   }
   return std::numeric_limits<double>::infinity();  // the link never opens
+}
+
+LightAhead lightAhead(const RoadMap& map, const RoadSignals& signals, int lane, double s,
+                      double turn_sigma_rad, double near_line_m) {
+  LightAhead ahead;
+  const RoadLane& on = map.lane(lane);
+  if (on.internal) {
+    if (s >= near_line_m || on.predecessors.size() != 1) return ahead;
+    const int from = on.predecessors[0];
+    if (signals.state(from, lane, 0).aspect == SignalAspect::Unknown) return ahead;
+    return {from, lane, std::max(0.0, -s)};
+  }
+  if (!signals.controlsLaneEnd(lane)) return ahead;
+  int next[kMaxTurnSuccessors];
+  double weight[kMaxTurnSuccessors];
+  const int n = turnPrior(map, lane, turn_sigma_rad, kMaxTurnSuccessors, next, weight);
+  if (n == 0) return ahead;
+  int best = 0;
+  for (int i = 1; i < n; ++i)
+    if (weight[i] > weight[best]) best = i;
+  return {lane, next[best], std::max(0.0, on.length_m - s)};
 }
 
 }  // namespace standoff::tracking

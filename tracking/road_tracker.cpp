@@ -109,6 +109,9 @@ std::string RoadTrackerOptions::validate() const {
     return "pull_away_mean_mps2 must be in [-10, 10]";
   if (!(pull_away_sigma_mps2 >= 0 && pull_away_sigma_mps2 <= 10))
     return "pull_away_sigma_mps2 must be in [0, 10]";
+  if (!probability(p_stop_to_move_at_red)) return "p_stop_to_move_at_red must be in [0, 1]";
+  if (!probability(p_stop_to_move_at_green)) return "p_stop_to_move_at_green must be in [0, 1]";
+  if (!(start_wave_mps > 0 && start_wave_mps <= 100)) return "start_wave_mps must be in (0, 100]";
   if (!probability(reseed_road_probability)) return "reseed_road_probability must be in [0, 1]";
   if (!probability(predict_on_road_probability))
     return "predict_on_road_probability must be in [0, 1]";
@@ -150,10 +153,31 @@ RoadTracker::RoadTracker(std::shared_ptr<const RoadMap> map, const RoadTrackerOp
   prediction_.Ts = options.off_road.Ts;
   prediction_.alpha = options.along_alpha;
   prediction_.turn_sigma_rad = options.turn_sigma_rad;
+  prediction_.start_wave_mps = options.start_wave_mps;
   partners_.reserve(std::max(0, max_partners));
   fusion_scratch_.reserve(std::max(0, max_partners));
   disagreeing_.reserve(std::max(0, max_partners) + 1);
   vote_weights_.resize(std::max(0, max_partners) + 1);
+}
+
+double RoadTracker::stopToMoveProbability(const RoadHypothesis& h) const {
+  if (!signals_) return -1;
+  const LightAhead ahead =
+      lightAhead(*map_, *signals_, h.lane, h.model[kStopped].x(0), options_.turn_sigma_rad);
+  if (ahead.lane < 0) return -1;
+  const SignalState state = signals_->state(ahead.lane, ahead.toward, time_s_);
+  switch (state.aspect) {
+    case SignalAspect::Stop:
+    case SignalAspect::Yellow:
+      return options_.p_stop_to_move_at_red;
+    case SignalAspect::Go:
+      // Once the queue's start wave has reached the car.
+      if (state.since_s >= ahead.to_line_m / options_.start_wave_mps)
+        return options_.p_stop_to_move_at_green;
+      return -1;
+    default:
+      return -1;
+  }
 }
 
 double RoadTracker::lateralVariance(int lane) const {
@@ -184,7 +208,8 @@ bool RoadTracker::step(const std::optional<Measurement>& z, const Eigen::Vector2
     mixIntoOffRoad();
   }
   off_road_.predict();
-  for (int i = 0; i < hypotheses_.size(); ++i) predictHypothesis(along_, hypotheses_[i]);
+  for (int i = 0; i < hypotheses_.size(); ++i)
+    predictHypothesis(along_, hypotheses_[i], stopToMoveProbability(hypotheses_[i]));
   hypotheses_.splitAtLaneEnds(*map_, options_.merge_distance_m, options_.p_stop_at_line,
                               options_.turn_sigma_rad);
 

@@ -94,6 +94,14 @@ struct RoadTrackerOptions {
   // The turn prior (turn_prior.h) that shares a hypothesis's weight among the successors of
   // its lane when it splits, and the prediction's branches before a split.
   double turn_sigma_rad = kDefaultTurnSigmaRad;
+  // With the lights known (road_signals.h), a stopped car in front of one starts moving with
+  // these probabilities per period instead of p_stop_to_move: at red (or yellow) hardly ever,
+  // at green once the queue in front of it moves (its start wave runs back from the line at
+  // start_wave_mps). Without them the filter lags every pull-away by seconds: the stopped model
+  // explains the returns until the car is metres away.
+  double p_stop_to_move_at_red = 0.002;
+  double p_stop_to_move_at_green = 0.3;
+  double start_wave_mps = 5.0;
   double reseed_road_probability = 0.2;
   // The mode probability at which predictions follow the road instead of the Singer model.
   double predict_on_road_probability = 0.5;
@@ -135,6 +143,9 @@ class RoadTracker : public TargetTracker {
   void seedFromOffRoad();
   void updateMoments();
   double lateralVariance(int lane) const;
+  // The stopped-to-moving probability of h this period by the light in front of it; -1 for the
+  // models' default (no light known).
+  double stopToMoveProbability(const RoadHypothesis& h) const;
   // The lane direction across which the common lateral error lies, and its variance (0 when
   // the track is not on the road).
   double commonLateral(Eigen::Vector2d& normal) const;

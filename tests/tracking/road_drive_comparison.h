@@ -68,10 +68,12 @@ inline void record(TargetTracker& self, TargetTracker& partner, const PathDrive&
   }
 }
 
-// runs drives with different noise and lateral offsets; detection_probability < 1 drops returns.
+// runs drives with different noise and lateral offsets; detection_probability < 1 drops returns;
+// signals, when given, are the road trackers' traffic lights.
 inline DriveComparison compareOnDrive(const std::shared_ptr<const RoadMap>& map, PathDrive& drive,
                                       int steps, int runs, double detection_probability = 1.0,
-                                      const RoadTrackerOptions& options = {}) {
+                                      const RoadTrackerOptions& options = {},
+                                      std::shared_ptr<const RoadSignals> signals = nullptr) {
   DriveComparison result;
   for (int run = 0; run < runs; ++run) {
     std::mt19937_64 rng(900 + run);
@@ -80,7 +82,7 @@ inline DriveComparison compareOnDrive(const std::shared_ptr<const RoadMap>& map,
     RadarOptions o1 = paperRadar(0), o2 = paperRadar(1);
     o1.detection_probability = o2.detection_probability = detection_probability;
     Radar radar1(o1, 100 + 2 * run), radar2(o2, 101 + 2 * run);
-    RoadTracker road1(map, options, 1), road2(map, options, 1);
+    RoadTracker road1(map, options, 1, signals), road2(map, options, 1, signals);
     EkfTracker singer1(options.off_road, 1), singer2(options.off_road, 1);
     const double theta0 = 0.7 * run;
     for (int k = 0; k < steps; ++k) {

@@ -2,6 +2,7 @@
 // on-road error must be clearly lower, the off-road error bounded, and the 8 s prediction
 // through a turn better.
 #include "tracking/road_tracker.h"
+#include "tracking/road_signals.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -137,6 +138,27 @@ TEST(RoadTracker, ACarStoppingAtALightAndPullingAwayIsTrackedOnTheRoad) {
   std::printf("    without the stop line and the pull-away prior: fused %.2f m\n",
               without.road.fused.rmse());
   EXPECT_LT(c.road.fused.rmse(), 0.9 * without.road.fused.rmse());
+}
+
+TEST(RoadTracker, KnowingTheLightTheTrackAndItsPredictionFollowThePullAway) {
+  // The light of stopAtTheLineSpeed: red until t = 80 s, green for 40 s.
+  auto map = test::junctionWithLightMap();
+  auto signals = std::make_shared<RoadSignals>(map->laneCount());
+  const int program = signals->addProgram({"j", {{80, "rrr"}, {40, "GGG"}}, 0, 80});
+  const int in = map->findLane("in");
+  for (int i = 0; i < 3; ++i)
+    signals->control(*map, in, map->lane(in).successors[i], program, i);
+  PathDrive drive({{test::lanePoints(*map, {"in", ":j_l", "north"})}}, stopAtTheLineSpeed);
+  const DriveComparison lit = compareOnDrive(map, drive, 240, kRuns, 1.0, {}, signals);
+  const DriveComparison dark = compareOnDrive(map, drive, 240, kRuns);
+  std::printf("    with the light: fused %.2f m, 8 s prediction %.2f m; without: %.2f / %.2f m\n",
+              lit.road.fused.rmse(), lit.road.predicted.rmse(), dark.road.fused.rmse(),
+              dark.road.predicted.rmse());
+  // The stopped model hands over at green instead of seconds later, and the prediction holds
+  // the car at the line until green and pulls it away then (measured 3.10 / 25.2 m against
+  // 3.47 / 27.2 m; the unknown turn is most of what is left of the prediction's error).
+  EXPECT_LT(lit.road.fused.rmse(), 0.95 * dark.road.fused.rmse());
+  EXPECT_LT(lit.road.predicted.rmse(), 0.95 * dark.road.predicted.rmse());
 }
 
 TEST(RoadTracker, PullingAwayFromAQueueTheTrackKeepsUpWithTheCar) {
