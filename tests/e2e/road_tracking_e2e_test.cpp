@@ -62,8 +62,9 @@ TEST(RoadTracking, WithoutTheLightsThePredictionKnowsNoneAndPredictsOtherwise) {
   const nlohmann::json off = readJson(dark + "/summary.json");
   EXPECT_GT(on["tracking_signals"].get<int>(), 0);
   EXPECT_EQ(off["tracking_signals"], 0);
-  // The same drive and returns; the lights change the prediction, not the estimate.
-  EXPECT_EQ(on["guidance"]["lvfg"]["target_rmse_m"], off["guidance"]["lvfg"]["target_rmse_m"]);
+  // The same drive; the lights change the filter's stopped model and the prediction.
+  EXPECT_EQ(on["target"]["route_length_m"], off["target"]["route_length_m"]);
+  EXPECT_NE(on["guidance"]["lvfg"]["target_rmse_m"], off["guidance"]["lvfg"]["target_rmse_m"]);
   EXPECT_NE(on["guidance"]["lvfg"]["prediction_rmse_m"]["8"],
             off["guidance"]["lvfg"]["prediction_rmse_m"]["8"]);
 }
