@@ -68,30 +68,82 @@ std::vector<std::string> workerArgv(const BatchOptions& o, const std::string& ex
 }
 
 // `standoff run --check` with the batch's run arguments: a bad option, scenario key or input file
-// would fail every run the same way, so it fails the batch at once (exit 2) instead.
-void preflight(const BatchOptions& o, const std::string& exe) {
-  const std::string dir = o.out_dir + "/preflight";
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  std::vector<std::string> argv = workerArgv(o, exe, -1, batchRunSeed(o.seed, 0), dir);
-  argv.push_back("--check");
-  common::ProcessExit exit;
-  std::string message;
-  try {
-    // An --osm conversion may take a while, never forever.
-    exit = startWorker(o, argv, dir + "/stderr.log").wait(600);
-    message = lastNonEmptyLine(dir + "/stderr.log");
-  } catch (const common::SubprocessError& e) {
-    exit = common::ProcessExit{false, 127, 0, false};
-    message = e.what();
+// would fail every run the same way, so it fails the batch at once (exit 2) instead. It runs
+// beside the first runs, in one of the --jobs slots (with --jobs 1, alone before them): its
+// verdict holds back their records, and a refusal stops them and removes their folders.
+class Preflight {
+ public:
+  Preflight(const BatchOptions& o, const std::string& exe) : dir_(o.out_dir + "/preflight") {
+    std::error_code ec;
+    fs::create_directories(dir_, ec);
+    std::vector<std::string> argv = workerArgv(o, exe, -1, batchRunSeed(o.seed, 0), dir_);
+    argv.push_back("--check");
+    try {
+      process_ = startWorker(o, argv, dir_ + "/stderr.log");
+    } catch (const common::SubprocessError& e) {
+      verdict_ = e.what();
+      failed_ = true;
+    }
   }
-  fs::remove_all(dir, ec);
-  if (!exit.succeeded()) {
+  ~Preflight() {
+    if (process_.running()) process_.kill();
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  bool pending() const { return !done_; }
+  // Once it has ended: true when the arguments passed; otherwise message() says why not.
+  bool poll() {
+    if (done_) return !failed_;
+    std::optional<common::ProcessExit> exit;
+    if (!failed_) {
+      exit = process_.poll();
+      // An --osm conversion may take a while, never forever.
+      if (!exit && secondsSince(started_) > kTimeoutS) {
+        process_.kill();
+        exit = process_.wait();
+      }
+      if (!exit) return false;
+      failed_ = !exit->succeeded();
+      verdict_ = lastNonEmptyLine(dir_ + "/stderr.log");
+    }
+    done_ = true;
     const std::string prefix = "standoff: ";
-    if (message.compare(0, prefix.size(), prefix) == 0) message = message.substr(prefix.size());
-    throw BatchError(message.empty() ? "the run arguments were refused (standoff run --check)"
-                                     : message);
+    if (verdict_.compare(0, prefix.size(), prefix) == 0) verdict_ = verdict_.substr(prefix.size());
+    if (verdict_.empty()) verdict_ = "the run arguments were refused (standoff run --check)";
+    return !failed_;
   }
+  bool failed() const { return done_ && failed_; }
+  const std::string& message() const { return verdict_; }
+  // Waits for the verdict.
+  bool wait() {
+    while (!done_) {
+      if (poll()) return true;
+      if (!done_) sleepMilliseconds(20);
+    }
+    return !failed_;
+  }
+
+ private:
+  static constexpr double kTimeoutS = 600;
+  std::string dir_;
+  common::Subprocess process_;
+  Clock::time_point started_ = Clock::now();
+  std::string verdict_;
+  bool failed_ = false;
+  bool done_ = false;
+};
+
+// Stops the workers started beside a preflight that refused the arguments, and removes their
+// folders (runs of this session, never recorded; the finished ones' folders go too).
+void abandon(std::list<Worker>& workers) {
+  for (const Worker& w : workers) w.process.kill();
+  std::error_code ec;
+  for (Worker& w : workers) {
+    w.process.wait();
+    fs::remove_all(w.dir, ec);
+  }
+  workers.clear();
 }
 
 const char* signalName(int sig) {
@@ -147,7 +199,7 @@ nlohmann::json recordOf(const Worker& w, const common::ProcessExit& exit, double
   return summary;
 }
 
-void checkOrWriteIdentity(const BatchOptions& o) {
+void checkIdentity(const BatchOptions& o) {
   const std::string path = o.out_dir + "/batch.json";
   const nlohmann::json wanted = batchIdentity(o);
   std::ifstream in(path);
@@ -163,7 +215,10 @@ void checkOrWriteIdentity(const BatchOptions& o) {
       }
     }
   }
-  common::writeFileAtomically(path, wanted.dump(2) + "\n");
+}
+
+void writeIdentity(const BatchOptions& o) {
+  common::writeFileAtomically(o.out_dir + "/batch.json", batchIdentity(o).dump(2) + "\n");
 }
 
 }  // namespace
@@ -197,9 +252,17 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
   fs::create_directories(o.out_dir + "/runs", ec);
   if (ec) throw BatchError(o.out_dir + ": cannot create the output directory: " + ec.message());
   const std::string exe = o.executable.empty() ? common::currentExecutablePath() : o.executable;
-  // Before the identity is written, so that the corrected command can run in the same DIR.
-  preflight(o, exe);
-  checkOrWriteIdentity(o);
+  // The identity is written once the preflight has passed, so that the corrected command can
+  // run in the same DIR; a different batch's DIR is refused before anything starts.
+  checkIdentity(o);
+  Preflight preflight(o, exe);
+  if (o.jobs < 2 && !preflight.wait()) throw BatchError(preflight.message());
+  bool identity_written = false;
+  auto passed = [&] {
+    if (!identity_written) writeIdentity(o);
+    identity_written = true;
+  };
+  if (!preflight.pending()) passed();
   const double timeout_s = o.effectiveRunTimeout();
 
   std::unique_ptr<RunLog> log_file;
@@ -241,10 +304,36 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
   };
   auto stopping = [&] { return stop && *stop; };
 
+  // Runs that end before the preflight's verdict are recorded once it has passed.
+  std::vector<nlohmann::json> held;
+  auto record = [&](const nlohmann::json& r) {
+    if (preflight.pending())
+      held.push_back(r);
+    else
+      log.append(r);
+    ++state.recorded;
+    ++state.finished_session;
+    if (r.value("status", "") != "ok") ++state.failed;
+    report(&r);
+  };
+
   Clock::time_point last_tick = Clock::now();
   report(nullptr);
-  while (!stopping() && (next < todo.size() || !workers.empty())) {
-    while (!stopping() && workers.size() < static_cast<size_t>(o.jobs) && next < todo.size()) {
+  while (!stopping() && (preflight.pending() || next < todo.size() || !workers.empty())) {
+    if (preflight.pending() && preflight.poll()) {
+      passed();
+      for (const nlohmann::json& r : held) log.append(r);
+      held.clear();
+    }
+    if (preflight.failed()) {
+      abandon(workers);
+      for (const nlohmann::json& r : held)
+        fs::remove_all(o.out_dir + "/runs/run-" + std::to_string(r.value("run", -1)), ec);
+      throw BatchError(preflight.message());
+    }
+    // The preflight takes one of the --jobs slots while it runs.
+    const size_t slots = static_cast<size_t>(o.jobs) - (preflight.pending() ? 1 : 0);
+    while (!stopping() && workers.size() < slots && next < todo.size()) {
       const int run = todo[next++];
       const int64_t seed = batchRunSeed(o.seed, run);
       const std::string dir = o.out_dir + "/runs/run-" + std::to_string(run);
@@ -256,12 +345,7 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
         w.process = startWorker(o, workerArgv(o, exe, run, seed, dir), dir + "/stderr.log");
       } catch (const common::SubprocessError& e) {
         // Recorded like a worker that failed: the batch goes on (fork may fail only briefly).
-        const nlohmann::json record = failedRecord(w, e.what());
-        log.append(record);
-        ++state.recorded;
-        ++state.finished_session;
-        ++state.failed;
-        report(&record);
+        record(failedRecord(w, e.what()));
         continue;
       }
       workers.push_back(std::move(w));
@@ -281,14 +365,10 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
         it = workers.erase(it);
         continue;
       }
-      const nlohmann::json record = recordOf(*it, *exit, timeout_s);
-      log.append(record);
-      ++state.recorded;
-      ++state.finished_session;
-      if (record["status"] != "ok") ++state.failed;
+      const nlohmann::json finished = recordOf(*it, *exit, timeout_s);
       it = workers.erase(it);
       any_finished = true;
-      report(&record);
+      record(finished);
     }
     if (any_finished) continue;  // start the next runs right away
     sleepMilliseconds(50);

@@ -125,14 +125,20 @@ TEST_F(SumoMessages, BatchPreflightStopsOnWhatSumoRefuses) {
   const std::string routes = file("r.rou.xml",
                                   "<routes><vehicle id=\"v1\" type=\"bus2\" depart=\"0\">"
                                   "<route edges=\"A0A1 A1A2\"/></vehicle></routes>");
-  const CliResult r = runStandoff("batch --sumocfg " + config(routes) +
-                                  " --runs 2 --duration 20 --no-progress --set "
-                                  "traffic.target_min_route_m=300 --out " +
-                                  out());
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("The vehicle type 'bus2' for vehicle 'v1' is not known."), std::string::npos)
-      << r.err;
-  EXPECT_FALSE(fs::exists(out() + "/runs/run-0"));
+  // --jobs 1: the preflight runs first; --jobs 2: beside the first run, which it then stops.
+  for (const char* jobs : {"1", "2"}) {
+    const std::string dir = out() + "/jobs" + jobs;
+    const CliResult r = runStandoff("batch --sumocfg " + config(routes) + " --jobs " + jobs +
+                                    " --runs 3 --duration 20 --no-progress --set "
+                                    "traffic.target_min_route_m=300 --out " +
+                                    dir);
+    EXPECT_EQ(r.exit_code, 2) << jobs << ": " << r.err;
+    EXPECT_NE(r.err.find("The vehicle type 'bus2' for vehicle 'v1' is not known."),
+              std::string::npos)
+        << r.err;
+    for (const char* run : {"/runs/run-0", "/runs/run-1", "/batch.json", "/preflight"})
+      EXPECT_FALSE(fs::exists(dir + run)) << jobs << ": " << run;
+  }
 }
 
 TEST_F(SumoMessages, FailureWhileSteppingQuotesSumo) {
