@@ -151,6 +151,17 @@ def worst(b, name, key, law):
     return max(vals) if vals else None
 
 
+def lights_known(b, net):
+    """How many traffic lights the road tracker knew on a network (tracking_signals), or None."""
+    name, _ = tracking_batch(b, net, "road")
+    path = os.path.join(b, name, "runs.jsonl")
+    if not os.path.exists(path):
+        return None
+    known = [r.get("tracking_signals") for r in runs(path) if r["status"] == "ok"]
+    known = [k for k in known if k is not None]
+    return max(known) if known else None
+
+
 def tracking_table(b):
     head = ["network", "tracker"] + [c[2] for c in TRACKING_COLUMNS]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -426,12 +437,16 @@ def main():
                  if ("prediction_rmse_m.8", "nmpc") in c]
         if gains:
             least, least_net = max(gains)
-            w(f"- The 8 s prediction gains least on {least_net} ({least:+.0f} %). Most of what "
-              "is left is the driver's future: the tracker cannot know which way the driver "
+            lights = lights_known(b, least_net)
+            known = (f" (the road tracker knew {lights} traffic light{'' if lights == 1 else 's'} "
+                     "there)" if lights is not None else "")
+            w(f"- The 8 s prediction gains least on {least_net} ({least:+.0f} %){known}. Most of "
+              "what is left is the driver's future: the tracker cannot know which way the driver "
               "turns before the car shows it (the mixture's mean lies between the branches), nor "
-              "the lights and queues ahead. The estimate adds to it: a car braking for a red "
-              "light is predicted at its speed until the filter sees it brake, which with the "
-              "radars' 17-30 m cross-range noise takes seconds.")
+              "when a car yields at a junction without a light or queues behind others. The "
+              "fixed-time lights' programs (`tracking.signals`) tell it where a car will wait "
+              "and when it will leave; the estimate still lags a car braking or pulling away "
+              "where no light says so, by seconds with the radars' 17-30 m cross-range noise.")
     for net, _ in TRACKING_NETWORKS:
         for model in ("singer", "road"):
             name, _ = tracking_batch(b, net, model)
