@@ -165,6 +165,8 @@ Action addRunCommand(CLI::App& app) {
   run->add_flag("!--no-progress", r.progress, "no progress on stderr");
   run->add_flag("--check", args->check_only,
                 "only check the options, the scenario and the input files, then exit (0 = valid)");
+  // Internal (standoff batch's first run, its preflight); not in --help.
+  run->add_flag("--batch-first-run", r.traffic_start_is_input)->group("");
   return [args] { return execute(*args); };
 }
 

@@ -67,75 +67,41 @@ std::vector<std::string> workerArgv(const BatchOptions& o, const std::string& ex
   return argv;
 }
 
-// `standoff run --check` with the batch's run arguments: a bad option, scenario key or input file
-// would fail every run the same way, so it fails the batch at once (exit 2) instead. It runs
-// beside the first runs, in one of the --jobs slots (with --jobs 1, alone before them): its
-// verdict holds back their records, and a refusal stops them and removes their folders.
-class Preflight {
- public:
-  Preflight(const BatchOptions& o, const std::string& exe) : dir_(o.out_dir + "/preflight") {
-    std::error_code ec;
-    fs::create_directories(dir_, ec);
-    std::vector<std::string> argv = workerArgv(o, exe, -1, batchRunSeed(o.seed, 0), dir_);
-    argv.push_back("--check");
-    try {
-      process_ = startWorker(o, argv, dir_ + "/stderr.log");
-    } catch (const common::SubprocessError& e) {
-      verdict_ = e.what();
-      failed_ = true;
-    }
-  }
-  ~Preflight() {
-    if (process_.running()) process_.kill();
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
+// What a worker refused with (its last stderr line, without the program's name).
+std::string refusal(const std::string& stderr_path, const std::string& fallback) {
+  std::string message = lastNonEmptyLine(stderr_path);
+  const std::string prefix = "standoff: ";
+  if (message.compare(0, prefix.size(), prefix) == 0) message = message.substr(prefix.size());
+  return message.empty() ? fallback : message;
+}
 
-  bool pending() const { return !done_; }
-  // Once it has ended: true when the arguments passed; otherwise message() says why not.
-  bool poll() {
-    if (done_) return !failed_;
-    std::optional<common::ProcessExit> exit;
-    if (!failed_) {
-      exit = process_.poll();
-      // An --osm conversion may take a while, never forever.
-      if (!exit && secondsSince(started_) > kTimeoutS) {
-        process_.kill();
-        exit = process_.wait();
-      }
-      if (!exit) return false;
-      failed_ = !exit->succeeded();
-      verdict_ = lastNonEmptyLine(dir_ + "/stderr.log");
-    }
-    done_ = true;
-    const std::string prefix = "standoff: ";
-    if (verdict_.compare(0, prefix.size(), prefix) == 0) verdict_ = verdict_.substr(prefix.size());
-    if (verdict_.empty()) verdict_ = "the run arguments were refused (standoff run --check)";
-    return !failed_;
-  }
-  bool failed() const { return done_ && failed_; }
-  const std::string& message() const { return verdict_; }
-  // Waits for the verdict.
-  bool wait() {
-    while (!done_) {
-      if (poll()) return true;
-      if (!done_) sleepMilliseconds(20);
-    }
-    return !failed_;
-  }
+constexpr const char* kRefused = "the run arguments were refused (standoff run --check)";
 
- private:
-  static constexpr double kTimeoutS = 600;
-  std::string dir_;
-  common::Subprocess process_;
-  Clock::time_point started_ = Clock::now();
-  std::string verdict_;
-  bool failed_ = false;
-  bool done_ = false;
-};
+// `standoff run --check` with the batch's run arguments, for a batch with no run left to do (a
+// finished batch run again: its arguments must still hold). A batch with runs to do checks with
+// its first run instead (runBatch).
+void preflight(const BatchOptions& o, const std::string& exe) {
+  const std::string dir = o.out_dir + "/preflight";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  std::vector<std::string> argv = workerArgv(o, exe, -1, batchRunSeed(o.seed, 0), dir);
+  argv.push_back("--check");
+  common::ProcessExit exit;
+  std::string message;
+  try {
+    // An --osm conversion may take a while, never forever.
+    exit = startWorker(o, argv, dir + "/stderr.log").wait(600);
+    message = refusal(dir + "/stderr.log", kRefused);
+  } catch (const common::SubprocessError& e) {
+    exit = common::ProcessExit{false, 127, 0, false};
+    message = e.what();
+  }
+  fs::remove_all(dir, ec);
+  if (!exit.succeeded()) throw BatchError(message);
+}
 
-// Stops the workers started beside a preflight that refused the arguments, and removes their
-// folders (runs of this session, never recorded; the finished ones' folders go too).
+// Stops the workers started beside a first run that refused the arguments, and removes their
+// folders (runs of this session, never recorded).
 void abandon(std::list<Worker>& workers) {
   for (const Worker& w : workers) w.process.kill();
   std::error_code ec;
@@ -252,17 +218,9 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
   fs::create_directories(o.out_dir + "/runs", ec);
   if (ec) throw BatchError(o.out_dir + ": cannot create the output directory: " + ec.message());
   const std::string exe = o.executable.empty() ? common::currentExecutablePath() : o.executable;
-  // The identity is written once the preflight has passed, so that the corrected command can
+  // The identity is written once the arguments have passed, so that the corrected command can
   // run in the same DIR; a different batch's DIR is refused before anything starts.
   checkIdentity(o);
-  Preflight preflight(o, exe);
-  if (o.jobs < 2 && !preflight.wait()) throw BatchError(preflight.message());
-  bool identity_written = false;
-  auto passed = [&] {
-    if (!identity_written) writeIdentity(o);
-    identity_written = true;
-  };
-  if (!preflight.pending()) passed();
   const double timeout_s = o.effectiveRunTimeout();
 
   std::unique_ptr<RunLog> log_file;
@@ -292,6 +250,17 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
     if (r.value("status", "") != "ok") ++state.failed;
   state.recorded = result.skipped;
 
+  // The first run to do is the preflight: it is `standoff run` with the preflight's arguments
+  // and seed (run --check is the run's own validation and traffic start), so a bad option,
+  // scenario key or input file fails it with exit 2 within its first second, as it would fail
+  // every run. Then the batch stops at once (exit 2, its message) instead: the runs started
+  // beside it are killed, their folders removed, and nothing is recorded. The runs that end
+  // before its verdict are recorded once it has come. With nothing left to run, `run --check`.
+  const int first_run = todo.empty() ? -1 : todo.front();
+  bool verdict_pending = first_run >= 0;
+  if (!verdict_pending) preflight(o, exe);
+  if (!verdict_pending) writeIdentity(o);
+
   const Clock::time_point session_start = Clock::now();
   std::list<Worker> workers;
   size_t next = 0;
@@ -304,10 +273,9 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
   };
   auto stopping = [&] { return stop && *stop; };
 
-  // Runs that end before the preflight's verdict are recorded once it has passed.
   std::vector<nlohmann::json> held;
   auto record = [&](const nlohmann::json& r) {
-    if (preflight.pending())
+    if (verdict_pending)
       held.push_back(r);
     else
       log.append(r);
@@ -316,24 +284,24 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
     if (r.value("status", "") != "ok") ++state.failed;
     report(&r);
   };
+  auto accepted = [&] {
+    verdict_pending = false;
+    writeIdentity(o);
+    for (const nlohmann::json& r : held) log.append(r);
+    held.clear();
+  };
+  auto refused = [&](const std::string& message) {
+    abandon(workers);
+    for (const nlohmann::json& r : held)
+      fs::remove_all(o.out_dir + "/runs/run-" + std::to_string(r.value("run", -1)), ec);
+    fs::remove_all(o.out_dir + "/runs/run-" + std::to_string(first_run), ec);
+    throw BatchError(message);
+  };
 
   Clock::time_point last_tick = Clock::now();
   report(nullptr);
-  while (!stopping() && (preflight.pending() || next < todo.size() || !workers.empty())) {
-    if (preflight.pending() && preflight.poll()) {
-      passed();
-      for (const nlohmann::json& r : held) log.append(r);
-      held.clear();
-    }
-    if (preflight.failed()) {
-      abandon(workers);
-      for (const nlohmann::json& r : held)
-        fs::remove_all(o.out_dir + "/runs/run-" + std::to_string(r.value("run", -1)), ec);
-      throw BatchError(preflight.message());
-    }
-    // The preflight takes one of the --jobs slots while it runs.
-    const size_t slots = static_cast<size_t>(o.jobs) - (preflight.pending() ? 1 : 0);
-    while (!stopping() && workers.size() < slots && next < todo.size()) {
+  while (!stopping() && (next < todo.size() || !workers.empty())) {
+    while (!stopping() && workers.size() < static_cast<size_t>(o.jobs) && next < todo.size()) {
       const int run = todo[next++];
       const int64_t seed = batchRunSeed(o.seed, run);
       const std::string dir = o.out_dir + "/runs/run-" + std::to_string(run);
@@ -342,8 +310,11 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
       if (ec) throw BatchError(dir + ": cannot create: " + ec.message());
       Worker w{run, seed, dir, {}, Clock::now(), false};
       try {
-        w.process = startWorker(o, workerArgv(o, exe, run, seed, dir), dir + "/stderr.log");
+        std::vector<std::string> argv = workerArgv(o, exe, run, seed, dir);
+        if (run == first_run) argv.push_back("--batch-first-run");
+        w.process = startWorker(o, argv, dir + "/stderr.log");
       } catch (const common::SubprocessError& e) {
+        if (run == first_run && verdict_pending) refused(e.what());
         // Recorded like a worker that failed: the batch goes on (fork may fail only briefly).
         record(failedRecord(w, e.what()));
         continue;
@@ -366,9 +337,14 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
         continue;
       }
       const nlohmann::json finished = recordOf(*it, *exit, timeout_s);
+      const bool verdict = it->run == first_run && verdict_pending;
+      const bool bad_input = verdict && !exit->signalled && exit->exit_code == 2 && !it->timed_out;
+      const std::string stderr_path = it->dir + "/stderr.log";
       it = workers.erase(it);
       any_finished = true;
+      if (bad_input) refused(refusal(stderr_path, kRefused));
       record(finished);
+      if (verdict) accepted();
     }
     if (any_finished) continue;  // start the next runs right away
     sleepMilliseconds(50);

@@ -33,6 +33,7 @@
 #include "cosim/summary_json.h"
 #include "cosim/team.h"
 #include "cosim/traffic_source.h"
+#include "cosim/traffic_start_check.h"
 #include "record/timeseries.h"
 #include "sumo_net/road_network.h"
 
@@ -324,6 +325,10 @@ std::unique_ptr<TrafficSource> startTraffic(const ChaseRequest& r, ResolvedInput
     if (r.notice && !source->targetNote().empty()) r.notice(source->targetNote());
   } catch (const TrafficInputError& e) {
     throw InputError(e.what());
+  } catch (const SimulationError& e) {
+    // A batch's first run is its preflight: what SUMO refuses before the chase is bad input.
+    if (r.traffic_start_is_input) throw InputError(trafficStartRefusal(e).what());
+    throw;
   }
   return source;
 }

@@ -33,6 +33,9 @@ struct ChaseRequest {
   std::string out_dir;
   VideoRequest video;
   bool figures = false;
+  // SUMO's failures while the traffic starts (load, warm-up, the target's departure) count as
+  // bad input (exit 2), as under --check: standoff batch's first run doubles as its preflight.
+  bool traffic_start_is_input = false;
   // Draws the video and the figures (the app plugs in render/); needed only when they are asked
   // for.
   Renderer renderer;

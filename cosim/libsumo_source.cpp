@@ -100,11 +100,7 @@ void checkTrafficStarts(const TrafficRequest& request) {
   } catch (const SimulationError& e) {
     // The reason the run would give, but as bad input: the user's files are what SUMO refused,
     // and the batch preflight must stop on it.
-    const std::string what = e.what();
-    const std::string load_prefix = "SUMO could not load: ";
-    if (what.rfind(load_prefix, 0) == 0)
-      throw TrafficInputError("SUMO cannot load the inputs: " + what.substr(load_prefix.size()));
-    throw TrafficInputError(what);
+    throw trafficStartRefusal(e);
   }
   SumoErrorCapture capture;
   capture.discard();  // closing prints nothing useful to a check

@@ -1,6 +1,8 @@
 #pragma once
 // `standoff run --check` asks SUMO itself whether it accepts the run's inputs and starts its
 // traffic.
+#include <string>
+
 #include "cosim/traffic_source.h"
 
 namespace standoff::cosim {
@@ -11,5 +13,16 @@ namespace standoff::cosim {
 // load the inputs: Error: ...") if SUMO refuses the network, routes or additional files, and
 // with the run's message for everything else the run's traffic start refuses.
 void checkTrafficStarts(const TrafficRequest& request);
+
+// What SUMO's failure while the traffic starts says as bad input, the way --check words it: the
+// user's files are what SUMO refused ("SUMO could not load: X" -> "SUMO cannot load the inputs:
+// X"; anything else unchanged).
+inline TrafficInputError trafficStartRefusal(const SimulationError& e) {
+  const std::string what = e.what();
+  const std::string load_prefix = "SUMO could not load: ";
+  if (what.rfind(load_prefix, 0) == 0)
+    return TrafficInputError("SUMO cannot load the inputs: " + what.substr(load_prefix.size()));
+  return TrafficInputError(what);
+}
 
 }  // namespace standoff::cosim

@@ -125,7 +125,7 @@ TEST_F(SumoMessages, BatchPreflightStopsOnWhatSumoRefuses) {
   const std::string routes = file("r.rou.xml",
                                   "<routes><vehicle id=\"v1\" type=\"bus2\" depart=\"0\">"
                                   "<route edges=\"A0A1 A1A2\"/></vehicle></routes>");
-  // --jobs 1: the preflight runs first; --jobs 2: beside the first run, which it then stops.
+  // The first run is the preflight: with --jobs 2 the run started beside it is stopped.
   for (const char* jobs : {"1", "2"}) {
     const std::string dir = out() + "/jobs" + jobs;
     const CliResult r = runStandoff("batch --sumocfg " + config(routes) + " --jobs " + jobs +
