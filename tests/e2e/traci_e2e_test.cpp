@@ -228,6 +228,21 @@ TEST_F(Traci, NetOfTheServersNetworkIsAccepted) {
   EXPECT_EQ(readJson(out() + "/summary.json")["network"]["path"], net_);
 }
 
+TEST_F(Traci, TheServersFixedTimeLightsReachTheRoadTracker) {
+  // The 4 x 4 grid with a traffic light at every junction: libtraci reads their programs as
+  // libsumo does.
+  const std::string lit = dir_ + "/lit.net.xml";
+  const std::string cmd =
+      "netgenerate --grid --grid.number 4 --grid.length 200 "
+      "--no-turnarounds true --default-junction-type traffic_light -o " +
+      lit + " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const SumoServer server(lit, "0.1");
+  const CliResult r = runBounded("run --traci " + server.address() + kShort + " --out " + out());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(readJson(out() + "/summary.json")["tracking_signals"].get<int>(), 0);
+}
+
 TEST_F(Traci, ServerNetworkRelativeToAnotherDirectoryNeedsNet) {
   // The server was given a path relative to its own working directory, which is not ours.
   const SumoServer server("grid4.net.xml", "0.1", dir_);
