@@ -8,7 +8,7 @@ function(standoff_bench name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endfunction()
 
-foreach(module tracking guidance render cosim batch)
+foreach(module tracking guidance render cosim batch sumo_net)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

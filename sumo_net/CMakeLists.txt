@@ -1,5 +1,7 @@
 # Road geometry from SUMO .net.xml(.gz) files, random background trips and OSM import. No libsumo.
 find_package(ZLIB REQUIRED)
+# The network reader streams the XML through expat (Debian's libexpat1-dev): no document tree.
+find_package(EXPAT REQUIRED)
 # Debian's libtinyxml2-dev ships a CMake package (tinyxml2::tinyxml2); fall back to a plain search.
 find_package(tinyxml2 CONFIG QUIET)
 if(NOT TARGET tinyxml2::tinyxml2)
@@ -21,7 +23,7 @@ add_library(sumo_net STATIC
   xml_text.cpp)
 add_library(standoff::sumo_net ALIAS sumo_net)
 target_include_directories(sumo_net PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sumo_net PUBLIC tracking Eigen3::Eigen PRIVATE common tinyxml2::tinyxml2 ZLIB::ZLIB)
+target_link_libraries(sumo_net PUBLIC tracking Eigen3::Eigen PRIVATE common tinyxml2::tinyxml2 EXPAT::EXPAT ZLIB::ZLIB)
 
 # Development tool: background trips for plain `sumo` (used by scripts/build-default-network --verify).
 add_executable(sumo_net_random_trips tools/random_trips_main.cpp)

@@ -1,0 +1,1 @@
+standoff_bench(network_reader_bench SOURCES network_reader_bench.cpp LIBS sumo_net)
