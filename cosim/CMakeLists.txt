@@ -11,6 +11,7 @@ add_library(cosim STATIC
   chase.cpp
   chase_loop.cpp
   fault_metrics.cpp
+  fcd_observer.cpp
   fused_track_sampler.cpp
   interrupt.cpp
   law_registry.cpp

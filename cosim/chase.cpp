@@ -18,6 +18,7 @@
 #include "cosim/chase_loop.h"
 #include "cosim/drive_stats.h"
 #include "cosim/fault_metrics.h"
+#include "cosim/fcd_observer.h"
 #include "cosim/interrupt.h"
 #include "cosim/metrics.h"
 #include "cosim/metrics_observer.h"
@@ -418,15 +419,25 @@ nlohmann::json runChase(const ChaseRequest& r) {
   std::ofstream ts(folder.staged("timeseries.csv"), std::ios::trunc);
   if (!ts) throw OutputError("--out " + r.out_dir + ": cannot write timeseries.csv");
   record::writeTimeseriesHeader(ts);
+  std::ofstream fcd_file(sumo_dir / "fcd.xml", std::ios::trunc);
+  if (!fcd_file) throw OutputError("--out " + r.out_dir + ": cannot write sumo/fcd.xml");
   MetricsObserver measured(s, teams.size());
   RecordObserver record(r, ts, video.get());
+  // SUMO's own --fcd-output labels the state after a step with that step's start.
+  const double sumo_step_s = source->sourceName() == "trajectory" ? 0.0
+                             : in.server_step_s > 0               ? in.server_step_s
+                                                                  : in.sumo_step_s;
+  FcdObserver fcd(fcd_file, source->targetId(), source->targetDepartTime() - sumo_step_s);
   DriveObserver drive;
   ChaseLoopResult loop;
   {
     ProgressObserver progress(r.progress, r.duration_s);
     const ChaseLoopOptions options{s.control.Ts, r.duration_s, runInterrupted};
-    loop = runChaseLoop(*source, teams, options, {&measured, &record, &drive, &progress});
+    loop = runChaseLoop(*source, teams, options, {&measured, &record, &fcd, &drive, &progress});
   }
+  fcd.finish();
+  fcd_file.close();
+  if (!fcd_file) throw OutputError("sumo/fcd.xml: write failed (disk full?)");
   timing.traffic += loop.traffic_s;
   timing.guidance += loop.guidance_s;
   timing.render += record.renderSeconds();

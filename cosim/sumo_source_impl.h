@@ -319,6 +319,7 @@ class SumoSource : public TrafficSource {
     truth_.heading_rad = std::atan2(dir.y(), dir.x());
     truth_.speed_mps = Api::Vehicle::getSpeed(target_);
     truth_.position = Eigen::Vector2d(front.x, front.y) - 0.5 * length * dir;
+    truth_.length_m = length;
     truth_.velocity = truth_.speed_mps * dir;
     truth_.edge = Api::Vehicle::getRoadID(target_);
     odometer_m_ = Api::Vehicle::getDistance(target_);

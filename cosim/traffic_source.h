@@ -22,7 +22,8 @@ struct TargetTruth {
   Eigen::Vector2d velocity{0, 0};  // m/s
   double heading_rad = 0;          // from the x axis, counter-clockwise
   double speed_mps = 0;
-  std::string edge;  // current edge ("" when unknown)
+  double length_m = 0;  // the car's length (0 when unknown: a trajectory replay)
+  std::string edge;     // current edge ("" when unknown)
 };
 
 enum class DriveEnd { Running, Arrived, Teleported };

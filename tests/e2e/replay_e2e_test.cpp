@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 
@@ -92,6 +93,61 @@ TEST(Replay, BundledNetworkReplaysTheTargetWithinACarLengthForSeveralSeeds) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_LT(worstReplayGap(out), kTolerance) << "seed " << seed;
   }
+}
+
+// DIR/sumo/fcd.xml, read by SUMO's own sumolib: the target under its SUMO id with the very
+// positions, angles and time labels SUMO's --fcd-output gives the replay, and every UAV of both
+// laws at every control step.
+TEST(Replay, FcdHoldsTheChaseAsSumoWritesItsOwn) {
+  const std::string out = freshDir("fcd_run");
+  const CliResult r = runStandoff(
+      "run --no-progress --duration 60 --set control.warmup_s=10 --set traffic.warmup_s=40 "
+      "--seed 3 --out " +
+      out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = readJson(out + "/summary.json");
+  const std::string target = summary["target"]["id"];
+  const std::string listing = freshDir("fcd_listing") + "/vehicles.txt";
+  // One line per vehicle entry: time id x y angle.
+  const std::string script =
+      "import os, sys\n"
+      "sys.path.append(os.path.join(os.environ.get('SUMO_HOME', '/usr/share/sumo'), 'tools'))\n"
+      "import sumolib\n"
+      "with open(sys.argv[2], 'w') as out:\n"
+      "    for step in sumolib.xml.parse(sys.argv[1], 'timestep'):\n"
+      "        for v in step.vehicle or []:\n"
+      "            out.write(f'{step.time} {v.id} {v.x} {v.y} {v.angle}\\n')\n";
+  const std::string script_path = freshDir("fcd_script") + "/list.py";
+  { std::ofstream(script_path) << script; }
+  const std::string cmd =
+      "python3 " + script_path + " " + out + "/sumo/fcd.xml " + listing + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::map<std::string, int> entries;
+  std::map<long, FcdPoint> ours;
+  std::ifstream in(listing);
+  double time = 0;
+  std::string id;
+  FcdPoint p;
+  while (in >> time >> id >> p.x >> p.y >> p.angle_deg) {
+    ++entries[id];
+    if (id == target) ours[std::lround(time * 1000)] = p;
+  }
+  const int steps = entries[target];
+  EXPECT_GT(steps, 100);  // 60 s at Ts = 0.5
+  for (const char* uav : {"nmpc.uav0", "nmpc.uav1", "lvfg.uav0", "lvfg.uav1"})
+    EXPECT_EQ(entries[uav], steps) << uav;
+  EXPECT_EQ(entries.size(), 5u);
+  const auto sumo = replayTarget(out, target);
+  int compared = 0;
+  for (const auto& [ms, point] : ours) {
+    const auto at = sumo.find(ms);
+    ASSERT_NE(at, sumo.end()) << "SUMO has no state of the target at " << ms << " ms";
+    EXPECT_NEAR(point.x, at->second.x, 0.011) << ms;
+    EXPECT_NEAR(point.y, at->second.y, 0.011) << ms;
+    EXPECT_NEAR(point.angle_deg, at->second.angle_deg, 0.011) << ms;
+    ++compared;
+  }
+  EXPECT_EQ(compared, steps);
 }
 
 TEST(Replay, GeneratedNetworkReplaysTheTargetWithinACarLength) {
