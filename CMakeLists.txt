@@ -33,6 +33,12 @@ foreach(resource ${STANDOFF_RESOURCES})
   get_filename_component(name ${resource} NAME)
   configure_file(${resource} ${CMAKE_BINARY_DIR}/share/standoff/${name} COPYONLY)
 endforeach()
+# The shipped scenarios, by name for --config (default, paper): share/standoff/config/.
+set(STANDOFF_SCENARIOS config/default.yaml config/paper.yaml)
+foreach(scenario ${STANDOFF_SCENARIOS})
+  get_filename_component(name ${scenario} NAME)
+  configure_file(${scenario} ${CMAKE_BINARY_DIR}/share/standoff/config/${name} COPYONLY)
+endforeach()
 
 # Modules: dependencies point one way (tracking, guidance <- cosim -> render; sumo_net used by both;
 # batch runs `standoff run` as processes and needs only common, render's box plot and cosim's
@@ -54,6 +60,7 @@ add_subdirectory(app)
 # find_package(standoff) and link standoff::tracking / standoff::guidance.
 install(TARGETS standoff RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${STANDOFF_RESOURCES} DESTINATION ${CMAKE_INSTALL_DATADIR}/standoff)
+install(FILES ${STANDOFF_SCENARIOS} DESTINATION ${CMAKE_INSTALL_DATADIR}/standoff/config)
 install(TARGETS tracking guidance options EXPORT standoffTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 foreach(module tracking guidance options)

@@ -104,6 +104,8 @@ int execute(BatchArgs& a) {
     return kExitBadInput;
   }
   o.seed = *seed;
+  if (o.out_dir.empty())
+    o.out_dir = "out/batch-" + std::to_string(o.seed);  // as run's out/run-<seed>
   if (const std::string bad = batch::parseShard(a.shard, o.shard); !bad.empty()) {
     printError(bad);
     return kExitBadInput;
@@ -188,8 +190,9 @@ Action addBatchCommand(CLI::App& app) {
   batch::BatchOptions& o = args->options;
   CLI::App* cmd =
       app.add_subcommand("batch", "many chases over random routes on one network, with a report");
-  cmd->add_option("--net", args->net, "SUMO network (default: the bundled urban network)");
-  cmd->add_option("--sumocfg", args->sumocfg,
+  cmd->add_option("-n,--net,--net-file", args->net,
+                  "SUMO network (default: the bundled urban network)");
+  cmd->add_option("-c,--sumocfg,--configuration-file", args->sumocfg,
                   "SUMO configuration; its routes are the background traffic");
   cmd->add_option("--runs", o.runs, "number of runs of the whole batch (all shards)")->required();
   cmd->add_option("--seed", args->seed, "batch seed; run i's seed is derived from (seed, i)")
@@ -201,7 +204,8 @@ Action addBatchCommand(CLI::App& app) {
   cmd->add_option("--guidance", args->guidance, "nmpc, lvfg or both")->capture_default_str();
   cmd->add_option("--duration", o.duration_s, "simulated seconds per run")->capture_default_str();
   cmd->add_option("--uavs", args->uavs, "team size (>= 2), default from the scenario (2)");
-  cmd->add_option("--config", args->config, "scenario YAML for every run");
+  cmd->add_option("--config", args->config,
+                  "scenario YAML for every run, or a shipped scenario by name (default, paper)");
   cmd->add_option("--set", args->sets, "override one scenario key, KEY=VALUE (repeatable)");
   cmd->add_option("--sweep", args->sweep,
                   "KEY=v1,v2,...: one batch per value in DIR/sweep-<value>/, reports side by side");
@@ -209,8 +213,9 @@ Action addBatchCommand(CLI::App& app) {
                   "wall seconds before a run is killed and recorded as failed (0: 120 + 20 x "
                   "duration)")
       ->capture_default_str();
-  cmd->add_option("--out", o.out_dir, "output directory (runs.jsonl, report.md, runs/run-<i>/)")
-      ->required();
+  cmd->add_option("--out", o.out_dir,
+                  "output directory (runs.jsonl, report.md, runs/run-<i>/); default "
+                  "out/batch-<seed>");
   cmd->add_flag("!--no-progress", args->progress, "no progress on stderr");
   return [args] { return execute(*args); };
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/option_suggestion.h"
 
 namespace standoff::app {
 
@@ -33,8 +34,9 @@ int standoffMain(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    // One line naming the option, as the contract asks, instead of CLI11's usage dump.
-    printError(e.what());
+    // One line naming the option, as the contract asks, instead of CLI11's usage dump; a
+    // mistyped option gets the one it most likely meant.
+    printError(e.what() + suggestionFor(app, argc, argv));
     return kExitBadInput;
   }
   try {

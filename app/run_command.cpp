@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/scenario_name.h"
 #include "app/video_renderer.h"
 #include "cosim/chase.h"
 #include "cosim/interrupt.h"
@@ -62,7 +63,15 @@ int execute(RunArgs& a) {
     const auto seed = cosim::parseSeedText(a.seed);
     if (!seed) throw cosim::InputError(cosim::seedTextProblem("--seed", a.seed));
     r.seed = *seed;
-    r.scenario = a.config.empty() ? cosim::Scenario{} : cosim::loadScenario(a.config);
+    if (!a.config.empty()) {
+      std::string path;
+      try {
+        path = resolveScenarioArgument(a.config, "--config");  // a file, or a shipped name
+      } catch (const std::invalid_argument& e) {
+        throw cosim::InputError(e.what());
+      }
+      r.scenario = cosim::loadScenario(path);
+    }
     for (const std::string& s : a.sets) cosim::applyOverride(r.scenario, s);
     if (a.uavs_option->count()) r.scenario.uav.count = a.uavs;
     if (r.out_dir.empty()) r.out_dir = "out/run-" + std::to_string(r.seed);
@@ -118,9 +127,9 @@ Action addRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   cosim::ChaseRequest& r = args->request;
   CLI::App* run = app.add_subcommand("run", "one chase: SUMO drives the target car, UAVs track it");
-  run->add_option("--net", r.net,
+  run->add_option("-n,--net,--net-file", r.net,
                   "SUMO network (.net.xml or .net.xml.gz); default: the bundled urban network");
-  run->add_option("--sumocfg", r.sumocfg,
+  run->add_option("-c,--sumocfg,--configuration-file", r.sumocfg,
                   "SUMO configuration (network + routes); its routes are the background traffic");
   run->add_option("--osm", r.osm,
                   "OpenStreetMap file, converted with netconvert (cached in the output dir)");
@@ -146,7 +155,8 @@ Action addRunCommand(CLI::App& app) {
   args->uavs_option =
       run->add_option("--uavs", args->uavs, "team size (>= 2), default from the scenario (2)");
   run->add_option("--config", args->config,
-                  "scenario YAML (see config/); default: Table 1 with hard actuator limits");
+                  "scenario YAML, or a shipped scenario by name (default, paper); default: Table 1 "
+                  "with hard actuator limits");
   run->add_option("--set", args->sets, "override one scenario key, KEY=VALUE (repeatable)");
   run->add_flag(
       "--help-scenario", args->help_scenario,
