@@ -123,8 +123,8 @@ void drawPanel(cv::Mat& image, const BoxPanel& panel, const cv::Rect& area) {
   for (const BoxSeries& s : panel.series)
     if (!s.values.empty()) drawn.push_back(&s);
   if (drawn.empty()) {
-    centredText(image, "no successful runs", {area.x + area.width / 2, area.y + area.height / 2},
-                kLabelScale);
+    centredText(image, "no value (no finished run measured it)",
+                {area.x + area.width / 2, area.y + area.height / 2}, kLabelScale);
     return;
   }
   const int spacing = area.width / static_cast<int>(drawn.size() + 1);
@@ -161,6 +161,28 @@ BoxStatistics boxStatistics(std::vector<double> values) {
   return b;
 }
 
+// What the marks mean, along the bottom edge: the median line, the mean triangle, an outlier.
+void drawKey(cv::Mat& image) {
+  const int y = image.rows - 14;
+  int x = 90;
+  auto label = [&](const std::string& text) {
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(text, kFont, kTickScale, 1, &baseline);
+    cv::putText(image, text, {x, y + size.height / 2}, kFont, kTickScale, kBlack, 1, cv::LINE_AA);
+    x += size.width + 28;
+  };
+  cv::line(image, {x, y}, {x + 22, y}, kMedian, 2, cv::LINE_AA);
+  x += 28;
+  label("median");
+  const cv::Point triangle[3] = {{x + 5, y - 5}, {x, y + 4}, {x + 10, y + 4}};
+  cv::fillConvexPoly(image, triangle, 3, kMean, cv::LINE_AA);
+  x += 16;
+  label("mean");
+  cv::circle(image, {x + 4, y}, 3, kBlack, 1, cv::LINE_AA);
+  x += 14;
+  label("outlier (beyond 1.5 x the box's height); box: quartiles; whiskers: the rest");
+}
+
 void writeBoxPlots(const std::string& title, const std::vector<BoxPanel>& panels,
                    const std::string& png_path) {
   const int panel_width = 495, height = 440;
@@ -171,6 +193,7 @@ void writeBoxPlots(const std::string& title, const std::vector<BoxPanel>& panels
     const cv::Rect area(panel_width * i + 90, 45, panel_width - 110, height - 45 - 45);
     drawPanel(image, panels[i], area);
   }
+  drawKey(image);
   bool written = false;
   try {
     written = cv::imwrite(png_path, image);

@@ -18,7 +18,7 @@ struct BoxSeries {
 
 struct BoxPanel {
   std::string y_label;
-  std::vector<BoxSeries> series;  // empty series are drawn as "no successful runs"
+  std::vector<BoxSeries> series;  // empty series are drawn as "no value"
 };
 
 // The numbers a box is drawn from.

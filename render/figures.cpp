@@ -12,9 +12,14 @@
 namespace standoff::render {
 
 const std::vector<std::string>& figureFileNames() {
-  static const std::vector<std::string> names = {
-      "target_velocity.png",   "trajectories.png",     "relative_trajectories.png",
-      "standoff_distance.png", "phase_difference.png", "controls.png"};
+  // Each as a bitmap and as vector PDF (for papers).
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all;
+    for (const char* stem : {"target_velocity", "trajectories", "relative_trajectories",
+                             "standoff_distance", "phase_difference", "controls"})
+      for (const char* ext : {".png", ".pdf"}) all.push_back(std::string(stem) + ext);
+    return all;
+  }();
   return names;
 }
 

@@ -5,7 +5,7 @@
 
 namespace standoff::render {
 
-// The PNG files figures.py writes into OUT_DIR.
+// The files figures.py writes into OUT_DIR: each figure as PNG and as PDF.
 const std::vector<std::string>& figureFileNames();
 
 // Path of figures.py: $STANDOFF_FIGURES_SCRIPT when set, else share/standoff/figures.py.
