@@ -185,12 +185,12 @@ void drawKey(cv::Mat& image) {
 
 void writeBoxPlots(const std::string& title, const std::vector<BoxPanel>& panels,
                    const std::string& png_path) {
-  const int panel_width = 495, height = 440;
+  const int panel_width = 495, height = 462;  // the key along the bottom: 22 px
   const int n = std::max<int>(1, static_cast<int>(panels.size()));
   cv::Mat image(height, panel_width * n, CV_8UC3, kWhite);
   centredText(image, title, {image.cols / 2, 20}, kTitleScale);
   for (int i = 0; i < static_cast<int>(panels.size()); ++i) {
-    const cv::Rect area(panel_width * i + 90, 45, panel_width - 110, height - 45 - 45);
+    const cv::Rect area(panel_width * i + 90, 45, panel_width - 110, height - 45 - 67);
     drawPanel(image, panels[i], area);
   }
   drawKey(image);

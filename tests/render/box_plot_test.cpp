@@ -48,7 +48,14 @@ TEST(BoxPlot, WritesAPngWithTheBoxesDrawn) {
   const cv::Mat image = cv::imread(png.string());
   ASSERT_FALSE(image.empty());
   EXPECT_EQ(image.cols, 2 * 495);
-  EXPECT_EQ(image.rows, 440);
+  EXPECT_EQ(image.rows, 462);
+  // The key: the mean's green triangle along the bottom edge, left of the first panel's middle.
+  const cv::Vec3b mean_green(44, 160, 44);
+  int key = 0;
+  for (int y = image.rows - 24; y < image.rows; ++y)
+    for (int x = 0; x < image.cols / 2; ++x)
+      if (cv::norm(image.at<cv::Vec3b>(y, x), mean_green) < 3) ++key;
+  EXPECT_GT(key, 10);
   // The NMPC box is filled with its colour at 40 % over white, somewhere in the left panel.
   const cv::Vec3b fill(0.4 * 180 + 153, 0.4 * 119 + 153, 0.4 * 31 + 153);
   int filled = 0;
