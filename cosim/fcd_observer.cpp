@@ -5,32 +5,10 @@
 
 #include "cosim/team.h"
 #include "guidance/uav_model.h"
+#include "sumo_net/xml_text.h"
 
 namespace standoff::cosim {
 namespace {
-
-std::string xmlEscaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 // Navigational degrees in [0, 360): 0 = north, clockwise, from radians off the x axis.
 double compassDegrees(double heading_rad) {
@@ -42,7 +20,7 @@ double compassDegrees(double heading_rad) {
 }  // namespace
 
 FcdObserver::FcdObserver(std::ostream& out, std::string target_id, double sumo_time_at_start)
-    : out_(out), target_id_(xmlEscaped(target_id)), t0_(sumo_time_at_start) {
+    : out_(out), target_id_(sumo_net::xmlEscaped(target_id)), t0_(sumo_time_at_start) {
   out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
           "<fcd-export xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
           "xsi:noNamespaceSchemaLocation=\"http://sumo.dlr.de/xsd/fcd_file.xsd\">\n";

@@ -103,12 +103,14 @@ class GridFile {
   std::string xml_;
 };
 
-void BM_ReadNetwork(benchmark::State& state) {
+// Reads the size's network every iteration, building the road map from it too when asked.
+void readNetwork(benchmark::State& state, bool build_road_map) {
   const GridFile file(static_cast<int>(state.range(0)));
   size_t edges = 0;
   for (auto _ : state) {
     const RoadNetwork net = loadRoadNetwork(file.path());
     edges = net.edges.size();
+    if (build_road_map) benchmark::DoNotOptimize(buildRoadMap(net).laneCount());
     benchmark::DoNotOptimize(edges);
   }
   state.SetComplexityN(static_cast<int64_t>(file.bytes()));
@@ -116,35 +118,17 @@ void BM_ReadNetwork(benchmark::State& state) {
   state.counters["file_MB"] = static_cast<double>(file.bytes()) / 1e6;
   state.counters["peak_rss_MiB"] = peakRssMiB();
 }
-BENCHMARK(BM_ReadNetwork)
-    ->Arg(10)
-    ->Arg(20)
-    ->Arg(40)
-    ->Arg(60)
-    ->Unit(benchmark::kMillisecond)
-    ->Complexity(benchmark::oN);
 
-void BM_ReadNetworkAndBuildRoadMap(benchmark::State& state) {
-  const GridFile file(static_cast<int>(state.range(0)));
-  size_t edges = 0;
-  for (auto _ : state) {
-    const RoadNetwork net = loadRoadNetwork(file.path());
-    const tracking::RoadMap map = buildRoadMap(net);
-    edges = net.edges.size();
-    benchmark::DoNotOptimize(map.laneCount());
-  }
-  state.SetComplexityN(static_cast<int64_t>(file.bytes()));
-  state.counters["edges"] = static_cast<double>(edges);
-  state.counters["file_MB"] = static_cast<double>(file.bytes()) / 1e6;
-  state.counters["peak_rss_MiB"] = peakRssMiB();
+// 10 x 10 to 60 x 60 junctions, in increasing order (peak_rss_MiB is the running peak).
+void gridSizes(benchmark::internal::Benchmark* b) {
+  b->Arg(10)->Arg(20)->Arg(40)->Arg(60)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN);
 }
-BENCHMARK(BM_ReadNetworkAndBuildRoadMap)
-    ->Arg(10)
-    ->Arg(20)
-    ->Arg(40)
-    ->Arg(60)
-    ->Unit(benchmark::kMillisecond)
-    ->Complexity(benchmark::oN);
+
+void BM_ReadNetwork(benchmark::State& state) { readNetwork(state, false); }
+BENCHMARK(BM_ReadNetwork)->Apply(gridSizes);
+
+void BM_ReadNetworkAndBuildRoadMap(benchmark::State& state) { readNetwork(state, true); }
+BENCHMARK(BM_ReadNetworkAndBuildRoadMap)->Apply(gridSizes);
 
 }  // namespace
 }  // namespace standoff::sumo_net
