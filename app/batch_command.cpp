@@ -39,7 +39,8 @@ struct BatchArgs {
   std::string shard = "0/1";
   std::string seed = "1";
   std::string sweep;
-  std::string net, sumocfg, config, guidance = "both";
+  std::string net, sumocfg, osm, trajectory, config, guidance = "both";
+  std::vector<std::string> osm_typemaps;
   std::vector<std::string> sets;
   int uavs = 0;
   bool progress = true;
@@ -117,6 +118,14 @@ int execute(BatchArgs& a) {
   o.run_args.clear();
   if (!a.net.empty()) o.run_args.insert(o.run_args.end(), {"--net", a.net});
   if (!a.sumocfg.empty()) o.run_args.insert(o.run_args.end(), {"--sumocfg", a.sumocfg});
+  if (!a.trajectory.empty()) o.run_args.insert(o.run_args.end(), {"--trajectory", a.trajectory});
+  if (!a.osm.empty()) {
+    o.run_args.insert(o.run_args.end(), {"--osm", a.osm});
+    for (const std::string& t : a.osm_typemaps)
+      o.run_args.insert(o.run_args.end(), {"--osm-typemap", t});
+    // One conversion for the whole batch: every run finds the network in the shared cache.
+    o.run_args.insert(o.run_args.end(), {"--osm-cache", o.out_dir + "/osm-cache"});
+  }
   if (!a.config.empty()) o.run_args.insert(o.run_args.end(), {"--config", a.config});
   o.run_args.insert(o.run_args.end(), {"--guidance", a.guidance});
   if (a.uavs > 0) o.run_args.insert(o.run_args.end(), {"--uavs", std::to_string(a.uavs)});
@@ -194,6 +203,12 @@ Action addBatchCommand(CLI::App& app) {
                   "SUMO network (default: the bundled urban network)");
   cmd->add_option("-c,--sumocfg,--configuration-file", args->sumocfg,
                   "SUMO configuration; its routes are the background traffic");
+  cmd->add_option("--osm", args->osm,
+                  "OpenStreetMap file, converted once with netconvert (cached in DIR/osm-cache)");
+  cmd->add_option("--osm-typemap", args->osm_typemaps,
+                  "extra netconvert typemap for --osm (repeatable)");
+  cmd->add_option("--trajectory", args->trajectory,
+                  "replay this recorded target trajectory in every run (each with its own seed)");
   cmd->add_option("--runs", o.runs, "number of runs of the whole batch (all shards)")->required();
   cmd->add_option("--seed", args->seed, "batch seed; run i's seed is derived from (seed, i)")
       ->type_name("UINT64")

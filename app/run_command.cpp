@@ -177,6 +177,7 @@ Action addRunCommand(CLI::App& app) {
                 "only check the options, the scenario and the input files, then exit (0 = valid)");
   // Internal (standoff batch's first run, its preflight); not in --help.
   run->add_flag("--batch-first-run", r.traffic_start_is_input)->group("");
+  run->add_option("--osm-cache", r.osm_cache_dir)->group("");  // internal: standoff batch's cache
   return [args] { return execute(*args); };
 }
 

@@ -387,7 +387,7 @@ void drawFigures(const ChaseRequest& r, const RunFolder& folder, nlohmann::json&
 nlohmann::json runChase(const ChaseRequest& r) {
   Timing timing;
   const Scenario& s = r.scenario;
-  PreparedChase p = prepareChase(r, "");
+  PreparedChase p = prepareChase(r, r.osm_cache_dir);
   ResolvedInputs& in = p.inputs;
   RunFolder folder(r.out_dir);
   const fs::path sumo_dir = startSumoFolder(r, in, folder);

@@ -36,6 +36,9 @@ struct ChaseRequest {
   // SUMO's failures while the traffic starts (load, warm-up, the target's departure) count as
   // bad input (exit 2), as under --check: standoff batch's first run doubles as its preflight.
   bool traffic_start_is_input = false;
+  // Where an --osm conversion is cached (empty: DIR/sumo); standoff batch shares one cache among
+  // its runs, so the network is converted once.
+  std::string osm_cache_dir;
   // Draws the video and the figures (the app plugs in render/); needed only when they are asked
   // for.
   Renderer renderer;

@@ -162,6 +162,34 @@ TEST(RunE2E, TrajectoryReplayTracksTheRecordedTarget) {
   EXPECT_LT(s["guidance"]["nmpc"]["target_rmse_m"].get<double>(), 50);
 }
 
+TEST(RunE2E, ABatchReplaysOneTrajectoryUnderEachRunsOwnNoise) {
+  const auto rows = record::readTimeseries(bundledRun() + "/timeseries.csv");
+  std::string csv = "t,x,y\n";
+  for (const auto& r : rows)
+    if (r.guidance == "nmpc" && r.uav == 0)
+      csv += record::formatShortest(r.t) + "," + record::formatShortest(r.target_x) + "," +
+             record::formatShortest(r.target_y) + "\n";
+  const std::string d = freshDir("batch_trajectory");
+  writeFile(d + "/drive.csv", csv);
+  const CliResult r = runStandoff(
+      "batch --runs 2 --duration 60 --guidance nmpc --no-progress "
+      "--set control.warmup_s=20 --trajectory " +
+      d + "/drive.csv --out " + d + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream log(d + "/out/runs.jsonl");
+  std::vector<nlohmann::json> runs;
+  for (std::string line; std::getline(log, line);) runs.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(runs.size(), 2u);
+  for (const auto& run : runs) {
+    EXPECT_EQ(run["status"], "ok");
+    EXPECT_EQ(run["target"]["source"], "trajectory");
+  }
+  // The same drive, different radar noise.
+  EXPECT_EQ(runs[0]["target"]["route_length_m"], runs[1]["target"]["route_length_m"]);
+  EXPECT_NE(runs[0]["guidance"]["nmpc"]["target_rmse_m"],
+            runs[1]["guidance"]["nmpc"]["target_rmse_m"]);
+}
+
 TEST(RunE2E, SumocfgWithTargetFollowsTheUsersVehicle) {
   const std::string d = freshDir("sumocfg");
   const std::string run = bundledRun();

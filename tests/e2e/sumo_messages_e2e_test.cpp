@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -297,6 +298,25 @@ TEST_F(SumoMessages, RacewayMapRunsWithATypemapThatKeepsRaceways) {
     cached |= entry.path().filename().string().rfind("osm-", 0) == 0 &&
               entry.path().string().find(".net.xml.gz") != std::string::npos;
   EXPECT_TRUE(cached);
+}
+
+TEST_F(SumoMessages, ABatchOnAnOsmMapConvertsItOnceForAllItsRuns) {
+  const std::string osm = file("race.osm", kRacewayOsm);
+  const std::string typemap = file("raceway.typ.xml", kRacewayTypemap);
+  const CliResult r = runStandoff("batch --osm " + osm + " --osm-typemap " + typemap +
+                                  " --runs 3 --jobs 2 --duration 20 --guidance lvfg --set "
+                                  "traffic.period_s=0 --no-progress --out " +
+                                  out());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream log(out() + "/runs.jsonl");
+  int ok = 0;
+  for (std::string line; std::getline(log, line);)
+    ok += nlohmann::json::parse(line)["status"] == "ok";
+  EXPECT_EQ(ok, 3);
+  int networks = 0;
+  for (const auto& entry : fs::directory_iterator(out() + "/osm-cache"))
+    networks += entry.path().string().find(".net.xml.gz") != std::string::npos;
+  EXPECT_EQ(networks, 1);
 }
 
 TEST_F(SumoMessages, CheckWithOsmCreatesNothingOnDisk) {
