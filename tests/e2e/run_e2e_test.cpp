@@ -142,16 +142,22 @@ TEST(RunE2E, DifferentSeedGivesADifferentDrive) {
             readJson(bundledRun() + "/summary.json")["target"]["route_length_m"]);
 }
 
-TEST(RunE2E, TrajectoryReplayTracksTheRecordedTarget) {
-  // Replay the target truth recorded by the SUMO run.
+// The target truth recorded by the bundled SUMO run, as a trajectory CSV (t,x,y) in dir.
+std::string recordedDrive(const std::string& dir) {
   const auto rows = record::readTimeseries(bundledRun() + "/timeseries.csv");
   std::string csv = "t,x,y\n";
   for (const auto& r : rows)
     if (r.guidance == "nmpc" && r.uav == 0)
       csv += record::formatShortest(r.t) + "," + record::formatShortest(r.target_x) + "," +
              record::formatShortest(r.target_y) + "\n";
+  writeFile(dir + "/drive.csv", csv);
+  return dir + "/drive.csv";
+}
+
+TEST(RunE2E, TrajectoryReplayTracksTheRecordedTarget) {
+  // Replay the target truth recorded by the SUMO run.
   const std::string d = freshDir("trajectory");
-  writeFile(d + "/drive.csv", csv);
+  recordedDrive(d);
   const CliResult r =
       runStandoff("run --no-progress --duration 80 --set control.warmup_s=30 --trajectory " + d +
                   "/drive.csv --out " + d + "/out");
@@ -163,14 +169,8 @@ TEST(RunE2E, TrajectoryReplayTracksTheRecordedTarget) {
 }
 
 TEST(RunE2E, ABatchReplaysOneTrajectoryUnderEachRunsOwnNoise) {
-  const auto rows = record::readTimeseries(bundledRun() + "/timeseries.csv");
-  std::string csv = "t,x,y\n";
-  for (const auto& r : rows)
-    if (r.guidance == "nmpc" && r.uav == 0)
-      csv += record::formatShortest(r.t) + "," + record::formatShortest(r.target_x) + "," +
-             record::formatShortest(r.target_y) + "\n";
   const std::string d = freshDir("batch_trajectory");
-  writeFile(d + "/drive.csv", csv);
+  recordedDrive(d);
   const CliResult r = runStandoff(
       "batch --runs 2 --duration 60 --guidance nmpc --no-progress "
       "--set control.warmup_s=20 --trajectory " +
