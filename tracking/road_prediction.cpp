@@ -20,12 +20,7 @@ int likelySuccessor(const RoadMap& map, const RoadHypotheses& hypotheses, int la
     if (w > best_weight) best = next, best_weight = w;
   }
   if (best >= 0) return best;
-  double best_turn = 1e9;
-  for (int next : from.successors) {
-    const double turn = std::abs(turnAngle(map, lane, next));
-    if (turn < best_turn) best = next, best_turn = turn;
-  }
-  return best;
+  return straightestSuccessor(map, lane, static_cast<int>(from.successors.size()));
 }
 
 int successorWeights(const RoadMap& map, const RoadHypotheses& hypotheses, int lane,
@@ -77,6 +72,11 @@ bool mustWait(const RoadSignals* signals, const RoadPredictionOptions& options, 
   if (!stops) return false;
   *go_at = signals->nextGo(lane, next, t);
   return true;
+}
+
+// A branch standing at the end of `lane` until go_at, then entering `next`.
+Branch waitingAtLine(const RoadMap& map, int lane, double weight, double go_at, int next) {
+  return {lane, map.lane(lane).length_m, 0, 0, weight, go_at, next};
 }
 
 // A car stopped at chase time t before the light `ahead`: when it may pull away (after green
@@ -135,8 +135,7 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
   // in front of a known light waits for green and for the queue ahead of it (at the line, when
   // its hypothesis has crossed into the junction ahead of it: lightAhead).
   if (signals && (start.stopped || start.v < options.queue_speed_mps)) {
-    const LightAhead ahead =
-        lightAhead(map, *signals, start.lane, start.s, options.turn_sigma_rad);
+    const LightAhead ahead = lightAhead(map, *signals, start.lane, start.s);
     const double go_at = stoppedGoAt(signals, options, ahead, start.t_s);
     if (go_at < kNever) {
       Branch& br = branches[0];
@@ -175,14 +174,14 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
             spawn.launching = br.launching;
             double go_at = 0;
             if (mustWait(signals, options, br.lane, next[i], t, br.v, &go_at))
-              spawn = {br.lane, length, 0, 0, spawn.weight, go_at, next[i]};
+              spawn = waitingAtLine(map, br.lane, spawn.weight, go_at, next[i]);
             branches[count++] = spawn;
             spawned += weight[i];
           }
           br.weight *= 1.0 - spawned;
           double go_at = 0;
           if (mustWait(signals, options, br.lane, next[best], t, br.v, &go_at)) {
-            br = {br.lane, length, 0, 0, br.weight, go_at, next[best]};
+            br = waitingAtLine(map, br.lane, br.weight, go_at, next[best]);
             break;
           }
           br.s -= length;

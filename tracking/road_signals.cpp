@@ -128,7 +128,7 @@ double RoadSignals::nextGo(int from, int next, double t) const {
 }
 
 LightAhead lightAhead(const RoadMap& map, const RoadSignals& signals, int lane, double s,
-                      double turn_sigma_rad, double near_line_m) {
+                      double near_line_m) {
   LightAhead ahead;
   const RoadLane& on = map.lane(lane);
   if (on.internal) {
@@ -138,14 +138,9 @@ LightAhead lightAhead(const RoadMap& map, const RoadSignals& signals, int lane, 
     return {from, lane, std::max(0.0, -s)};
   }
   if (!signals.controlsLaneEnd(lane)) return ahead;
-  int next[kMaxTurnSuccessors];
-  double weight[kMaxTurnSuccessors];
-  const int n = turnPrior(map, lane, turn_sigma_rad, kMaxTurnSuccessors, next, weight);
-  if (n == 0) return ahead;
-  int best = 0;
-  for (int i = 1; i < n; ++i)
-    if (weight[i] > weight[best]) best = i;
-  return {lane, next[best], std::max(0.0, on.length_m - s)};
+  const int toward = straightestSuccessor(map, lane, kMaxTurnSuccessors);
+  if (toward < 0) return ahead;
+  return {lane, toward, std::max(0.0, on.length_m - s)};
 }
 
 }  // namespace standoff::tracking

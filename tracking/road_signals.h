@@ -86,16 +86,16 @@ class RoadSignals {
 };
 
 // The light in front of a car at arc position s of `lane`: the lane whose end it waits at, the
-// successor it heads for (the likeliest by the turn prior, turn_prior.h) and the distance to the
-// line; lane = -1 when no known program controls it. A car whose estimate has crossed into a
-// junction's internal lane by less than near_line_m (the filter lags a braking car, and radar
-// returns do not place it to better than ~10 m along the road) counts as waiting at the line of
-// the way into that lane. Allocates nothing.
+// successor it heads for (the straightest, the turn prior's likeliest: turn_prior.h) and the
+// distance to the line; lane = -1 when no known program controls it. A car whose estimate has
+// crossed into a junction's internal lane by less than near_line_m (the filter lags a braking car,
+// and radar returns do not place it to better than ~10 m along the road) counts as waiting at the
+// line of the way into that lane. Allocates nothing.
 struct LightAhead {
   int lane = -1, toward = -1;
   double to_line_m = 0;
 };
 LightAhead lightAhead(const RoadMap& map, const RoadSignals& signals, int lane, double s,
-                      double turn_sigma_rad, double near_line_m = 10.0);
+                      double near_line_m = 10.0);
 
 }  // namespace standoff::tracking

@@ -162,10 +162,9 @@ RoadTracker::RoadTracker(std::shared_ptr<const RoadMap> map, const RoadTrackerOp
 
 double RoadTracker::stopToMoveProbability(const RoadHypothesis& h) const {
   if (!signals_) return -1;
-  const LightAhead ahead =
-      lightAhead(*map_, *signals_, h.lane, h.model[kStopped].x(0), options_.turn_sigma_rad);
+  const LightAhead ahead = lightAhead(*map_, *signals_, h.lane, h.model[kStopped].x(0));
   if (ahead.lane < 0) return -1;
-  const SignalState state = signals_->state(ahead.lane, ahead.toward, time_s_);
+  const SignalState state = signals_->state(ahead.lane, ahead.toward, chaseTime());
   switch (state.aspect) {
     case SignalAspect::Stop:
     case SignalAspect::Yellow:
@@ -187,8 +186,7 @@ double RoadTracker::lateralVariance(int lane) const {
 
 bool RoadTracker::step(const std::optional<Measurement>& z, const Eigen::Vector2d& uav_pos,
                        const Eigen::Matrix2d& R) {
-  // The chase clock, for the traffic lights: one step per period from time 0.
-  time_s_ = static_cast<double>(steps_++) * options_.off_road.Ts;
+  ++steps_;  // the chase clock, for the traffic lights
   const bool valid = z.has_value() && allFinite(*z, uav_pos, R);
   if (!off_road_.initialised()) {
     if (!valid || off_road_.update(*z, uav_pos, R) != UpdateStatus::Initialised) return false;
@@ -500,7 +498,7 @@ void RoadTracker::predictPositions(const TargetVector& x,
   start.a = Eigen::Vector2d(x(kPosX + 2), x(kPosY + 2)).dot(pose.tangent);
   start.offset = p - pose.position;
   start.stopped = h.probability[kStopped] > 0.5;
-  start.t_s = time_s_;
+  start.t_s = chaseTime();
   predictAlongRoad(*map_, hypotheses_, signals_.get(), start, prediction_, positions);
 }
 

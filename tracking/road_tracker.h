@@ -39,6 +39,7 @@
 // branch) is not fused: the result is the mixture of the fused track and the disagreeing ones.
 //
 // step(), fuse() and predictPositions() allocate nothing.
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <string>
@@ -146,6 +147,10 @@ class RoadTracker : public TargetTracker {
   // The stopped-to-moving probability of h this period by the light in front of it; -1 for the
   // models' default (no light known).
   double stopToMoveProbability(const RoadHypothesis& h) const;
+  // Chase time of the current period: step() is called once per period from time 0.
+  double chaseTime() const {
+    return static_cast<double>(std::max(0LL, steps_ - 1)) * options_.off_road.Ts;
+  }
   // The lane direction across which the common lateral error lies, and its variance (0 when
   // the track is not on the road).
   double commonLateral(Eigen::Vector2d& normal) const;
@@ -158,8 +163,7 @@ class RoadTracker : public TargetTracker {
   Ekf off_road_;
   RoadHypotheses hypotheses_;
   double road_probability_ = 0;
-  long long steps_ = 0;
-  double time_s_ = 0;  // chase time of the current period
+  long long steps_ = 0;  // step() calls so far: the chase clock (chaseTime())
   Track road_track_, local_track_;
   std::vector<Track> partners_;
   mutable std::vector<Track> fusion_scratch_;  // partners without the common lateral error

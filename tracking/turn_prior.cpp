@@ -28,6 +28,18 @@ double turnAngle(const RoadMap& map, int from, int next) {
   return wrapAngle(headingOf(map.pointAt(lane, map.lane(lane).length_m).tangent) - heading);
 }
 
+int straightestSuccessor(const RoadMap& map, int lane, int max) {
+  const RoadLane& from = map.lane(lane);
+  const int n = std::min<int>(max, static_cast<int>(from.successors.size()));
+  int best = -1;
+  double best_turn = 1e9;
+  for (int i = 0; i < n; ++i) {
+    const double turn = std::abs(turnAngle(map, lane, from.successors[i]));
+    if (turn < best_turn) best = from.successors[i], best_turn = turn;
+  }
+  return best;
+}
+
 int turnPrior(const RoadMap& map, int lane, double turn_sigma_rad, int max, int* next,
               double* weight) {
   const RoadLane& from = map.lane(lane);

@@ -27,6 +27,10 @@ inline constexpr int kMaxTurnSuccessors = 8;
 // branches again or ends, the end of the last lane reached).
 double turnAngle(const RoadMap& map, int from, int next);
 
+// Of the first min(max, successors) successors of `lane`, the one the least heading change
+// leads to (the prior's heaviest, whatever its width); -1 at a dead end.
+int straightestSuccessor(const RoadMap& map, int lane, int max);
+
 // Writes the first min(max, successors) successors of `lane` and their prior probabilities
 // (summing to 1); returns the count (0 at a dead end). Allocates nothing.
 int turnPrior(const RoadMap& map, int lane, double turn_sigma_rad, int max, int* next,
