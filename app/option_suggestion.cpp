@@ -1,7 +1,6 @@
 #include "app/option_suggestion.h"
 
 #include <algorithm>
-#include <cstring>
 
 namespace standoff::app {
 
@@ -23,11 +22,11 @@ int editDistance(const std::string& a, const std::string& b) {
   return one[b.size()];
 }
 
-std::string closestOption(const std::string& typed, const std::vector<std::string>& names) {
+std::string closestName(const std::string& typed, const std::vector<std::string>& names,
+                        int max_edits) {
   if (std::find(names.begin(), names.end(), typed) != names.end()) return "";
-  const int allowed = std::max<int>(1, static_cast<int>(typed.size()) / 4);
   std::string best;
-  int best_distance = allowed + 1;
+  int best_distance = max_edits + 1;
   for (const std::string& name : names) {
     const int d = editDistance(typed, name);
     if (d < best_distance) best = name, best_distance = d;
@@ -48,9 +47,10 @@ std::string suggestionFor(const CLI::App& command, int argc, char** argv) {
     std::vector<std::string> commands;
     for (const CLI::App* sub : command.get_subcommands([](const CLI::App*) { return true; }))
       commands.push_back(sub->get_name());
-    const int allowed = std::max<int>(1, static_cast<int>(std::strlen(argv[1])) / 3);
-    for (const std::string& name : commands)
-      if (editDistance(argv[1], name) <= allowed) return " (did you mean " + name + "?)";
+    const std::string typed = argv[1];
+    const std::string near =
+        closestName(typed, commands, std::max<int>(1, static_cast<int>(typed.size()) / 3));
+    if (!near.empty()) return " (did you mean " + near + "?)";
   }
   std::vector<std::string> names;
   for (const CLI::Option* option : scope->get_options())
@@ -59,7 +59,8 @@ std::string suggestionFor(const CLI::App& command, int argc, char** argv) {
     std::string arg = argv[i];
     if (arg.rfind("--", 0) != 0 || arg.size() < 3) continue;
     arg = arg.substr(0, arg.find('='));
-    const std::string near = closestOption(arg, names);
+    const std::string near =
+        closestName(arg, names, std::max<int>(1, static_cast<int>(arg.size()) / 4));
     if (!near.empty()) return " (did you mean " + near + "?)";
   }
   return "";

@@ -258,8 +258,10 @@ BatchResult runBatch(const BatchOptions& o, const ProgressCallback& progress,
   // before its verdict are recorded once it has come. With nothing left to run, `run --check`.
   const int first_run = todo.empty() ? -1 : todo.front();
   bool verdict_pending = first_run >= 0;
-  if (!verdict_pending) preflight(o, exe);
-  if (!verdict_pending) writeIdentity(o);
+  if (!verdict_pending) {
+    preflight(o, exe);
+    writeIdentity(o);
+  }
 
   const Clock::time_point session_start = Clock::now();
   std::list<Worker> workers;

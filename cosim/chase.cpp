@@ -334,13 +334,18 @@ std::unique_ptr<TrafficSource> startTraffic(const ChaseRequest& r, ResolvedInput
   return source;
 }
 
+// The SUMO step the traffic ran at: a TraCI server's own, else control.sumo_step_s (or the
+// configuration's).
+double sumoStepLength(const ResolvedInputs& in) {
+  return in.server_step_s > 0 ? in.server_step_s : in.sumo_step_s;
+}
+
 // DIR/sumo/run.sumocfg and the target's route: plain `sumo -c` replays the traffic.
 void writeReplay(const ChaseRequest& r, const ResolvedInputs& in, const TrafficSource& source,
                  const fs::path& sumo_dir, const std::vector<std::string>& generated_routes,
                  double sumo_end) {
   if (source.sourceName() == "trajectory" || in.net_path.empty()) return;
-  // A TraCI server ran at its own step, not the configuration's or control.sumo_step_s.
-  const double step_s = in.server_step_s > 0 ? in.server_step_s : in.sumo_step_s;
+  const double step_s = sumoStepLength(in);
   ReplaySpec replay{in.net_path,
                     in.user_additionals,
                     in.user_routes,
@@ -424,9 +429,7 @@ nlohmann::json runChase(const ChaseRequest& r) {
   MetricsObserver measured(s, teams.size());
   RecordObserver record(r, ts, video.get());
   // SUMO's own --fcd-output labels the state after a step with that step's start.
-  const double sumo_step_s = source->sourceName() == "trajectory" ? 0.0
-                             : in.server_step_s > 0               ? in.server_step_s
-                                                                  : in.sumo_step_s;
+  const double sumo_step_s = source->sourceName() == "trajectory" ? 0.0 : sumoStepLength(in);
   FcdObserver fcd(fcd_file, source->targetId(), source->targetDepartTime() - sumo_step_s);
   DriveObserver drive;
   ChaseLoopResult loop;
