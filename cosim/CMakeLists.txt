@@ -12,6 +12,7 @@ add_library(cosim STATIC
   chase_loop.cpp
   fault_metrics.cpp
   fcd_observer.cpp
+  geo_tracks_observer.cpp
   fused_track_sampler.cpp
   interrupt.cpp
   law_registry.cpp

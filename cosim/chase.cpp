@@ -19,6 +19,7 @@
 #include "cosim/drive_stats.h"
 #include "cosim/fault_metrics.h"
 #include "cosim/fcd_observer.h"
+#include "cosim/geo_tracks_observer.h"
 #include "cosim/interrupt.h"
 #include "cosim/metrics.h"
 #include "cosim/metrics_observer.h"
@@ -140,8 +141,10 @@ PreparedChase prepareChase(const ChaseRequest& r, const std::string& osm_cache_d
 // The run's record: timeseries.csv rows, and the live video drawn from the same rows.
 class RecordObserver : public ChaseObserver {
  public:
-  RecordObserver(const ChaseRequest& r, std::ostream& ts, LiveVideo* video)
-      : request_(r), ts_(ts), video_(video) {}
+  // geo: the network's projection (null when it has none): the rows get lon/lat columns.
+  RecordObserver(const ChaseRequest& r, std::ostream& ts, LiveVideo* video,
+                 const sumo_net::GeoProjection* geo)
+      : request_(r), ts_(ts), video_(video), geo_(geo) {}
   void onStep(const ChaseStep& step) override {
     const auto t_rows = Clock::now();
     rows_.clear();
@@ -155,9 +158,11 @@ class RecordObserver : public ChaseObserver {
             slotGap(step.truth.position, law.samples[i].position, law.samples[next].position);
         rows_.push_back(makeRow(team.law(), step.truth.t, team.agent(i), law.decisions[i],
                                 step.truth, request_.scenario, gap, law.samples[i].lost));
+        if (geo_) addLonLat(rows_.back(), law.decisions[i].has_estimate);
       }
     }
-    for (const auto& row : rows_) record::writeTimeseriesRow(ts_, row);
+    const record::TimeseriesLayout layout{geo_ != nullptr};
+    for (const auto& row : rows_) record::writeTimeseriesRow(ts_, row, layout);
     if (!ts_) throw OutputError("timeseries.csv: write failed (disk full?)");
     recording_s_ += secondsSince(t_rows);
     if (!video_) return;
@@ -174,9 +179,20 @@ class RecordObserver : public ChaseObserver {
   double recordingSeconds() const { return recording_s_; }
 
  private:
+  void addLonLat(record::TimeseriesRow& row, bool has_estimate) const {
+    const auto put = [this](double x, double y, double& lon, double& lat) {
+      const Eigen::Vector2d g = geo_->lonLat({x, y});
+      lon = g.x(), lat = g.y();
+    };
+    put(row.x, row.y, row.lon, row.lat);
+    put(row.target_x, row.target_y, row.target_lon, row.target_lat);
+    if (has_estimate) put(row.est_x, row.est_y, row.est_lon, row.est_lat);
+  }
+
   const ChaseRequest& request_;
   std::ostream& ts_;
   LiveVideo* video_;
+  const sumo_net::GeoProjection* geo_;
   std::vector<record::TimeseriesRow> rows_;
   double render_s_ = 0;
   double recording_s_ = 0;
@@ -260,6 +276,8 @@ nlohmann::json summaryJson(const ChaseRequest& r, const ResolvedInputs& in,
     const auto& b = in.network->boundary_m;
     net["boundary_m"] = {b[0], b[1], b[2], b[3]};
   }
+  // Whether the run has lon/lat (timeseries.csv's geo columns, tracks.geojson).
+  net["geo_referenced"] = in.geo != nullptr;
   summary["network"] = net;
   summary["target"] = {
       {"id", source.targetId()},
@@ -423,20 +441,26 @@ nlohmann::json runChase(const ChaseRequest& r) {
   std::unique_ptr<LiveVideo> video = startVideo(p, r, folder);
   std::ofstream ts(folder.staged("timeseries.csv"), std::ios::trunc);
   if (!ts) throw OutputError("--out " + r.out_dir + ": cannot write timeseries.csv");
-  record::writeTimeseriesHeader(ts);
+  record::writeTimeseriesHeader(ts, record::TimeseriesLayout{in.geo != nullptr});
   std::ofstream fcd_file(sumo_dir / "fcd.xml", std::ios::trunc);
   if (!fcd_file) throw OutputError("--out " + r.out_dir + ": cannot write sumo/fcd.xml");
   MetricsObserver measured(s, teams.size());
-  RecordObserver record(r, ts, video.get());
+  RecordObserver record(r, ts, video.get(), in.geo.get());
   // SUMO's own --fcd-output labels the state after a step with that step's start.
   const double sumo_step_s = source->sourceName() == "trajectory" ? 0.0 : sumoStepLength(in);
   FcdObserver fcd(fcd_file, source->targetId(), source->targetDepartTime() - sumo_step_s);
   DriveObserver drive;
+  std::optional<GeoTracksObserver> geo_tracks;
+  if (in.geo)
+    geo_tracks.emplace(*in.geo, source->targetId(), s.control.Ts,
+                       static_cast<int>(std::ceil(r.duration_s / s.control.Ts)));
   ChaseLoopResult loop;
   {
     ProgressObserver progress(r.progress, r.duration_s);
     const ChaseLoopOptions options{s.control.Ts, r.duration_s, runInterrupted};
-    loop = runChaseLoop(*source, teams, options, {&measured, &record, &fcd, &drive, &progress});
+    std::vector<ChaseObserver*> observers{&measured, &record, &fcd, &drive, &progress};
+    if (geo_tracks) observers.push_back(&*geo_tracks);
+    loop = runChaseLoop(*source, teams, options, observers);
   }
   fcd.finish();
   fcd_file.close();
@@ -452,6 +476,8 @@ nlohmann::json runChase(const ChaseRequest& r) {
   finishVideo(r, video.get(), timing);
   const auto t_replay = Clock::now();
   writeReplay(r, in, *source, sumo_dir, generated_routes, sumo_end);
+  if (geo_tracks)
+    common::writeFileAtomically(folder.staged("tracks.geojson").string(), geo_tracks->geojson());
   timing.recording += secondsSince(t_replay);
 
   double estimation_s = 0;

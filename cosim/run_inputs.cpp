@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <stdexcept>
 
 #include "cosim/route_vehicles.h"
 #include "cosim/seeds.h"
@@ -199,6 +200,16 @@ void checkRequestOptions(const ChaseRequest& r) {
 
 }  // namespace
 
+void resolveGeoProjection(ResolvedInputs& in) {
+  in.geo.reset();
+  if (!in.network) return;
+  try {
+    in.geo = sumo_net::networkProjection(*in.network);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+}
+
 ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache_dir) {
   checkRequestOptions(r);
   ResolvedInputs in;
@@ -249,6 +260,7 @@ ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache
       throw InputError(e.what());
     }
     checkNetworkCoordinates(*in.network, in.net_path);
+    resolveGeoProjection(in);
     if (r.target.empty() && r.trajectory.empty()) {
       const auto edges = in.network->passengerEdges();
       if (edges.empty())

@@ -9,6 +9,7 @@
 
 #include "cosim/chase.h"
 #include "cosim/traffic_source.h"
+#include "sumo_net/geo_projection.h"
 #include "sumo_net/road_network.h"
 
 namespace standoff::cosim {
@@ -27,6 +28,8 @@ struct ResolvedInputs {
   std::string target_note;      // for the user when the two differ ("" otherwise); not printed here
   double target_depart_s = -1;  // the followed vehicle's declared departure, -1 if unknown
   std::optional<sumo_net::RoadNetwork> network;
+  // The network's projection to lon/lat; null when it is not geo-referenced (or not known).
+  std::shared_ptr<const sumo_net::GeoProjection> geo;
   std::string traci_host;
   int traci_port = 0;
   // With --traci: the server's step length, known once connected (0 before, and without --traci).
@@ -38,6 +41,10 @@ struct ResolvedInputs {
 // An --osm file is converted into osm_cache_dir (default: DIR/sumo, where a rerun into the same
 // DIR finds the conversion again), which is created if needed.
 ResolvedInputs resolveInputs(const ChaseRequest& r, const std::string& osm_cache_dir = "");
+
+// Sets in.geo from in.network; throws InputError when the network claims a projection that
+// PROJ cannot invert (SUMO would refuse to load it too).
+void resolveGeoProjection(ResolvedInputs& in);
 
 // What the traffic source would ask SUMO to load; background trips it generates are written to
 // sumo_dir and their paths appended to generated_routes.

@@ -63,6 +63,7 @@ void loadServerNetwork(const ChaseRequest& r, const ServerFacts& server, Resolve
                      " has no roads open to passenger cars");
   in.net_path = path;
   in.network = std::move(net);
+  resolveGeoProjection(in);
 }
 
 }  // namespace

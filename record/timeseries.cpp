@@ -27,7 +27,10 @@ struct Column {
   std::string TimeseriesRow::*text = nullptr;
   bool required = true;       // contract columns must be present; extras are optional
   bool empty_is_nan = false;  // range_m may be left empty when there was no measurement
+  bool geo = false;           // written only with TimeseriesLayout::geo
 };
+
+bool written(const Column& c, TimeseriesLayout layout) { return !c.geo || layout.geo; }
 
 Column real(const char* name, double TimeseriesRow::*member, bool required = true,
             bool empty_is_nan = false) {
@@ -49,6 +52,11 @@ Column text(const char* name, std::string TimeseriesRow::*member, bool required 
   c.required = required;
   return c;
 }
+Column geo(const char* name, double TimeseriesRow::*member) {
+  Column c = real(name, member, false);
+  c.geo = true;
+  return c;
+}
 Column flag(const char* name, bool TimeseriesRow::*member) {
   Column c{name, Kind::kFlag};
   c.flag = member;
@@ -57,8 +65,8 @@ Column flag(const char* name, bool TimeseriesRow::*member) {
 }
 
 using R = TimeseriesRow;
-const std::array<Column, 32>& columns() {
-  static const std::array<Column, 32> table = {
+const std::array<Column, 38>& columns() {
+  static const std::array<Column, 38> table = {
       text("guidance", &R::guidance),
       real("t", &R::t),
       integer("uav", &R::uav),
@@ -91,6 +99,12 @@ const std::array<Column, 32>& columns() {
       integer("team_n", &R::team_n, false),
       text("partner_age_steps", &R::partner_age_steps, false),
       text("solve_status", &R::solve_status, false),
+      geo("lon", &R::lon),
+      geo("lat", &R::lat),
+      geo("target_lon", &R::target_lon),
+      geo("target_lat", &R::target_lat),
+      geo("est_lon", &R::est_lon),
+      geo("est_lat", &R::est_lat),
   };
   return table;
 }
@@ -170,19 +184,24 @@ void stripCarriageReturn(std::string& line) {
 
 }  // namespace
 
-const std::string& timeseriesHeader() {
-  static const std::string header = [] {
+const std::string& timeseriesHeader(TimeseriesLayout layout) {
+  static const auto header = [](TimeseriesLayout l) {
     std::string h;
     for (const Column& c : columns()) {
+      if (!written(c, l)) continue;
       if (!h.empty()) h += ',';
       h += c.name;
     }
     return h;
-  }();
-  return header;
+  };
+  static const std::string plain = header(TimeseriesLayout{false});
+  static const std::string with_geo = header(TimeseriesLayout{true});
+  return layout.geo ? with_geo : plain;
 }
 
-void writeTimeseriesHeader(std::ostream& out) { out << timeseriesHeader() << '\n'; }
+void writeTimeseriesHeader(std::ostream& out, TimeseriesLayout layout) {
+  out << timeseriesHeader(layout) << '\n';
+}
 
 std::string formatShortest(double value) {
   std::string text;
@@ -190,11 +209,12 @@ std::string formatShortest(double value) {
   return text;
 }
 
-std::string formatTimeseriesRow(const TimeseriesRow& row) {
+std::string formatTimeseriesRow(const TimeseriesRow& row, TimeseriesLayout layout) {
   std::string line;
   line.reserve(400);
   bool first = true;
   for (const Column& c : columns()) {
+    if (!written(c, layout)) continue;
     if (!first) line += ',';
     first = false;
     switch (c.kind) {
@@ -215,8 +235,8 @@ std::string formatTimeseriesRow(const TimeseriesRow& row) {
   return line;
 }
 
-void writeTimeseriesRow(std::ostream& out, const TimeseriesRow& row) {
-  out << formatTimeseriesRow(row) << '\n';
+void writeTimeseriesRow(std::ostream& out, const TimeseriesRow& row, TimeseriesLayout layout) {
+  out << formatTimeseriesRow(row, layout) << '\n';
 }
 
 std::vector<TimeseriesRow> readTimeseries(std::istream& in, const std::string& source_name) {

@@ -43,13 +43,29 @@ struct TimeseriesRow {
   // How the guidance computation ended: converged | max_iterations | step_too_small |
   // invalid_problem (LVFG: converged); empty when lost or not recorded.
   std::string solve_status;
+  // --- geo columns: only in runs on geo-referenced networks (TimeseriesLayout::geo) ---
+  // WGS84 longitude and latitude in degrees, from the network's projection.
+  double lon = std::numeric_limits<double>::quiet_NaN();  // the UAV
+  double lat = std::numeric_limits<double>::quiet_NaN();
+  double target_lon = std::numeric_limits<double>::quiet_NaN();  // the true target
+  double target_lat = std::numeric_limits<double>::quiet_NaN();
+  double est_lon = std::numeric_limits<double>::quiet_NaN();  // the fused estimate
+  double est_lat = std::numeric_limits<double>::quiet_NaN();
+};
+
+// Which optional column groups a file has. The geo columns exist only where the network is
+// geo-referenced: a column of NaN everywhere else would read as data.
+struct TimeseriesLayout {
+  bool geo = false;
 };
 
 // The header line, without a trailing newline.
-const std::string& timeseriesHeader();
-void writeTimeseriesHeader(std::ostream& out);                         // header + '\n'
-void writeTimeseriesRow(std::ostream& out, const TimeseriesRow& row);  // one line + '\n'
-std::string formatTimeseriesRow(const TimeseriesRow& row);             // one line, no newline
+const std::string& timeseriesHeader(TimeseriesLayout layout = {});
+void writeTimeseriesHeader(std::ostream& out, TimeseriesLayout layout = {});  // header + '\n'
+// One line + '\n'.
+void writeTimeseriesRow(std::ostream& out, const TimeseriesRow& row, TimeseriesLayout layout = {});
+// One line, no newline.
+std::string formatTimeseriesRow(const TimeseriesRow& row, TimeseriesLayout layout = {});
 
 // Shortest text that parses back to exactly `value` ("nan", "inf", "-inf" for non-finite).
 std::string formatShortest(double value);

@@ -156,6 +156,19 @@ class NetParser {
     const char* text = a.get("convBoundary");
     if (text != nullptr && !parseBoundary(text, &net_.boundary_m))
       throw bad("location", "convBoundary", text);
+    NetworkLocation& location = net_.location;
+    if (const char* offset = a.get("netOffset")) {
+      std::vector<Eigen::Vector2d> point;
+      if (!parseShape(offset, &point) || point.size() != 1)
+        throw bad("location", "netOffset", offset);
+      location.net_offset = point.front();
+    }
+    if (const char* orig = a.get("origBoundary")) {
+      std::array<double, 4> boundary{};
+      if (!parseBoundary(orig, &boundary)) throw bad("location", "origBoundary", orig);
+      location.orig_boundary.assign(boundary.begin(), boundary.end());
+    }
+    if (const char* proj = a.get("projParameter")) location.proj_parameter = proj;
   }
 
   Edge readEdge(const Attributes& a) const {
@@ -220,6 +233,11 @@ class NetParser {
 };
 
 }  // namespace
+
+bool NetworkLocation::geoReferenced() const {
+  const auto first = proj_parameter.find_first_not_of(' ');
+  return first != std::string::npos && proj_parameter[first] == '+';
+}
 
 int RoadNetwork::nonInternalEdgeCount() const {
   int count = 0;

@@ -46,10 +46,27 @@ struct Connection {
   std::string via;  // a lane id
 };
 
+// The network's <location>: how its coordinates came from the input's. A network converted from
+// geographic data (an OSM import) keeps its projection: network x, y = projected x, y + offset.
+struct NetworkLocation {
+  Eigen::Vector2d net_offset{0, 0};
+  // origBoundary: the input's extent, lon/lat degrees (xmin, ymin, xmax, ymax) for geographic
+  // input; empty when the network does not give it.
+  std::vector<double> orig_boundary;
+  // projParameter: a PROJ definition ("+proj=utm +zone=32 ..."); "!" or empty when the network
+  // is not geo-referenced (netgenerate's, or hand-written ones).
+  std::string proj_parameter;
+
+  // Whether the projection is a PROJ definition (SUMO's other values, "!" = none and "-" = its
+  // own simple projection, are not).
+  bool geoReferenced() const;
+};
+
 struct RoadNetwork {
   std::string path;
   std::array<double, 4> boundary_m{0, 0, 0, 0};  // convBoundary: xmin, ymin, xmax, ymax
-  std::vector<Edge> edges;                       // internal edges included (flagged)
+  NetworkLocation location;
+  std::vector<Edge> edges;  // internal edges included (flagged)
   std::vector<Junction> junctions;
   std::vector<Connection> connections;  // internal edges' own connections included
 

@@ -16,6 +16,7 @@ standoff_test(e2e_test
     scenario_keys_e2e_test.cpp
     road_tracking_e2e_test.cpp
     cli_habits_e2e_test.cpp
+    geo_outputs_e2e_test.cpp
   LIBS cosim tinyxml2)
 add_dependencies(e2e_test standoff)
 target_compile_definitions(e2e_test PRIVATE STANDOFF_BINARY="$<TARGET_FILE:standoff>")

@@ -112,6 +112,25 @@ TEST(Timeseries, WriteThenReadGivesIdenticalBits) {
   std::remove(path.c_str());
 }
 
+TEST(Timeseries, TheGeoLayoutAppendsLonLatColumnsThatReadBackExactly) {
+  EXPECT_EQ(timeseriesHeader(TimeseriesLayout{true}),
+            timeseriesHeader() + ",lon,lat,target_lon,target_lat,est_lon,est_lat");
+  TimeseriesRow row = awkwardRow();
+  row.lon = 13.401409499020115, row.lat = 52.52177404452236;
+  row.target_lon = -0.1, row.target_lat = 1e-300;
+  row.est_lon = 179.99999999999997, row.est_lat = -89.5;
+  std::istringstream in(timeseriesHeader(TimeseriesLayout{true}) + "\n" +
+                        formatTimeseriesRow(row, TimeseriesLayout{true}) + "\n");
+  const auto back = readTimeseries(in, "geo");
+  ASSERT_EQ(back.size(), 1u);
+  for (auto member : {&TimeseriesRow::lon, &TimeseriesRow::lat, &TimeseriesRow::target_lon,
+                      &TimeseriesRow::target_lat, &TimeseriesRow::est_lon, &TimeseriesRow::est_lat})
+    EXPECT_EQ(back[0].*member, row.*member);
+  // Without the geo layout the columns are not written, and read back as NaN.
+  EXPECT_EQ(formatTimeseriesRow(row).find("13.4014"), std::string::npos);
+  EXPECT_TRUE(std::isnan(roundTripThroughText(row).lon));
+}
+
 TEST(Timeseries, MissingRangeIsWrittenAsNan) {
   TimeseriesRow row = awkwardRow();
   const std::string line = formatTimeseriesRow(row);

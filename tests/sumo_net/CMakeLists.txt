@@ -9,4 +9,5 @@ standoff_test(sumo_net_test
     osm_import_test.cpp
     xml_text_test.cpp
     road_map_builder_test.cpp
+    geo_projection_test.cpp
   LIBS sumo_net ZLIB::ZLIB GTest::gmock)
