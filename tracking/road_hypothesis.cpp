@@ -88,6 +88,7 @@ AlongEstimate RoadHypothesis::combined() const {
 
 AlongModels makeAlongModels(const AlongModelOptions& o) {
   AlongModels m;
+  m.Ts = o.Ts;
   m.stop_speed_mps = o.stop_speed_mps;
   m.F[kCruise] = m.F[kManoeuvre] = singerAxisTransition(o.Ts, o.alpha);
   m.Q[kCruise] = singerAxisProcessNoise(o.Ts, o.alpha, o.cruise_sigma_a);
@@ -96,29 +97,56 @@ AlongModels makeAlongModels(const AlongModelOptions& o) {
   m.F[kStopped](0, 0) = 1.0;
   const double creep = o.creep_sigma_m * o.creep_sigma_m;
   m.Q[kStopped] = AlongVector(creep, kStoppedFloor, kStoppedFloor).asDiagonal();
+  m.F[kFreeFlow] = singerAxisTransition(o.Ts, o.free_alpha);
+  m.Q[kFreeFlow] = singerAxisProcessNoise(o.Ts, o.free_alpha, o.free_sigma_a);
+  m.free_accel_mps2 = o.free_accel_mps2;
   const double a = o.p_cruise_to_manoeuvre, c = o.p_manoeuvre_to_cruise;
-  const double b = o.p_move_to_stop, d = o.p_stop_to_move;
+  const double b = o.p_move_to_stop, d = o.p_stop_to_move, f = o.p_to_free;
+  const double g = o.p_free_to_cruise, h = o.p_free_to_manoeuvre, q = o.pull_away_free_share;
   m.pull_away_mean_mps2 = o.pull_away_mean_mps2;
   m.pull_away_variance = o.pull_away_sigma_mps2 * o.pull_away_sigma_mps2;
-  m.transition << 1.0 - a - b, a, b,  //
-      c, 1.0 - c - b, b,              //
-      0.0, d, 1.0 - d;
+  m.transition << 1.0 - a - b - f, a, b, f,  //
+      c, 1.0 - c - b - f, b, f,              //
+      0.0, d * (1.0 - q), 1.0 - d, d * q,    //
+      g, h, b, 1.0 - g - h - b;
   return m;
+}
+
+AlongVector freeFlowStep(const AlongModels& models, const AlongVector& x, double v_limit,
+                         AlongMatrix* jacobian) {
+  const AlongMatrix& F = models.F[kFreeFlow];
+  const double T = models.Ts;
+  const double ratio = std::max(0.0, x(1)) / v_limit;
+  const double ratio3 = ratio * ratio * ratio;
+  const double u = models.free_accel_mps2 * (1.0 - ratio3 * ratio);
+  const AlongVector held(0.5 * T * T, T, 1.0);  // what a constant acceleration adds per m/s^2
+  const AlongVector drift = held - F.col(2);
+  if (jacobian) {
+    const double du_dv = x(1) > 0 ? -4.0 * models.free_accel_mps2 * ratio3 / v_limit : 0.0;
+    *jacobian = F;
+    jacobian->col(1) += drift * du_dv;
+  }
+  return F * x + drift * u;
 }
 
 namespace {
 
 // The transition matrix of this hypothesis: a moving model reaches the stopped one only with
 // the probability that its speed is nearly zero; the rest of that mass stays where it is.
-Eigen::Matrix3d stateTransition(const AlongModels& models, const RoadHypothesis& h,
+Eigen::Matrix4d stateTransition(const AlongModels& models, const RoadHypothesis& h,
                                 double p_stop_to_move) {
-  Eigen::Matrix3d T = models.transition;
+  Eigen::Matrix4d T = models.transition;
   if (p_stop_to_move >= 0) {
+    // The same split of a pull-away between the manoeuvre and free-flow models.
+    const double moving = T(kStopped, kManoeuvre) + T(kStopped, kFreeFlow);
+    const double free_share = moving > 0 ? T(kStopped, kFreeFlow) / moving : 0.0;
+    const double p = std::min(1.0, p_stop_to_move);
     T.row(kStopped).setZero();
-    T(kStopped, kManoeuvre) = std::min(1.0, p_stop_to_move);
-    T(kStopped, kStopped) = 1.0 - T(kStopped, kManoeuvre);
+    T(kStopped, kManoeuvre) = p * (1.0 - free_share);
+    T(kStopped, kFreeFlow) = p * free_share;
+    T(kStopped, kStopped) = 1.0 - p;
   }
-  for (int i : {kCruise, kManoeuvre}) {
+  for (int i : {kCruise, kManoeuvre, kFreeFlow}) {
     const double v = h.model[i].x(1);
     const double sigma = std::sqrt(2.0 * std::max(h.model[i].P(1, 1), 1e-9));
     const double slow = 0.5 * (std::erfc((v - models.stop_speed_mps) / sigma) -
@@ -132,9 +160,10 @@ Eigen::Matrix3d stateTransition(const AlongModels& models, const RoadHypothesis&
 
 }  // namespace
 
-void predictHypothesis(const AlongModels& models, RoadHypothesis& h, double p_stop_to_move) {
-  const Eigen::Matrix3d T = stateTransition(models, h, p_stop_to_move);
-  // The stopped model's state as the manoeuvre model takes it over: a stopped car can only pull
+void predictHypothesis(const AlongModels& models, RoadHypothesis& h, double v_limit,
+                       double p_stop_to_move) {
+  const Eigen::Matrix4d T = stateTransition(models, h, p_stop_to_move);
+  // The stopped model's state as the moving models take it over: a stopped car can only pull
   // away forwards. Every other model is taken over as it is.
   AlongEstimate pulling_away = h.model[kStopped];
   pulling_away.x(2) = models.pull_away_mean_mps2;
@@ -151,7 +180,7 @@ void predictHypothesis(const AlongModels& models, RoadHypothesis& h, double p_st
       continue;
     }
     auto from = [&](int i) -> const AlongEstimate& {
-      return j == kManoeuvre && i == kStopped ? pulling_away : h.model[i];
+      return j != kStopped && i == kStopped ? pulling_away : h.model[i];
     };
     for (int i = 0; i < kRoadModels; ++i)
       mixed[j].x += T(i, j) * h.probability[i] / predicted[j] * from(i).x;
@@ -161,8 +190,14 @@ void predictHypothesis(const AlongModels& models, RoadHypothesis& h, double p_st
     }
   }
   for (int j = 0; j < kRoadModels; ++j) {
-    h.model[j].x = models.F[j] * mixed[j].x;
-    h.model[j].P = models.F[j] * mixed[j].P * models.F[j].transpose() + models.Q[j];
+    if (j == kFreeFlow && v_limit > 0) {
+      AlongMatrix J;
+      h.model[j].x = freeFlowStep(models, mixed[j].x, v_limit, &J);
+      h.model[j].P = J * mixed[j].P * J.transpose() + models.Q[j];
+    } else {
+      h.model[j].x = models.F[j] * mixed[j].x;
+      h.model[j].P = models.F[j] * mixed[j].P * models.F[j].transpose() + models.Q[j];
+    }
     h.probability[j] = predicted[j];
   }
 }

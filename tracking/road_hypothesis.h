@@ -1,9 +1,14 @@
 #pragma once
 // One road hypothesis: the car is on lane `lane` with along-road state (s, v, a) (arc position,
-// speed, acceleration), held by three models that an IMM mixes every step:
+// speed, acceleration), held by four models that an IMM mixes every step:
 //   cruise:    a quiet Singer process along the lane (steady driving),
 //   manoeuvre: a lively one (braking, pulling away, slowing for a turn),
-//   stopped:   s constant up to a creep noise, v = a = 0 (queues, red lights).
+//   stopped:   s constant up to a creep noise, v = a = 0 (queues, red lights),
+//   free flow: a driver on a free road, who speeds up towards the lane's limit: the Singer
+//              acceleration reverts to the free-road acceleration of the intelligent driver
+//              model, a_max (1 - (v / v_limit)^4), instead of to 0 (a car pulling away at green
+//              or out of a turn keeps accelerating; a Singer model expects it to stop doing so
+//              within 1 / alpha, and its estimate lags the car by metres per second).
 // The lateral position inside the lane is not state: the radar sees the car anywhere across the
 // lane, so a lateral offset of variance lateral_variance (width^2 / 12, uniform over the lane,
 // plus the map's own error) is added to the measurement noise through the radar's Jacobian.
@@ -17,7 +22,7 @@ namespace standoff::tracking {
 using AlongVector = Eigen::Vector3d;  // (s, v, a)
 using AlongMatrix = Eigen::Matrix3d;
 
-enum RoadModel { kCruise = 0, kManoeuvre = 1, kStopped = 2, kRoadModels = 3 };
+enum RoadModel { kCruise = 0, kManoeuvre = 1, kStopped = 2, kFreeFlow = 3, kRoadModels = 4 };
 
 struct AlongEstimate {
   AlongVector x = AlongVector::Zero();
@@ -30,16 +35,19 @@ struct RoadHypothesis {
   AlongEstimate model[kRoadModels];      // per model, conditioned on that model
   double probability[kRoadModels] = {};  // model probabilities within the hypothesis, sum 1
 
-  // The moment-matched (s, v, a) of both models.
+  // The moment-matched (s, v, a) of the models.
   AlongEstimate combined() const;
 };
 
 // The along-road models' matrices for a filter period, computed once.
 struct AlongModels {
+  double Ts = 0.5;
   double stop_speed_mps = 2.0;
+  // F[kFreeFlow] is the free-flow model's Singer part; freeFlowStep() adds its drift.
   AlongMatrix F[kRoadModels];
   AlongMatrix Q[kRoadModels];
-  Eigen::Matrix3d transition;  // transition(i, j) = P(model j at k+1 | model i at k)
+  Eigen::Matrix4d transition;  // transition(i, j) = P(model j at k+1 | model i at k)
+  double free_accel_mps2 = 2.6;
   // The stopped model's state as the manoeuvre model takes it over (v = 0, a ~ N(mean, var)).
   double pull_away_mean_mps2 = 1.5;
   double pull_away_variance = 1.0;
@@ -67,14 +75,33 @@ struct AlongModelOptions {
   // light while the stopped model still explains the returns.
   double pull_away_mean_mps2 = 1.5;
   double pull_away_sigma_mps2 = 1.0;
+  // Free flow: the free-road acceleration a_max (SUMO's passenger car: accel 2.6 m/s^2, less
+  // its driver's dawdling, sigma 0.5), how fast the acceleration settles on it [1/s], and the
+  // spread around it [m/s^2]; the share of moving cars that start or stop driving freely per
+  // period, and the share of a stopped car's pull-away that is free (the rest is manoeuvre).
+  double free_accel_mps2 = 2.6;
+  double free_alpha = 2.0;
+  double free_sigma_a = 0.5;
+  double p_to_free = 0.02;
+  double p_free_to_cruise = 0.05;
+  double p_free_to_manoeuvre = 0.02;
+  double pull_away_free_share = 0.5;
 };
 
 AlongModels makeAlongModels(const AlongModelOptions& options);
 
-// IMM interaction and prediction of both models of h. p_stop_to_move >= 0 replaces the models'
+// The free-flow model's mean step from x on a lane whose limit is v_limit (> 0), and its
+// Jacobian (the model is nonlinear in the speed): with u = a_max (1 - (v / v_limit)^4) held over
+// the period, x' = F (x - (0, 0, u)) + (u T^2 / 2, u T, u).
+AlongVector freeFlowStep(const AlongModels& models, const AlongVector& x, double v_limit,
+                         AlongMatrix* jacobian);
+
+// IMM interaction and prediction of the models of h. p_stop_to_move >= 0 replaces the models'
 // stopped-to-moving probability for this period (a known light in front of the car: it cannot
 // start at red, and starts soon once its queue moves at green).
-void predictHypothesis(const AlongModels& models, RoadHypothesis& h, double p_stop_to_move = -1);
+// v_limit: the speed limit of h's lane, which the free-flow model speeds up towards.
+void predictHypothesis(const AlongModels& models, RoadHypothesis& h, double v_limit,
+                       double p_stop_to_move = -1);
 
 // Measurement update of both models of h against a range/azimuth return; returns the log
 // likelihood of the return under the hypothesis (its models mixed by their probabilities,

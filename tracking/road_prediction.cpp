@@ -96,7 +96,12 @@ double stoppedGoAt(const RoadSignals* signals, const RoadPredictionOptions& opti
   }
 }
 
-void move(const RoadMap& map, const RoadPredictionOptions& options, double decay, double t,
+// The per-period decay of the acceleration of both kinds of driver, and the free share.
+struct Decays {
+  double singer, free, free_flow;
+};
+
+void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays& decay, double t,
           Branch& br) {
   if (br.go_at_s > t) return;  // waiting
   if (br.go_at_s > -kNever) {
@@ -117,7 +122,13 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, double decay
   br.v = std::max(0.0, br.v + br.a * options.Ts);
   // Over the limit (entering a slower lane or a turn): the driver brakes towards it.
   if (br.v > cap) br.v = cap + 0.5 * (br.v - cap), br.a = std::min(br.a, 0.0);
-  br.a *= decay;
+  // Free drivers' acceleration settles on the free-road one towards this lane's limit (as the
+  // filter's free-flow model has it), the others' on 0.
+  const double ratio = br.v / limit;
+  const double free_target = std::max(
+      -options.free_accel_mps2, options.free_accel_mps2 * (1.0 - ratio * ratio * ratio * ratio));
+  br.a = decay.free_flow * (free_target + (br.a - free_target) * decay.free) +
+         (1.0 - decay.free_flow) * br.a * decay.singer;
   br.s += br.v * options.Ts;
 }
 
@@ -143,7 +154,9 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
       br.lane = ahead.lane, br.s = map.lane(ahead.lane).length_m - ahead.to_line_m;
     }
   }
-  const double decay = std::exp(-options.alpha * options.Ts);
+  const Decays decay{std::exp(-options.alpha * options.Ts),
+                     std::exp(-options.free_alpha * options.Ts),
+                     std::clamp(start.free_flow, 0.0, 1.0)};
   const double offset_decay = std::exp(-options.Ts / options.offset_decay_s);
   Eigen::Vector2d offset = start.offset;
   for (Eigen::Index k = 0; k < positions.cols(); ++k) {

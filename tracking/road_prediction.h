@@ -17,12 +17,19 @@ struct RoadPredictionStart {
   double s = 0, v = 0, a = 0;    // along the lane
   Eigen::Vector2d offset{0, 0};  // estimate minus its lane point, fades out
   bool stopped = false;
+  // The probability that the car drives freely (the filter's free-flow model, road_hypothesis.h):
+  // that share of its acceleration reverts to the free-road acceleration towards each lane's
+  // limit, the rest to 0 (the Singer models).
+  double free_flow = 0;
   double t_s = 0;  // chase time of the start (what the traffic lights show then)
 };
 
 struct RoadPredictionOptions {
   double Ts = 0.5;
-  double alpha = 0.5;               // the along-road acceleration decays as exp(-alpha t)
+  double alpha = 0.5;  // the along-road acceleration decays as exp(-alpha t)
+  // The free-flow model's a_max [m/s^2] and settling rate [1/s] (road_hypothesis.h).
+  double free_accel_mps2 = 2.6;
+  double free_alpha = 2.0;
   double speed_limit_factor = 1.2;  // drivers exceed limits by ~10 % (SUMO's speedFactor)
   double offset_decay_s = 2.0;      // the lateral offset of the estimate fades over this time
   // Without evidence past a split, a successor's weight is the turn prior (turn_prior.h).

@@ -85,12 +85,22 @@ std::string RoadTrackerOptions::validate() const {
     return "manoeuvre_sigma_a must be finite and > 0";
   if (!probability(p_cruise_to_manoeuvre)) return "p_cruise_to_manoeuvre must be in [0, 1]";
   if (!probability(p_manoeuvre_to_cruise)) return "p_manoeuvre_to_cruise must be in [0, 1]";
-  if (p_cruise_to_manoeuvre + p_move_to_stop > 1 || p_manoeuvre_to_cruise + p_move_to_stop > 1)
-    return "p_move_to_stop plus a moving model's switch probability must not exceed 1";
   if (!std::isfinite(stopped_creep_sigma_m) || stopped_creep_sigma_m <= 0)
     return "stopped_creep_sigma_m must be finite and > 0";
   if (!probability(p_move_to_stop)) return "p_move_to_stop must be in [0, 1]";
   if (!probability(p_stop_to_move)) return "p_stop_to_move must be in [0, 1]";
+  if (!(free_accel_mps2 >= 0 && free_accel_mps2 <= 10)) return "free_accel_mps2 must be in [0, 10]";
+  if (!(free_alpha > 0 && free_alpha <= 100)) return "free_alpha must be in (0, 100]";
+  if (!(free_sigma_a > 0 && free_sigma_a <= 100)) return "free_sigma_a must be in (0, 100]";
+  if (!probability(p_to_free)) return "p_to_free must be in [0, 1]";
+  if (!probability(p_free_to_cruise)) return "p_free_to_cruise must be in [0, 1]";
+  if (!probability(p_free_to_manoeuvre)) return "p_free_to_manoeuvre must be in [0, 1]";
+  if (!probability(pull_away_free_share)) return "pull_away_free_share must be in [0, 1]";
+  // Every row of the models' transition matrix must be a distribution.
+  if (p_cruise_to_manoeuvre + p_move_to_stop + p_to_free > 1 ||
+      p_manoeuvre_to_cruise + p_move_to_stop + p_to_free > 1 ||
+      p_free_to_cruise + p_free_to_manoeuvre + p_move_to_stop > 1)
+    return "p_move_to_stop plus a moving model's switch probabilities must not exceed 1";
   if (!probability(p_road_to_off)) return "p_road_to_off must be in [0, 1]";
   if (!probability(p_off_to_road)) return "p_off_to_road must be in [0, 1]";
   if (!std::isfinite(map_sigma_m) || map_sigma_m < 0) return "map_sigma_m must be finite and >= 0";
@@ -132,6 +142,13 @@ AlongModelOptions alongModelOptions(const RoadTrackerOptions& o) {
   a.p_stop_to_move = o.p_stop_to_move;
   a.pull_away_mean_mps2 = o.pull_away_mean_mps2;
   a.pull_away_sigma_mps2 = o.pull_away_sigma_mps2;
+  a.free_accel_mps2 = o.free_accel_mps2;
+  a.free_alpha = o.free_alpha;
+  a.free_sigma_a = o.free_sigma_a;
+  a.p_to_free = o.p_to_free;
+  a.p_free_to_cruise = o.p_free_to_cruise;
+  a.p_free_to_manoeuvre = o.p_free_to_manoeuvre;
+  a.pull_away_free_share = o.pull_away_free_share;
   return a;
 }
 
@@ -154,6 +171,8 @@ RoadTracker::RoadTracker(std::shared_ptr<const RoadMap> map, const RoadTrackerOp
   prediction_.alpha = options.along_alpha;
   prediction_.turn_sigma_rad = options.turn_sigma_rad;
   prediction_.start_wave_mps = options.start_wave_mps;
+  prediction_.free_accel_mps2 = options.free_accel_mps2;
+  prediction_.free_alpha = options.free_alpha;
   partners_.reserve(std::max(0, max_partners));
   fusion_scratch_.reserve(std::max(0, max_partners));
   disagreeing_.reserve(std::max(0, max_partners) + 1);
@@ -207,7 +226,8 @@ bool RoadTracker::step(const std::optional<Measurement>& z, const Eigen::Vector2
   }
   off_road_.predict();
   for (int i = 0; i < hypotheses_.size(); ++i)
-    predictHypothesis(along_, hypotheses_[i], stopToMoveProbability(hypotheses_[i]));
+    predictHypothesis(along_, hypotheses_[i], map_->lane(hypotheses_[i].lane).speed_limit_mps,
+                      stopToMoveProbability(hypotheses_[i]));
   hypotheses_.splitAtLaneEnds(*map_, options_.merge_distance_m, options_.p_stop_at_line,
                               options_.turn_sigma_rad);
 
@@ -341,11 +361,12 @@ void RoadTracker::seedFromOffRoad() {
     RoadHypothesis h;
     h.lane = m.lane;
     const AlongEstimate moving = alongLane(*map_, m.lane, m.s, t);
-    h.model[kCruise] = h.model[kManoeuvre] = moving;
+    h.model[kCruise] = h.model[kManoeuvre] = h.model[kFreeFlow] = moving;
     h.model[kStopped].x = AlongVector(m.s, 0, 0);
     h.model[kStopped].P = AlongVector(moving.P(0, 0), 1e-4, 1e-4).asDiagonal();
-    h.probability[kCruise] = 0.45;
-    h.probability[kManoeuvre] = 0.45;
+    h.probability[kCruise] = 0.4;
+    h.probability[kManoeuvre] = 0.3;
+    h.probability[kFreeFlow] = 0.2;
     h.probability[kStopped] = 0.1;
     // Prior weight: how well the lane explains the estimate across it.
     const double across = t.P(kPosX, kPosX) * normal.x() * normal.x() +
@@ -498,6 +519,7 @@ void RoadTracker::predictPositions(const TargetVector& x,
   start.a = Eigen::Vector2d(x(kPosX + 2), x(kPosY + 2)).dot(pose.tangent);
   start.offset = p - pose.position;
   start.stopped = h.probability[kStopped] > 0.5;
+  start.free_flow = h.probability[kFreeFlow];
   start.t_s = chaseTime();
   predictAlongRoad(*map_, hypotheses_, signals_.get(), start, prediction_, positions);
 }

@@ -4,10 +4,11 @@
 //
 // Model. Two top-level modes, mixed as an IMM with per-period transition probabilities:
 //  - road (probability mu_road): a set of hypotheses (road_hypotheses.h), each a lane and an
-//    along-road state (s, v, a), itself an IMM of two moving models (Singer along the lane,
-//    quiet cruise_sigma_a and lively manoeuvre_sigma_a) and a stopped model (s constant,
-//    v = a = 0), with the p_* switch probabilities below (moving -> stopped only when the speed
-//    is nearly zero, road_hypothesis.h; stopped -> manoeuvre with the pull-away acceleration).
+//    along-road state (s, v, a), itself an IMM of three moving models (Singer along the lane,
+//    quiet cruise_sigma_a and lively manoeuvre_sigma_a; free flow, which speeds up towards the
+//    lane's limit) and a stopped model (s constant, v = a = 0), with the p_* switch
+//    probabilities below (moving -> stopped only when the speed is nearly zero,
+//    road_hypothesis.h; stopped -> manoeuvre or free flow with the pull-away acceleration).
 //    Hypotheses split at lane ends into the successor lanes (weight shared by the turn prior,
 //    turn_prior.h; a braking one entering a junction also leaves a share stopped at the line,
 //    p_stop_at_line), merge when on the same lane within merge_distance_m, and are pruned to
@@ -74,6 +75,18 @@ struct RoadTrackerOptions {
   // with this acceleration and spread [m/s^2] (road_hypothesis.h).
   double pull_away_mean_mps2 = 1.5;
   double pull_away_sigma_mps2 = 1.0;
+  // The free-flow model (road_hypothesis.h): a driver speeding up towards the lane's limit at
+  // up to free_accel_mps2, settling at free_alpha [1/s] with free_sigma_a [m/s^2] around it;
+  // p_to_free per period from either other moving model, back at p_free_to_cruise and
+  // p_free_to_manoeuvre; pull_away_free_share of a stopped car's start goes into it. Measured:
+  // the fused speed lagged cars accelerating out of junctions and lights by ~5 m/s (RMS).
+  double free_accel_mps2 = 2.6;
+  double free_alpha = 2.0;
+  double free_sigma_a = 0.5;
+  double p_to_free = 0.02;
+  double p_free_to_cruise = 0.05;
+  double p_free_to_manoeuvre = 0.02;
+  double pull_away_free_share = 0.5;
   double p_road_to_off = 0.0002;
   double p_off_to_road = 0.05;
   // Map error across the lane [m], on top of the lane width's uniform spread.

@@ -10,6 +10,7 @@ standoff_test(tracking_tests
     target_prediction_test.cpp
     ekf_tracker_test.cpp
     road_map_test.cpp
+    road_hypothesis_test.cpp
     road_tracker_test.cpp
     road_tracker_consistency_test.cpp
     road_prediction_test.cpp

@@ -54,6 +54,27 @@ TEST(RoadPrediction, FollowsTheTurnAndItsSlowerLane) {
   EXPECT_LT(positions(1, 16), 12.0 + 8 * 12.0 - 10.0);
 }
 
+TEST(RoadPrediction, AFreeDriverSpeedsUpTowardsTheLimitAndNotPastIt) {
+  auto map = test::straightMap();  // limit 13.89 m/s
+  RoadHypotheses hypotheses;
+  hypotheses.add(movingOn(*map, "east", 100, 5));
+  RoadPredictionStart start;
+  start.lane = map->findLane("east");
+  start.s = 100;
+  start.v = 5;
+  Eigen::Matrix2Xd cruising(2, 41), free(2, 41);
+  predictAlongRoad(*map, hypotheses, nullptr, start, RoadPredictionOptions{}, cruising);
+  start.free_flow = 1.0;
+  predictAlongRoad(*map, hypotheses, nullptr, start, RoadPredictionOptions{}, free);
+  // A Singer driver keeps his 5 m/s; a free one is at the limit within a few seconds
+  // (2.6 m/s^2 from 5 m/s: about 4 s) and stays there.
+  EXPECT_NEAR(cruising(0, 40) - 100, 20 * 5.0, 1e-6);
+  const double last_speed = (free(0, 40) - free(0, 39)) / 0.5;
+  EXPECT_NEAR(last_speed, 13.89, 0.1);
+  EXPECT_GT(free(0, 40) - 100, 20 * 13.89 - 25.0);
+  EXPECT_LT(free(0, 40) - 100, 20 * 13.89);
+}
+
 TEST(RoadPrediction, HeadingPriorPrefersStraightOnAndSumsToOne) {
   auto map = test::junctionMap();
   RoadHypotheses none;

@@ -134,6 +134,8 @@ TEST(RoadTracker, ACarStoppingAtALightAndPullingAwayIsTrackedOnTheRoad) {
   plain.p_stop_at_line = 0;
   plain.pull_away_mean_mps2 = 0;
   plain.pull_away_sigma_mps2 = 0;
+  plain.p_to_free = 0;  // the free-flow model would find the pull-away's acceleration itself
+  plain.pull_away_free_share = 0;
   const DriveComparison without = compareOnDrive(map, drive, 240, kRuns, 1.0, plain);
   std::printf("    without the stop line and the pull-away prior: fused %.2f m\n",
               without.road.fused.rmse());
@@ -146,8 +148,7 @@ TEST(RoadTracker, KnowingTheLightTheTrackAndItsPredictionFollowThePullAway) {
   auto signals = std::make_shared<RoadSignals>(map->laneCount());
   const int program = signals->addProgram({"j", {{80, "rrr"}, {40, "GGG"}}, 0, 80});
   const int in = map->findLane("in");
-  for (int i = 0; i < 3; ++i)
-    signals->control(*map, in, map->lane(in).successors[i], program, i);
+  for (int i = 0; i < 3; ++i) signals->control(*map, in, map->lane(in).successors[i], program, i);
   PathDrive drive({{test::lanePoints(*map, {"in", ":j_l", "north"})}}, stopAtTheLineSpeed);
   const DriveComparison lit = compareOnDrive(map, drive, 240, kRuns, 1.0, {}, signals);
   const DriveComparison dark = compareOnDrive(map, drive, 240, kRuns);
@@ -179,6 +180,30 @@ TEST(RoadTracker, PullingAwayFromAQueueTheTrackKeepsUpWithTheCar) {
   std::printf("    without the pull-away prior: fused %.2f m\n", without.road.fused.rmse());
   EXPECT_LT(c.road.fused.rmse(), without.road.fused.rmse());
   EXPECT_LT(c.road.fused.rmse(), 0.8 * c.singer.fused.rmse());
+}
+
+TEST(RoadTracker, SpeedingUpAfterATurnTheFreeFlowModelKeepsUpWithTheCar) {
+  auto map = test::straightMap();  // limit 13.89 m/s
+  // Every 40 s: brake at 3 m/s^2 to 5 m/s (a turn), hold it 3 s, speed up at 2.5 m/s^2 (SUMO's
+  // cars: 2.6 less dawdling) back to the limit.
+  PathDrive drive({{test::lanePoints(*map, {"east"})}}, [](double t, double) {
+    const double cycle = std::fmod(t, 40.0);
+    const double braked = 15 + (13.89 - 5) / 3, held = braked + 3;
+    if (cycle < 15) return 13.89;
+    if (cycle < braked) return 13.89 - 3 * (cycle - 15);
+    if (cycle < held) return 5.0;
+    return std::min(13.89, 5 + 2.5 * (cycle - held));
+  });
+  const DriveComparison c = compareOnDrive(map, drive, 240, kRuns);
+  RoadTrackerOptions no_free_flow;
+  no_free_flow.p_to_free = 0;
+  no_free_flow.pull_away_free_share = 0;
+  const DriveComparison without = compareOnDrive(map, drive, 240, kRuns, 1.0, no_free_flow);
+  std::printf("    fused %.2f m, 8 s prediction %.2f m; without free flow: %.2f / %.2f m\n",
+              c.road.fused.rmse(), c.road.predicted.rmse(), without.road.fused.rmse(),
+              without.road.predicted.rmse());
+  EXPECT_LT(c.road.fused.rmse(), 0.95 * without.road.fused.rmse());
+  EXPECT_LT(c.road.predicted.rmse(), 0.95 * without.road.predicted.rmse());
 }
 
 TEST(RoadTracker, CarLeavingTheMapStaysBoundedAndIsTrackedOnTheRoadAgain) {
