@@ -13,6 +13,7 @@
 #include "cosim/run_folder.h"
 #include "cosim/scenario.h"
 #include "record/timeseries.h"
+#include "record/traffic.h"
 #include "render/chase_video.h"
 #include "render/figures.h"
 #include "sumo_net/road_network.h"
@@ -105,6 +106,10 @@ int execute(const RenderArgs& a) {
     if (run.net_path.empty()) throw BadInput(a.run_dir + ": the run has no road network to draw");
     const sumo_net::RoadNetwork network = sumo_net::loadRoadNetwork(run.net_path);
     const auto rows = record::readTimeseries(runFile(dir, "timeseries.csv").string());
+    // The vehicles around the target; a run recorded before traffic.csv existed has none.
+    std::vector<record::TrafficRow> traffic;
+    if (std::filesystem::exists(dir / "traffic.csv"))
+      traffic = record::readTraffic((dir / "traffic.csv").string());
 
     render::RenderOptions o;
     o.output_path = a.out.empty() ? (dir / "chase.mp4").string() : a.out;
@@ -141,7 +146,7 @@ int execute(const RenderArgs& a) {
     if (const std::string bad = o.validateFrameCount(std::max(t_max - t_min, o.frameInterval_s()));
         !bad.empty())
       throw BadInput(bad);
-    render::renderRecording(network, rows, o, scenario.standoff.rd, laws);
+    render::renderRecording(network, rows, o, scenario.standoff.rd, laws, nullptr, traffic);
     std::fprintf(stderr, "standoff: wrote %s\n", o.output_path.c_str());
     if (a.figures) {
       render::writeFigures(a.run_dir, (dir / "figures").string());

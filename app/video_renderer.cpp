@@ -23,7 +23,10 @@ class LiveChaseVideo : public cosim::LiveVideo {
   LiveChaseVideo(const sumo_net::RoadNetwork& network, const render::RenderOptions& options,
                  const std::vector<std::string>& laws, double rd)
       : video_(network, options, laws, rd) {}
-  void addStep(const std::vector<record::TimeseriesRow>& rows) override { video_.addStep(rows); }
+  void addStep(const std::vector<record::TimeseriesRow>& rows,
+               const std::vector<record::TrafficRow>& traffic) override {
+    video_.addStep(rows, traffic);
+  }
   void finish() override { video_.finish(); }
 
  private:

@@ -37,6 +37,7 @@
 #include "cosim/traffic_source.h"
 #include "cosim/traffic_start_check.h"
 #include "record/timeseries.h"
+#include "record/traffic.h"
 #include "sumo_net/road_network.h"
 
 namespace standoff::cosim {
@@ -142,9 +143,9 @@ PreparedChase prepareChase(const ChaseRequest& r, const std::string& osm_cache_d
 class RecordObserver : public ChaseObserver {
  public:
   // geo: the network's projection (null when it has none): the rows get lon/lat columns.
-  RecordObserver(const ChaseRequest& r, std::ostream& ts, LiveVideo* video,
+  RecordObserver(const ChaseRequest& r, std::ostream& ts, std::ostream& traffic, LiveVideo* video,
                  const sumo_net::GeoProjection* geo)
-      : request_(r), ts_(ts), video_(video), geo_(geo) {}
+      : request_(r), ts_(ts), traffic_(traffic), video_(video), geo_(geo) {}
   void onStep(const ChaseStep& step) override {
     const auto t_rows = Clock::now();
     rows_.clear();
@@ -164,11 +165,23 @@ class RecordObserver : public ChaseObserver {
     const record::TimeseriesLayout layout{geo_ != nullptr};
     for (const auto& row : rows_) record::writeTimeseriesRow(ts_, row, layout);
     if (!ts_) throw OutputError("timeseries.csv: write failed (disk full?)");
+    traffic_rows_.resize(step.traffic.size());
+    for (size_t i = 0; i < step.traffic.size(); ++i) {
+      const NearbyVehicle& v = step.traffic[i];
+      record::TrafficRow& row = traffic_rows_[i];
+      row.t = step.truth.t;
+      row.id = v.id;
+      row.x = v.position.x(), row.y = v.position.y();
+      row.heading = v.heading_rad;
+      row.length_m = v.length_m;
+      record::writeTrafficRow(traffic_, row);
+    }
+    if (!traffic_) throw OutputError("traffic.csv: write failed (disk full?)");
     recording_s_ += secondsSince(t_rows);
     if (!video_) return;
     const auto tv = Clock::now();
     try {
-      video_->addStep(rows_);
+      video_->addStep(rows_, traffic_rows_);
     } catch (const std::exception& e) {
       // The encoder died (a full disk, a killed ffmpeg): the outputs cannot be written.
       throw OutputError("--video " + request_.video.path + ": " + e.what());
@@ -191,8 +204,10 @@ class RecordObserver : public ChaseObserver {
 
   const ChaseRequest& request_;
   std::ostream& ts_;
+  std::ostream& traffic_;
   LiveVideo* video_;
   const sumo_net::GeoProjection* geo_;
+  std::vector<record::TrafficRow> traffic_rows_;
   std::vector<record::TimeseriesRow> rows_;
   double render_s_ = 0;
   double recording_s_ = 0;
@@ -445,7 +460,10 @@ nlohmann::json runChase(const ChaseRequest& r) {
   std::ofstream fcd_file(sumo_dir / "fcd.xml", std::ios::trunc);
   if (!fcd_file) throw OutputError("--out " + r.out_dir + ": cannot write sumo/fcd.xml");
   MetricsObserver measured(s, teams.size());
-  RecordObserver record(r, ts, video.get(), in.geo.get());
+  std::ofstream traffic(folder.staged("traffic.csv"), std::ios::trunc);
+  if (!traffic) throw OutputError("--out " + r.out_dir + ": cannot write traffic.csv");
+  record::writeTrafficHeader(traffic);
+  RecordObserver record(r, ts, traffic, video.get(), in.geo.get());
   // SUMO's own --fcd-output labels the state after a step with that step's start.
   const double sumo_step_s = source->sourceName() == "trajectory" ? 0.0 : sumoStepLength(in);
   FcdObserver fcd(fcd_file, source->targetId(), source->targetDepartTime() - sumo_step_s);
@@ -473,6 +491,8 @@ nlohmann::json runChase(const ChaseRequest& r) {
   source->close();
   ts.close();
   if (!ts) throw OutputError("timeseries.csv: write failed (disk full?)");
+  traffic.close();
+  if (!traffic) throw OutputError("traffic.csv: write failed (disk full?)");
   finishVideo(r, video.get(), timing);
   const auto t_replay = Clock::now();
   writeReplay(r, in, *source, sumo_dir, generated_routes, sumo_end);

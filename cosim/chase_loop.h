@@ -25,6 +25,8 @@ struct ChaseStep {
   int step = 0;  // control step index; t = step * Ts
   const TargetTruth& truth;
   const std::vector<LawStep>& laws;  // in the order of the teams
+  // The other vehicles near the target (TrafficSource::nearbyVehicles).
+  const std::vector<NearbyVehicle>& traffic;
 };
 
 class ChaseObserver {

@@ -66,9 +66,9 @@ void moveInto(const fs::path& from, const fs::path& to) {
 }  // namespace
 
 const std::vector<std::string>& runOutputNames() {
-  static const std::vector<std::string> names = {"summary.json",  "timeseries.csv", "scenario.yaml",
-                                                 "chase.mp4",     "figures",        "sumo",
-                                                 "tracks.geojson"};
+  static const std::vector<std::string> names = {
+      "summary.json", "timeseries.csv", "scenario.yaml",  "chase.mp4",
+      "figures",      "sumo",           "tracks.geojson", "traffic.csv"};
   return names;
 }
 

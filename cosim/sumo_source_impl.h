@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -42,6 +43,7 @@ class SumoSource : public TrafficSource {
     }
     readTruth();
     readSignals();
+    watchNearby();
   }
 
   const TargetTruth& advance(double dt) override {
@@ -56,6 +58,7 @@ class SumoSource : public TrafficSource {
     }
     if (end_ == DriveEnd::Running) {
       readTruth();
+      readNearby();
       if (request_.target_id.empty() && request_.target_continuous) keepDriving();
     }
     return truth_;
@@ -73,6 +76,7 @@ class SumoSource : public TrafficSource {
   double targetInsertionTime() const override { return insertion_time_; }
   double targetSpeedFactor() const override { return speed_factor_; }
   std::vector<SignalFacts> signalFacts() const override { return signals_; }
+  const std::vector<NearbyVehicle>& nearbyVehicles() const override { return nearby_; }
 
   void close() override {
     if (closed_) return;
@@ -93,6 +97,49 @@ class SumoSource : public TrafficSource {
   void setStepLength(double step_s) { step_s_ = step_s; }
 
  private:
+  // SUMO's context subscription reports the vehicles around the target after every step, in
+  // one answer (a TraCI server: one round trip, not one per vehicle).
+  void watchNearby() {
+    if (!(request_.nearby_radius_m > 0)) return;
+    try {
+      Api::Vehicle::subscribeContext(target_, Api::kVehicleDomain, request_.nearby_radius_m,
+                                     {Api::kPosition, Api::kAngle, Api::kLength});
+    } catch (const std::exception& e) {
+      throw SimulationError(std::string("SUMO failed: ") + e.what());
+    }
+  }
+
+  void readNearby() {
+    nearby_.clear();
+    if (!(request_.nearby_radius_m > 0)) return;
+    std::map<std::string, std::map<int, std::shared_ptr<typename Api::Result>>> around;
+    try {
+      around = Api::Vehicle::getContextSubscriptionResults(target_);
+    } catch (const std::exception& e) {
+      throw SimulationError(std::string("SUMO failed: ") + e.what());
+    }
+    for (const auto& [id, values] : around) {
+      if (id == target_) continue;
+      const auto position = values.find(Api::kPosition);
+      const auto angle = values.find(Api::kAngle);
+      const auto length = values.find(Api::kLength);
+      if (position == values.end() || angle == values.end() || length == values.end()) continue;
+      const auto* front = dynamic_cast<const typename Api::Position*>(position->second.get());
+      const auto* angle_deg = dynamic_cast<const typename Api::Double*>(angle->second.get());
+      const auto* length_m = dynamic_cast<const typename Api::Double*>(length->second.get());
+      if (!front || !angle_deg || !length_m) continue;
+      // As readTruth: SUMO's front bumper and compass degrees to our centre and radians.
+      NearbyVehicle v;
+      v.id = id;
+      v.heading_rad = M_PI / 2 - angle_deg->value * M_PI / 180.0;
+      v.length_m = length_m->value;
+      const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
+      v.position = Eigen::Vector2d(front->x, front->y) - 0.5 * v.length_m * dir;
+      v.heading_rad = std::atan2(dir.y(), dir.x());
+      nearby_.push_back(std::move(v));
+    }
+  }
+
   // What the lights' programs say at the chase's start (TrafficSource::signalFacts).
   void readSignals() {
     try {
@@ -391,6 +438,7 @@ class SumoSource : public TrafficSource {
   double depart_time_ = 0;
   double insertion_time_ = 0;
   std::vector<SignalFacts> signals_;
+  std::vector<NearbyVehicle> nearby_;
   double speed_factor_ = std::nan("");
   double odometer_m_ = 0;
   std::vector<std::string> driven_edges_;

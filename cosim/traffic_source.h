@@ -26,6 +26,14 @@ struct TargetTruth {
   std::string edge;     // current edge ("" when unknown)
 };
 
+// Another vehicle near the target, as the record and the video have it.
+struct NearbyVehicle {
+  std::string id;
+  Eigen::Vector2d position{0, 0};  // CENTRE, m
+  double heading_rad = 0;          // from the x axis, counter-clockwise
+  double length_m = 5;
+};
+
 enum class DriveEnd { Running, Arrived, Teleported };
 
 // A traffic light whose program runs on fixed times, as SUMO ran it when the chase began.
@@ -70,6 +78,9 @@ struct TrafficRequest {
   double time_to_teleport_s = 300;
   std::string log_path;          // SUMO's message log
   double answer_timeout_s = 60;  // a TraCI server's longest silence after the handshake; 0 = none
+  // The other vehicles within this distance of the target are reported (nearbyVehicles) for
+  // the record and the video; 0 = none.
+  double nearby_radius_m = 300;
   // A TraCI source calls this after the handshake and before it touches the simulation; it throws
   // (InputError or TrafficInputError) to refuse a server whose step or network does not fit.
   std::function<void(const ServerFacts&)> accept_server;
@@ -121,6 +132,12 @@ class TrafficSource {
   // whose phases depend on the traffic (actuated, delay-based) or jump (a phase's "next") are
   // left out. Empty without SUMO.
   virtual std::vector<SignalFacts> signalFacts() const { return {}; }
+  // The other vehicles within TrafficRequest::nearby_radius_m of the target at the current
+  // truth; empty without SUMO and at the first truth (SUMO reports them after a step).
+  virtual const std::vector<NearbyVehicle>& nearbyVehicles() const {
+    static const std::vector<NearbyVehicle> none;
+    return none;
+  }
   virtual void close() {}
 };
 

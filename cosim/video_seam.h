@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "record/timeseries.h"
+#include "record/traffic.h"
 #include "sumo_net/road_network.h"
 
 namespace standoff::cosim {
@@ -25,7 +26,9 @@ struct VideoRequest {
 class LiveVideo {
  public:
   virtual ~LiveVideo() = default;
-  virtual void addStep(const std::vector<record::TimeseriesRow>& rows) = 0;
+  // One control step: its timeseries rows and the other vehicles around the target then.
+  virtual void addStep(const std::vector<record::TimeseriesRow>& rows,
+                       const std::vector<record::TrafficRow>& traffic) = 0;
   virtual void finish() = 0;  // publishes the video at the path it was started with
 };
 

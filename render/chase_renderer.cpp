@@ -251,6 +251,17 @@ void ChaseRenderer::drawScene(const PanelScene& scene, cv::Mat& img) {
   cv::line(img, fixed(estimate + cv::Point2d(0, -arm)), fixed(estimate + cv::Point2d(0, arm)),
            style::kEstimate, 1, cv::LINE_AA, kShift);
 
+  // The other vehicles: pale boxes of their length, never smaller than a few pixels, so that
+  // the traffic the car drives in shows at any zoom (the target's box is drawn over them).
+  const double other_w = std::max(1.8 * px_per_m, 4 * k) / 2;
+  for (const VehicleScene& v : scene.traffic) {
+    const double other_l = std::max(v.length_m * px_per_m, 8 * k) / 2;
+    const std::vector<Eigen::Vector2d> shape = {
+        {other_l, other_w}, {other_l, -other_w}, {-other_l, -other_w}, {-other_l, other_w}};
+    cv::fillConvexPoly(img, placeShape(shape, view_.toPixel(v.position), v.heading, 1.0),
+                       style::kTraffic, cv::LINE_AA, kShift);
+  }
+
   // Target car: an oriented box, at least a readable size whatever the zoom.
   const double car_l = std::max(4.6 * px_per_m, 20 * k) / 2,
                car_w = std::max(1.9 * px_per_m, 10 * k) / 2;

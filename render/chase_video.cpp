@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
@@ -28,8 +29,13 @@ double lerpAngle(double a, double b, double w) {
 // Writes every frame to the video (if any) and to PNG files (if asked).
 class TeeSink : public FrameSink {
  public:
+  // --frames DIR is checked to be creatable before the run; it is created here, once.
   TeeSink(std::unique_ptr<FrameSink> video, std::string frames_dir)
-      : video_(std::move(video)), frames_dir_(std::move(frames_dir)) {}
+      : video_(std::move(video)), frames_dir_(std::move(frames_dir)) {
+    std::error_code error;
+    if (!frames_dir_.empty()) std::filesystem::create_directories(frames_dir_, error);
+    if (error) throw std::runtime_error(frames_dir_ + ": cannot create it: " + error.message());
+  }
   void write(const cv::Mat& bgr) override {
     if (video_) video_->write(bgr);
     if (!frames_dir_.empty()) {
@@ -88,11 +94,15 @@ double ChaseVideo::frameTime(int index) const {
   return t0_ + index * options_.frameInterval_s();  // not accumulated: no drift
 }
 
-void ChaseVideo::addStep(const std::vector<record::TimeseriesRow>& rows) {
+void ChaseVideo::addStep(const std::vector<record::TimeseriesRow>& rows,
+                         const std::vector<record::TrafficRow>& traffic) {
   if (finished_) throw std::logic_error("ChaseVideo::addStep after finish");
   if (rows.empty()) return;
   Step step;
   step.t = rows.front().t;
+  step.traffic = traffic;
+  std::sort(step.traffic.begin(), step.traffic.end(),
+            [](const record::TrafficRow& a, const record::TrafficRow& b) { return a.id < b.id; });
   for (const auto& row : rows) step.by_law[row.guidance].push_back(row);
   for (auto& [law, law_rows] : step.by_law) {
     std::stable_sort(law_rows.begin(), law_rows.end(),
@@ -177,6 +187,16 @@ PanelScene ChaseVideo::buildScene(const std::string& law, const Step& a, const S
     scene.estimate = scene.target_position;  // no track yet: centre on the truth
   }
 
+  // The other vehicles, moved between the steps when both know them (by id).
+  for (const record::TrafficRow& va : a.traffic) {
+    const auto next = std::lower_bound(
+        b.traffic.begin(), b.traffic.end(), va.id,
+        [](const record::TrafficRow& v, const std::string& id) { return v.id < id; });
+    const record::TrafficRow& vb = next != b.traffic.end() && next->id == va.id ? *next : va;
+    scene.traffic.push_back(
+        {lerp({va.x, va.y}, {vb.x, vb.y}, w), lerpAngle(va.heading, vb.heading, w), va.length_m});
+  }
+
   const auto law_trails = trails_.find(law);
   for (const auto& row : rows_a) {
     const record::TimeseriesRow& next = partner(row);
@@ -243,11 +263,18 @@ int expectedFrameCount(double t_first, double t_last, const RenderOptions& optio
 
 void renderRecording(const sumo_net::RoadNetwork& network,
                      const std::vector<record::TimeseriesRow>& rows, const RenderOptions& options,
-                     double rd_m, std::vector<std::string> laws, std::unique_ptr<FrameSink> sink) {
+                     double rd_m, std::vector<std::string> laws, std::unique_ptr<FrameSink> sink,
+                     const std::vector<record::TrafficRow>& traffic) {
   if (laws.empty()) laws = lawsInRecording(rows);
   if (rows.empty()) throw std::invalid_argument("render: the recording has no rows");
+  std::map<double, std::vector<record::TrafficRow>> traffic_at;
+  for (const record::TrafficRow& v : traffic) traffic_at[v.t].push_back(v);
+  static const std::vector<record::TrafficRow> none;
   ChaseVideo video(network, options, laws, rd_m, std::move(sink));
-  for (const auto& step : groupByControlStep(rows)) video.addStep(step);
+  for (const auto& step : groupByControlStep(rows)) {
+    const auto at = traffic_at.find(step.front().t);
+    video.addStep(step, at != traffic_at.end() ? at->second : none);
+  }
   video.finish();
 }
 

@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 
 #include "record/timeseries.h"
+#include "record/traffic.h"
 #include "render/chase_renderer.h"
 #include "render/panel_scene.h"
 #include "render/render_options.h"
@@ -32,8 +33,10 @@ class ChaseVideo {
   ChaseVideo(const ChaseVideo&) = delete;
   ChaseVideo& operator=(const ChaseVideo&) = delete;
 
-  // All rows of one control step (every law, every UAV; one time). Steps must come in time order.
-  void addStep(const std::vector<record::TimeseriesRow>& rows);
+  // All rows of one control step (every law, every UAV; one time), and the other vehicles near
+  // the target then. Steps must come in time order.
+  void addStep(const std::vector<record::TimeseriesRow>& rows,
+               const std::vector<record::TrafficRow>& traffic = {});
   // Renders the frame at the last step's time (when on the grid) and publishes the video.
   void finish();
 
@@ -44,6 +47,7 @@ class ChaseVideo {
   struct Step {
     double t = 0;
     std::map<std::string, std::vector<record::TimeseriesRow>> by_law;  // rows sorted by UAV index
+    std::vector<record::TrafficRow> traffic;                           // sorted by id
   };
   double frameTime(int index) const;
   void renderFrame(const Step& a, const Step& b, double t);
@@ -75,11 +79,12 @@ std::vector<std::string> lawsInRecording(const std::vector<record::TimeseriesRow
 // Number of frames a recording spanning [t_first, t_last] gives.
 int expectedFrameCount(double t_first, double t_last, const RenderOptions& options);
 
-// Offline rendering of a recording: groups the rows into steps and feeds a ChaseVideo. laws empty:
-// every law in the recording, side by side.
+// Offline rendering of a recording: groups the rows (and the traffic rows, by time) into steps
+// and feeds a ChaseVideo. laws empty: every law in the recording, side by side.
 void renderRecording(const sumo_net::RoadNetwork& network,
                      const std::vector<record::TimeseriesRow>& rows, const RenderOptions& options,
                      double rd_m, std::vector<std::string> laws = {},
-                     std::unique_ptr<FrameSink> sink = nullptr);
+                     std::unique_ptr<FrameSink> sink = nullptr,
+                     const std::vector<record::TrafficRow>& traffic = {});
 
 }  // namespace standoff::render

@@ -18,6 +18,13 @@ struct UavScene {
   std::vector<Eigen::Vector2d> trail;  // oldest first, ending at `position`
 };
 
+// Another vehicle near the target (the run's traffic.csv).
+struct VehicleScene {
+  Eigen::Vector2d position{0, 0};  // centre
+  double heading = 0;              // rad from the x axis
+  double length_m = 5;
+};
+
 struct PanelScene {
   std::string law;  // "nmpc", "lvfg", ...
   double t = 0;     // simulated time, s
@@ -29,6 +36,7 @@ struct PanelScene {
   double standoff_radius_m = 500;  // r_d, drawn around the ESTIMATED target
   double phase_deg = 0;
   std::vector<UavScene> uavs;
+  std::vector<VehicleScene> traffic;
 };
 
 }  // namespace standoff::render

@@ -17,6 +17,7 @@ standoff_test(e2e_test
     road_tracking_e2e_test.cpp
     cli_habits_e2e_test.cpp
     geo_outputs_e2e_test.cpp
-  LIBS cosim tinyxml2)
+    video_traffic_e2e_test.cpp
+  LIBS cosim render tinyxml2)
 add_dependencies(e2e_test standoff)
 target_compile_definitions(e2e_test PRIVATE STANDOFF_BINARY="$<TARGET_FILE:standoff>")

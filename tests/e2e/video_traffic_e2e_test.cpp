@@ -1,0 +1,74 @@
+// The video shows the traffic the car drives in: the other vehicles near the target are
+// recorded in DIR/traffic.csv and drawn, live and when `standoff render` redraws the run.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "e2e/cli_harness.h"
+#include "record/traffic.h"
+#include "render/road_style.h"
+
+namespace standoff::test {
+namespace {
+namespace fs = std::filesystem;
+
+std::vector<std::string> framesIn(const std::string& dir) {
+  std::vector<std::string> frames;
+  for (const auto& entry : fs::directory_iterator(dir)) frames.push_back(entry.path().string());
+  std::sort(frames.begin(), frames.end());
+  return frames;
+}
+
+// Pixels of the other vehicles' colour in the map below the HUD, over every frame.
+long vehiclePixels(const std::string& frames_dir) {
+  long count = 0;
+  const cv::Scalar& c = render::style::kTraffic;
+  for (const std::string& path : framesIn(frames_dir)) {
+    const cv::Mat frame = cv::imread(path, cv::IMREAD_COLOR);
+    for (int y = frame.rows / 5; y < frame.rows; ++y)
+      for (int x = 0; x < frame.cols; ++x) {
+        const cv::Vec3b p = frame.at<cv::Vec3b>(y, x);
+        bool match = true;
+        for (int k = 0; k < 3; ++k) match = match && std::abs(p[k] - c[k]) <= 6;
+        count += match;
+      }
+  }
+  return count;
+}
+
+TEST(VideoTraffic, TheOtherVehiclesAreRecordedAndDrawnLiveAndWhenRedrawn) {
+  const std::string base = freshDir("video_traffic");
+  const std::string drive =
+      "run --no-progress --seed 3 --duration 30 --set control.warmup_s=5 --video --size 640x360 ";
+  const CliResult busy =
+      runStandoff(drive + "--frames " + base + "/busy_frames --out " + base + "/busy");
+  ASSERT_EQ(busy.exit_code, 0) << busy.err;
+  const CliResult empty = runStandoff(drive + "--set traffic.period_s=0 --frames " + base +
+                                      "/empty_frames --out " + base + "/empty");
+  ASSERT_EQ(empty.exit_code, 0) << empty.err;
+
+  const auto traffic = record::readTraffic(base + "/busy/traffic.csv");
+  EXPECT_GT(traffic.size(), 100u);  // 60 control steps with a few cars within 300 m
+  EXPECT_TRUE(record::readTraffic(base + "/empty/traffic.csv").empty());
+
+  const long with_traffic = vehiclePixels(base + "/busy_frames");
+  const long without = vehiclePixels(base + "/empty_frames");
+  std::printf("    vehicle pixels with traffic %ld, without %ld\n", with_traffic, without);
+  EXPECT_GT(with_traffic, 10 * (without + 100));
+
+  // `standoff render` redraws the same frames from the record, traffic included.
+  const CliResult redrawn = runStandoff("render " + base + "/busy --size 640x360 --frames " + base +
+                                        "/redrawn_frames --out " + base + "/redrawn.mp4");
+  ASSERT_EQ(redrawn.exit_code, 0) << redrawn.err;
+  const auto live = framesIn(base + "/busy_frames");
+  const auto offline = framesIn(base + "/redrawn_frames");
+  ASSERT_EQ(live.size(), offline.size());
+  for (size_t i = 0; i < live.size(); i += 10)
+    EXPECT_EQ(readFile(live[i]), readFile(offline[i])) << live[i];
+}
+
+}  // namespace
+}  // namespace standoff::test
