@@ -110,6 +110,9 @@ int execute(const RenderArgs& a) {
     std::vector<record::TrafficRow> traffic;
     if (std::filesystem::exists(dir / "traffic.csv"))
       traffic = record::readTraffic((dir / "traffic.csv").string());
+    std::vector<record::SignalRow> signals;
+    if (std::filesystem::exists(dir / "signals.csv"))
+      signals = record::readSignals((dir / "signals.csv").string());
 
     render::RenderOptions o;
     o.output_path = a.out.empty() ? (dir / "chase.mp4").string() : a.out;
@@ -146,7 +149,8 @@ int execute(const RenderArgs& a) {
     if (const std::string bad = o.validateFrameCount(std::max(t_max - t_min, o.frameInterval_s()));
         !bad.empty())
       throw BadInput(bad);
-    render::renderRecording(network, rows, o, scenario.standoff.rd, laws, nullptr, traffic);
+    render::renderRecording(network, rows, o, scenario.standoff.rd, laws, nullptr, traffic,
+                            signals);
     std::fprintf(stderr, "standoff: wrote %s\n", o.output_path.c_str());
     if (a.figures) {
       render::writeFigures(a.run_dir, (dir / "figures").string());

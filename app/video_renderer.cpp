@@ -24,7 +24,7 @@ class LiveChaseVideo : public cosim::LiveVideo {
                  const std::vector<std::string>& laws, double rd)
       : video_(network, options, laws, rd) {}
   void addStep(const std::vector<record::TimeseriesRow>& rows,
-               const std::vector<record::TrafficRow>& traffic) override {
+               const record::StepTraffic& traffic) override {
     video_.addStep(rows, traffic);
   }
   void finish() override { video_.finish(); }

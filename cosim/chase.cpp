@@ -143,9 +143,9 @@ PreparedChase prepareChase(const ChaseRequest& r, const std::string& osm_cache_d
 class RecordObserver : public ChaseObserver {
  public:
   // geo: the network's projection (null when it has none): the rows get lon/lat columns.
-  RecordObserver(const ChaseRequest& r, std::ostream& ts, std::ostream& traffic, LiveVideo* video,
-                 const sumo_net::GeoProjection* geo)
-      : request_(r), ts_(ts), traffic_(traffic), video_(video), geo_(geo) {}
+  RecordObserver(const ChaseRequest& r, std::ostream& ts, std::ostream& traffic,
+                 std::ostream& signals, LiveVideo* video, const sumo_net::GeoProjection* geo)
+      : request_(r), ts_(ts), traffic_(traffic), signals_(signals), video_(video), geo_(geo) {}
   void onStep(const ChaseStep& step) override {
     const auto t_rows = Clock::now();
     rows_.clear();
@@ -165,10 +165,11 @@ class RecordObserver : public ChaseObserver {
     const record::TimeseriesLayout layout{geo_ != nullptr};
     for (const auto& row : rows_) record::writeTimeseriesRow(ts_, row, layout);
     if (!ts_) throw OutputError("timeseries.csv: write failed (disk full?)");
-    traffic_rows_.resize(step.traffic.size());
+    std::vector<record::TrafficRow>& vehicles = traffic_rows_.vehicles;
+    vehicles.resize(step.traffic.size());
     for (size_t i = 0; i < step.traffic.size(); ++i) {
       const NearbyVehicle& v = step.traffic[i];
-      record::TrafficRow& row = traffic_rows_[i];
+      record::TrafficRow& row = vehicles[i];
       row.t = step.truth.t;
       row.id = v.id;
       row.x = v.position.x(), row.y = v.position.y();
@@ -177,6 +178,15 @@ class RecordObserver : public ChaseObserver {
       record::writeTrafficRow(traffic_, row);
     }
     if (!traffic_) throw OutputError("traffic.csv: write failed (disk full?)");
+    std::vector<record::SignalRow>& signals = traffic_rows_.signals;
+    signals.resize(step.signals.size());
+    for (size_t i = 0; i < step.signals.size(); ++i) {
+      signals[i].t = step.truth.t;
+      signals[i].tls = step.signals[i].tls;
+      signals[i].state = step.signals[i].state;
+      record::writeSignalRow(signals_, signals[i]);
+    }
+    if (!signals_) throw OutputError("signals.csv: write failed (disk full?)");
     recording_s_ += secondsSince(t_rows);
     if (!video_) return;
     const auto tv = Clock::now();
@@ -205,9 +215,10 @@ class RecordObserver : public ChaseObserver {
   const ChaseRequest& request_;
   std::ostream& ts_;
   std::ostream& traffic_;
+  std::ostream& signals_;
   LiveVideo* video_;
   const sumo_net::GeoProjection* geo_;
-  std::vector<record::TrafficRow> traffic_rows_;
+  record::StepTraffic traffic_rows_;
   std::vector<record::TimeseriesRow> rows_;
   double render_s_ = 0;
   double recording_s_ = 0;
@@ -463,7 +474,10 @@ nlohmann::json runChase(const ChaseRequest& r) {
   std::ofstream traffic(folder.staged("traffic.csv"), std::ios::trunc);
   if (!traffic) throw OutputError("--out " + r.out_dir + ": cannot write traffic.csv");
   record::writeTrafficHeader(traffic);
-  RecordObserver record(r, ts, traffic, video.get(), in.geo.get());
+  std::ofstream signals_file(folder.staged("signals.csv"), std::ios::trunc);
+  if (!signals_file) throw OutputError("--out " + r.out_dir + ": cannot write signals.csv");
+  record::writeSignalsHeader(signals_file);
+  RecordObserver record(r, ts, traffic, signals_file, video.get(), in.geo.get());
   // SUMO's own --fcd-output labels the state after a step with that step's start.
   const double sumo_step_s = source->sourceName() == "trajectory" ? 0.0 : sumoStepLength(in);
   FcdObserver fcd(fcd_file, source->targetId(), source->targetDepartTime() - sumo_step_s);
@@ -493,6 +507,8 @@ nlohmann::json runChase(const ChaseRequest& r) {
   if (!ts) throw OutputError("timeseries.csv: write failed (disk full?)");
   traffic.close();
   if (!traffic) throw OutputError("traffic.csv: write failed (disk full?)");
+  signals_file.close();
+  if (!signals_file) throw OutputError("signals.csv: write failed (disk full?)");
   finishVideo(r, video.get(), timing);
   const auto t_replay = Clock::now();
   writeReplay(r, in, *source, sumo_dir, generated_routes, sumo_end);

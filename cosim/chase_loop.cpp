@@ -83,7 +83,7 @@ ChaseLoopResult runChaseLoop(TrafficSource& source, std::vector<Team>& teams,
     if (laws.empty())
       for (size_t l = 0; l < teams.size(); ++l)
         laws.push_back({teams[l], *decisions[l], samples[l]});
-    const ChaseStep view{step, truth, laws, source.nearbyVehicles()};
+    const ChaseStep view{step, truth, laws, source.nearbyVehicles(), source.nearbySignals()};
     for (ChaseObserver* o : observers) o->onStep(view);
     result.last = truth;
     if (truth.t + options.Ts > options.duration_s + 1e-9) break;

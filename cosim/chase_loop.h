@@ -27,6 +27,7 @@ struct ChaseStep {
   const std::vector<LawStep>& laws;  // in the order of the teams
   // The other vehicles near the target (TrafficSource::nearbyVehicles).
   const std::vector<NearbyVehicle>& traffic;
+  const std::vector<NearbySignal>& signals;  // TrafficSource::nearbySignals
 };
 
 class ChaseObserver {

@@ -16,6 +16,7 @@ struct LibsumoApi {
   using Lane = libsumo::Lane;
   using VehicleType = libsumo::VehicleType;
   using TrafficLight = libsumo::TrafficLight;
+  using Junction = libsumo::Junction;
   // Context subscription of the vehicles around the target (SumoSource::watchNearby).
   using Result = libsumo::TraCIResult;
   using Position = libsumo::TraCIPosition;

@@ -59,6 +59,7 @@ class SumoSource : public TrafficSource {
     if (end_ == DriveEnd::Running) {
       readTruth();
       readNearby();
+      readNearbySignals();
       if (request_.target_id.empty() && request_.target_continuous) keepDriving();
     }
     return truth_;
@@ -77,6 +78,7 @@ class SumoSource : public TrafficSource {
   double targetSpeedFactor() const override { return speed_factor_; }
   std::vector<SignalFacts> signalFacts() const override { return signals_; }
   const std::vector<NearbyVehicle>& nearbyVehicles() const override { return nearby_; }
+  const std::vector<NearbySignal>& nearbySignals() const override { return nearby_signals_; }
 
   void close() override {
     if (closed_) return;
@@ -99,11 +101,35 @@ class SumoSource : public TrafficSource {
  private:
   // SUMO's context subscription reports the vehicles around the target after every step, in
   // one answer (a TraCI server: one round trip, not one per vehicle).
+  // The lights are placed once, at the mean of the junctions they control.
   void watchNearby() {
-    if (!(request_.nearby_radius_m > 0)) return;
     try {
-      Api::Vehicle::subscribeContext(target_, Api::kVehicleDomain, request_.nearby_radius_m,
-                                     {Api::kPosition, Api::kAngle, Api::kLength});
+      if (request_.nearby_radius_m > 0)
+        Api::Vehicle::subscribeContext(target_, Api::kVehicleDomain, request_.nearby_radius_m,
+                                       {Api::kPosition, Api::kAngle, Api::kLength});
+      if (!(request_.nearby_signal_radius_m > 0)) return;
+      for (const std::string& id : Api::TrafficLight::getIDList()) {
+        Eigen::Vector2d sum(0, 0);
+        int n = 0;
+        for (const std::string& junction : Api::TrafficLight::getControlledJunctions(id)) {
+          const auto p = Api::Junction::getPosition(junction);
+          sum += Eigen::Vector2d(p.x, p.y);
+          ++n;
+        }
+        if (n > 0) lights_.push_back({id, sum / n});
+      }
+    } catch (const std::exception& e) {
+      throw SimulationError(std::string("SUMO failed: ") + e.what());
+    }
+  }
+
+  void readNearbySignals() {
+    nearby_signals_.clear();
+    const double r2 = request_.nearby_signal_radius_m * request_.nearby_signal_radius_m;
+    try {
+      for (const auto& [id, centre] : lights_)
+        if ((centre - truth_.position).squaredNorm() <= r2)
+          nearby_signals_.push_back({id, Api::TrafficLight::getRedYellowGreenState(id)});
     } catch (const std::exception& e) {
       throw SimulationError(std::string("SUMO failed: ") + e.what());
     }
@@ -439,6 +465,8 @@ class SumoSource : public TrafficSource {
   double insertion_time_ = 0;
   std::vector<SignalFacts> signals_;
   std::vector<NearbyVehicle> nearby_;
+  std::vector<std::pair<std::string, Eigen::Vector2d>> lights_;  // id, where
+  std::vector<NearbySignal> nearby_signals_;
   double speed_factor_ = std::nan("");
   double odometer_m_ = 0;
   std::vector<std::string> driven_edges_;

@@ -20,6 +20,7 @@ struct LibtraciApi {
   using Lane = libtraci::Lane;
   using VehicleType = libtraci::VehicleType;
   using TrafficLight = libtraci::TrafficLight;
+  using Junction = libtraci::Junction;
   // Context subscription of the vehicles around the target (SumoSource::watchNearby).
   using Result = libsumo::TraCIResult;
   using Position = libsumo::TraCIPosition;

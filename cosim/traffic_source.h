@@ -34,6 +34,12 @@ struct NearbyVehicle {
   double length_m = 5;
 };
 
+// A traffic light near the target and what it shows (SUMO's state string, a character per link).
+struct NearbySignal {
+  std::string tls;
+  std::string state;
+};
+
 enum class DriveEnd { Running, Arrived, Teleported };
 
 // A traffic light whose program runs on fixed times, as SUMO ran it when the chase began.
@@ -78,9 +84,10 @@ struct TrafficRequest {
   double time_to_teleport_s = 300;
   std::string log_path;          // SUMO's message log
   double answer_timeout_s = 60;  // a TraCI server's longest silence after the handshake; 0 = none
-  // The other vehicles within this distance of the target are reported (nearbyVehicles) for
-  // the record and the video; 0 = none.
+  // The other vehicles and the traffic lights within these distances of the target are
+  // reported (nearbyVehicles, nearbySignals) for the record and the video; 0 = none.
   double nearby_radius_m = 300;
+  double nearby_signal_radius_m = 700;  // the lights: as far as the video shows around the car
   // A TraCI source calls this after the handshake and before it touches the simulation; it throws
   // (InputError or TrafficInputError) to refuse a server whose step or network does not fit.
   std::function<void(const ServerFacts&)> accept_server;
@@ -136,6 +143,12 @@ class TrafficSource {
   // truth; empty without SUMO and at the first truth (SUMO reports them after a step).
   virtual const std::vector<NearbyVehicle>& nearbyVehicles() const {
     static const std::vector<NearbyVehicle> none;
+    return none;
+  }
+  // The traffic lights whose junctions lie within TrafficRequest::nearby_signal_radius_m of
+  // the target, and their states at the current truth.
+  virtual const std::vector<NearbySignal>& nearbySignals() const {
+    static const std::vector<NearbySignal> none;
     return none;
   }
   virtual void close() {}

@@ -26,9 +26,9 @@ struct VideoRequest {
 class LiveVideo {
  public:
   virtual ~LiveVideo() = default;
-  // One control step: its timeseries rows and the other vehicles around the target then.
+  // One control step: its timeseries rows and the traffic around the target then.
   virtual void addStep(const std::vector<record::TimeseriesRow>& rows,
-                       const std::vector<record::TrafficRow>& traffic) = 0;
+                       const record::StepTraffic& traffic) = 0;
   virtual void finish() = 0;  // publishes the video at the path it was started with
 };
 

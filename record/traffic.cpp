@@ -23,6 +23,50 @@ bool parseReal(std::string_view text, double& value) {
   return !text.empty() && result.ec == std::errc() && result.ptr == end;
 }
 
+// A SUMO id holds no comma or newline in practice; one that did would break the columns, so it
+// is written with those replaced.
+std::string oneField(const std::string& text) {
+  std::string field = text;
+  for (char& c : field)
+    if (c == ',' || c == '\n' || c == '\r') c = '_';
+  return field;
+}
+
+// Reads a file of `header` and rows of exactly n comma-separated fields, calling row(fields,
+// line) for each; throws "source:line: what" on a wrong header or field count.
+template <int n, class Row>
+void readRows(std::istream& in, const std::string& source, const std::string& header, Row row) {
+  std::string line;
+  std::size_t number = 1;
+  if (!std::getline(in, line)) fail(source, 1, "empty file (no header line)");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != header) fail(source, 1, "header is not '" + header + "'");
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::string_view fields[n];
+    std::size_t start = 0;
+    int count = 0;
+    for (; count < n; ++count) {
+      const std::size_t comma = line.find(',', start);
+      fields[count] =
+          std::string_view(line).substr(start, comma == std::string::npos ? comma : comma - start);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    if (count != n - 1) fail(source, number, "expected " + std::to_string(n) + " fields");
+    row(fields, number);
+  }
+  if (in.bad()) fail(source, number, "read error");
+}
+
+double realField(std::string_view text, const std::string& source, std::size_t line) {
+  double value = 0;
+  if (!parseReal(text, value)) fail(source, line, "not a number '" + std::string(text) + "'");
+  return value;
+}
+
 }  // namespace
 
 const std::string& trafficHeader() {
@@ -33,48 +77,23 @@ const std::string& trafficHeader() {
 void writeTrafficHeader(std::ostream& out) { out << trafficHeader() << '\n'; }
 
 void writeTrafficRow(std::ostream& out, const TrafficRow& row) {
-  // A SUMO id holds no comma or newline in practice; one that did would break the columns, so
-  // it is written with those replaced.
-  std::string id = row.id;
-  for (char& c : id)
-    if (c == ',' || c == '\n' || c == '\r') c = '_';
-  out << formatShortest(row.t) << ',' << id << ',' << formatShortest(row.x) << ','
+  out << formatShortest(row.t) << ',' << oneField(row.id) << ',' << formatShortest(row.x) << ','
       << formatShortest(row.y) << ',' << formatShortest(row.heading) << ','
       << formatShortest(row.length_m) << '\n';
 }
 
 std::vector<TrafficRow> readTraffic(std::istream& in, const std::string& source_name) {
-  std::string line;
-  std::size_t number = 1;
-  if (!std::getline(in, line)) fail(source_name, 1, "empty file (no header line)");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != trafficHeader()) fail(source_name, 1, "header is not '" + trafficHeader() + "'");
   std::vector<TrafficRow> rows;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    std::string_view fields[6];
-    std::size_t start = 0;
-    int n = 0;
-    for (; n < 6; ++n) {
-      const std::size_t comma = line.find(',', start);
-      fields[n] =
-          std::string_view(line).substr(start, comma == std::string::npos ? comma : comma - start);
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    if (n != 5) fail(source_name, number, "expected 6 fields");
+  readRows<6>(in, source_name, trafficHeader(), [&](const std::string_view* f, std::size_t line) {
     TrafficRow row;
-    row.id = std::string(fields[1]);
-    double* reals[] = {&row.t, &row.x, &row.y, &row.heading, &row.length_m};
-    const int columns[] = {0, 2, 3, 4, 5};
-    for (int i = 0; i < 5; ++i)
-      if (!parseReal(fields[columns[i]], *reals[i]))
-        fail(source_name, number, "not a number '" + std::string(fields[columns[i]]) + "'");
+    row.t = realField(f[0], source_name, line);
+    row.id = std::string(f[1]);
+    row.x = realField(f[2], source_name, line);
+    row.y = realField(f[3], source_name, line);
+    row.heading = realField(f[4], source_name, line);
+    row.length_m = realField(f[5], source_name, line);
     rows.push_back(std::move(row));
-  }
-  if (in.bad()) fail(source_name, number, "read error");
+  });
   return rows;
 }
 
@@ -82,6 +101,31 @@ std::vector<TrafficRow> readTraffic(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ":0: cannot open file");
   return readTraffic(in, path);
+}
+
+const std::string& signalsHeader() {
+  static const std::string header = "t,tls,state";
+  return header;
+}
+
+void writeSignalsHeader(std::ostream& out) { out << signalsHeader() << '\n'; }
+
+void writeSignalRow(std::ostream& out, const SignalRow& row) {
+  out << formatShortest(row.t) << ',' << oneField(row.tls) << ',' << oneField(row.state) << '\n';
+}
+
+std::vector<SignalRow> readSignals(std::istream& in, const std::string& source_name) {
+  std::vector<SignalRow> rows;
+  readRows<3>(in, source_name, signalsHeader(), [&](const std::string_view* f, std::size_t line) {
+    rows.push_back({realField(f[0], source_name, line), std::string(f[1]), std::string(f[2])});
+  });
+  return rows;
+}
+
+std::vector<SignalRow> readSignals(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ":0: cannot open file");
+  return readSignals(in, path);
 }
 
 }  // namespace standoff::record

@@ -1,4 +1,5 @@
 #pragma once
+// The traffic around the target, for the video.
 // DIR/traffic.csv: the other vehicles near the target, one row per control step and vehicle
 // within the recorded radius (the target itself is in timeseries.csv), so that the video - live
 // or redrawn later by `standoff render` - shows the traffic the car drove in. Header
@@ -25,5 +26,26 @@ void writeTrafficRow(std::ostream& out, const TrafficRow& row);  // one line + '
 // Throws std::runtime_error("path:line: what is wrong") on a missing file or malformed content.
 std::vector<TrafficRow> readTraffic(std::istream& in, const std::string& source_name);
 std::vector<TrafficRow> readTraffic(const std::string& path);
+
+// DIR/signals.csv: the traffic lights near the target, one row per control step and light:
+// header t,tls,state, the state as SUMO spells it (one character per link index: r, y, g, G,
+// s, u, o, O), which the network's connections (tl, linkIndex) place on the map.
+struct SignalRow {
+  double t = 0;
+  std::string tls;
+  std::string state;
+};
+
+// What a control step's record holds of the traffic around the target.
+struct StepTraffic {
+  std::vector<TrafficRow> vehicles;
+  std::vector<SignalRow> signals;
+};
+
+const std::string& signalsHeader();
+void writeSignalsHeader(std::ostream& out);
+void writeSignalRow(std::ostream& out, const SignalRow& row);
+std::vector<SignalRow> readSignals(std::istream& in, const std::string& source_name);
+std::vector<SignalRow> readSignals(const std::string& path);
 
 }  // namespace standoff::record

@@ -262,6 +262,33 @@ void ChaseRenderer::drawScene(const PanelScene& scene, cv::Mat& img) {
                        style::kTraffic, cv::LINE_AA, kShift);
   }
 
+  // The traffic lights in view: a dot where each link's path through the junction starts, in
+  // the colour SUMO shows for it (an unlit or blinking link is left out).
+  const int dot = static_cast<int>(std::lround(std::max(1.2 * px_per_m, 2.5 * k) * kOne));
+  for (const SignalScene& light : scene.signals) {
+    const cv::Scalar* colour = nullptr;
+    switch (light.state) {
+      case 'r':
+      case 'u':
+        colour = &style::kSignalStop;
+        break;
+      case 'y':
+      case 'Y':
+        colour = &style::kSignalAmber;
+        break;
+      case 'g':
+      case 'G':
+      case 's':
+        colour = &style::kSignalGo;
+        break;
+      default:
+        break;
+    }
+    if (colour)
+      cv::circle(img, fixed(view_.toPixel(light.position)), dot, *colour, cv::FILLED, cv::LINE_AA,
+                 kShift);
+  }
+
   // Target car: an oriented box, at least a readable size whatever the zoom.
   const double car_l = std::max(4.6 * px_per_m, 20 * k) / 2,
                car_w = std::max(1.9 * px_per_m, 10 * k) / 2;

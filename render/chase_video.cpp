@@ -85,6 +85,22 @@ ChaseVideo::ChaseVideo(const sumo_net::RoadNetwork& network, const RenderOptions
     sink = std::make_unique<VideoSink>(video);
   }
   sink_ = std::make_unique<TeeSink>(std::move(sink), options_.frames_dir);
+  // A controlled link starts where its internal lane does (the links out of one lane fan out
+  // there), or at its lane's end in a network without internal lanes.
+  std::map<std::string, const sumo_net::Lane*> lanes;
+  for (const sumo_net::Edge& edge : network.edges)
+    for (const sumo_net::Lane& lane : edge.lanes) lanes[lane.id] = &lane;
+  for (const sumo_net::Connection& c : network.connections) {
+    if (c.tl.empty() || c.link_index < 0) continue;
+    const auto via = c.via.empty() ? lanes.end() : lanes.find(c.via);
+    if (via != lanes.end() && !via->second->shape.empty()) {
+      light_links_[c.tl].emplace_back(c.link_index, via->second->shape.front());
+      continue;
+    }
+    const auto from = lanes.find(c.from + "_" + std::to_string(c.from_lane));
+    if (from != lanes.end() && !from->second->shape.empty())
+      light_links_[c.tl].emplace_back(c.link_index, from->second->shape.back());
+  }
   frame_.create(options_.height, options_.width, CV_8UC3);
 }
 
@@ -95,12 +111,13 @@ double ChaseVideo::frameTime(int index) const {
 }
 
 void ChaseVideo::addStep(const std::vector<record::TimeseriesRow>& rows,
-                         const std::vector<record::TrafficRow>& traffic) {
+                         const record::StepTraffic& traffic) {
   if (finished_) throw std::logic_error("ChaseVideo::addStep after finish");
   if (rows.empty()) return;
   Step step;
   step.t = rows.front().t;
-  step.traffic = traffic;
+  step.traffic = traffic.vehicles;
+  step.signals = traffic.signals;
   std::sort(step.traffic.begin(), step.traffic.end(),
             [](const record::TrafficRow& a, const record::TrafficRow& b) { return a.id < b.id; });
   for (const auto& row : rows) step.by_law[row.guidance].push_back(row);
@@ -197,6 +214,15 @@ PanelScene ChaseVideo::buildScene(const std::string& law, const Step& a, const S
         {lerp({va.x, va.y}, {vb.x, vb.y}, w), lerpAngle(va.heading, vb.heading, w), va.length_m});
   }
 
+  // The lights as the earlier step shows them (they switch at whole seconds, not in between).
+  for (const record::SignalRow& light : a.signals) {
+    const auto links = light_links_.find(light.tls);
+    if (links == light_links_.end()) continue;
+    for (const auto& [index, position] : links->second)
+      if (index >= 0 && index < static_cast<int>(light.state.size()))
+        scene.signals.push_back({position, light.state[static_cast<size_t>(index)]});
+  }
+
   const auto law_trails = trails_.find(law);
   for (const auto& row : rows_a) {
     const record::TimeseriesRow& next = partner(row);
@@ -264,12 +290,14 @@ int expectedFrameCount(double t_first, double t_last, const RenderOptions& optio
 void renderRecording(const sumo_net::RoadNetwork& network,
                      const std::vector<record::TimeseriesRow>& rows, const RenderOptions& options,
                      double rd_m, std::vector<std::string> laws, std::unique_ptr<FrameSink> sink,
-                     const std::vector<record::TrafficRow>& traffic) {
+                     const std::vector<record::TrafficRow>& traffic,
+                     const std::vector<record::SignalRow>& signals) {
   if (laws.empty()) laws = lawsInRecording(rows);
   if (rows.empty()) throw std::invalid_argument("render: the recording has no rows");
-  std::map<double, std::vector<record::TrafficRow>> traffic_at;
-  for (const record::TrafficRow& v : traffic) traffic_at[v.t].push_back(v);
-  static const std::vector<record::TrafficRow> none;
+  std::map<double, record::StepTraffic> traffic_at;
+  for (const record::TrafficRow& v : traffic) traffic_at[v.t].vehicles.push_back(v);
+  for (const record::SignalRow& light : signals) traffic_at[light.t].signals.push_back(light);
+  static const record::StepTraffic none;
   ChaseVideo video(network, options, laws, rd_m, std::move(sink));
   for (const auto& step : groupByControlStep(rows)) {
     const auto at = traffic_at.find(step.front().t);

@@ -36,7 +36,7 @@ class ChaseVideo {
   // All rows of one control step (every law, every UAV; one time), and the other vehicles near
   // the target then. Steps must come in time order.
   void addStep(const std::vector<record::TimeseriesRow>& rows,
-               const std::vector<record::TrafficRow>& traffic = {});
+               const record::StepTraffic& traffic = {});
   // Renders the frame at the last step's time (when on the grid) and publishes the video.
   void finish();
 
@@ -48,6 +48,7 @@ class ChaseVideo {
     double t = 0;
     std::map<std::string, std::vector<record::TimeseriesRow>> by_law;  // rows sorted by UAV index
     std::vector<record::TrafficRow> traffic;                           // sorted by id
+    std::vector<record::SignalRow> signals;
   };
   double frameTime(int index) const;
   void renderFrame(const Step& a, const Step& b, double t);
@@ -57,6 +58,8 @@ class ChaseVideo {
   std::vector<std::string> laws_;
   double rd_m_;
   std::vector<std::unique_ptr<ChaseRenderer>> panels_;
+  // Where each traffic light's links start on the map: light id -> (link index, position).
+  std::map<std::string, std::vector<std::pair<int, Eigen::Vector2d>>> light_links_;
   std::unique_ptr<FrameSink> sink_;
   bool have_previous_ = false;
   bool finished_ = false;
@@ -85,6 +88,7 @@ void renderRecording(const sumo_net::RoadNetwork& network,
                      const std::vector<record::TimeseriesRow>& rows, const RenderOptions& options,
                      double rd_m, std::vector<std::string> laws = {},
                      std::unique_ptr<FrameSink> sink = nullptr,
-                     const std::vector<record::TrafficRow>& traffic = {});
+                     const std::vector<record::TrafficRow>& traffic = {},
+                     const std::vector<record::SignalRow>& signals = {});
 
 }  // namespace standoff::render

@@ -25,6 +25,13 @@ struct VehicleScene {
   double length_m = 5;
 };
 
+// One link of a traffic light near the target: where its path through the junction starts, and
+// the character SUMO shows for it (r, y, g, G, s, u, o, O).
+struct SignalScene {
+  Eigen::Vector2d position{0, 0};
+  char state = 'O';
+};
+
 struct PanelScene {
   std::string law;  // "nmpc", "lvfg", ...
   double t = 0;     // simulated time, s
@@ -37,6 +44,7 @@ struct PanelScene {
   double phase_deg = 0;
   std::vector<UavScene> uavs;
   std::vector<VehicleScene> traffic;
+  std::vector<SignalScene> signals;
 };
 
 }  // namespace standoff::render

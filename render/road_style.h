@@ -17,6 +17,10 @@ inline const cv::Scalar kText{235, 235, 235};
 inline const cv::Scalar kTextDim{170, 170, 170};
 inline const cv::Scalar kTarget{60, 60, 235};     // red car
 inline const cv::Scalar kTraffic{205, 180, 150};  // the other vehicles: pale steel blue
+// Traffic-light aspects (SUMO's state characters): stop, amber, go.
+inline const cv::Scalar kSignalStop{40, 40, 225};
+inline const cv::Scalar kSignalAmber{0, 190, 255};
+inline const cv::Scalar kSignalGo{70, 205, 70};
 inline const cv::Scalar kEstimate{80, 235, 255};  // yellow estimate and its ellipse
 inline const cv::Scalar kStandoffCircle{120, 220, 120};
 inline const cv::Scalar kLost{128, 128, 128};

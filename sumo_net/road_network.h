@@ -44,6 +44,10 @@ struct Connection {
   std::string from, to;
   int from_lane = 0, to_lane = 0;
   std::string via;  // a lane id
+  // The traffic light that controls it and its index in the light's state string; empty / -1
+  // for an uncontrolled connection.
+  std::string tl;
+  int link_index = -1;
 };
 
 // The network's <location>: how its coordinates came from the input's. A network converted from

@@ -1,5 +1,6 @@
-// The video shows the traffic the car drives in: the other vehicles near the target are
-// recorded in DIR/traffic.csv and drawn, live and when `standoff render` redraws the run.
+// The video shows the traffic the car drives in: the other vehicles and the traffic lights near
+// the target are recorded in DIR/traffic.csv and DIR/signals.csv and drawn, live and when
+// `standoff render` redraws the run.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,10 +23,9 @@ std::vector<std::string> framesIn(const std::string& dir) {
   return frames;
 }
 
-// Pixels of the other vehicles' colour in the map below the HUD, over every frame.
-long vehiclePixels(const std::string& frames_dir) {
+// Pixels of colour c in the map below the HUD, over every frame.
+long pixelsOf(const cv::Scalar& c, const std::string& frames_dir) {
   long count = 0;
-  const cv::Scalar& c = render::style::kTraffic;
   for (const std::string& path : framesIn(frames_dir)) {
     const cv::Mat frame = cv::imread(path, cv::IMREAD_COLOR);
     for (int y = frame.rows / 5; y < frame.rows; ++y)
@@ -39,7 +39,7 @@ long vehiclePixels(const std::string& frames_dir) {
   return count;
 }
 
-TEST(VideoTraffic, TheOtherVehiclesAreRecordedAndDrawnLiveAndWhenRedrawn) {
+TEST(VideoTraffic, TheOtherVehiclesAndTheLightsAreRecordedAndDrawnLiveAndWhenRedrawn) {
   const std::string base = freshDir("video_traffic");
   const std::string drive =
       "run --no-progress --seed 3 --duration 30 --set control.warmup_s=5 --video --size 640x360 ";
@@ -54,12 +54,20 @@ TEST(VideoTraffic, TheOtherVehiclesAreRecordedAndDrawnLiveAndWhenRedrawn) {
   EXPECT_GT(traffic.size(), 100u);  // 60 control steps with a few cars within 300 m
   EXPECT_TRUE(record::readTraffic(base + "/empty/traffic.csv").empty());
 
-  const long with_traffic = vehiclePixels(base + "/busy_frames");
-  const long without = vehiclePixels(base + "/empty_frames");
+  const long with_traffic = pixelsOf(render::style::kTraffic, base + "/busy_frames");
+  const long without = pixelsOf(render::style::kTraffic, base + "/empty_frames");
   std::printf("    vehicle pixels with traffic %ld, without %ld\n", with_traffic, without);
   EXPECT_GT(with_traffic, 10 * (without + 100));
 
-  // `standoff render` redraws the same frames from the record, traffic included.
+  // The bundled network's fixed-time lights around the car, as SUMO shows them, on the map.
+  const auto lights = record::readSignals(base + "/busy/signals.csv");
+  ASSERT_FALSE(lights.empty());
+  for (const record::SignalRow& light : lights)
+    EXPECT_EQ(light.state.find_first_not_of("rRyYgGsuoO"), std::string::npos) << light.state;
+  EXPECT_GT(pixelsOf(render::style::kSignalGo, base + "/busy_frames"), 100);
+  EXPECT_GT(pixelsOf(render::style::kSignalStop, base + "/busy_frames"), 100);
+
+  // `standoff render` redraws the same frames from the record, traffic and lights included.
   const CliResult redrawn = runStandoff("render " + base + "/busy --size 640x360 --frames " + base +
                                         "/redrawn_frames --out " + base + "/redrawn.mp4");
   ASSERT_EQ(redrawn.exit_code, 0) << redrawn.err;

@@ -56,5 +56,20 @@ TEST(Traffic, MalformedFilesAreRefusedWithTheirLine) {
               testing::HasSubstr("run/traffic.csv:2: not a number 'x'"));
 }
 
+TEST(Signals, WriteThenReadGivesTheRowsBack) {
+  std::stringstream text;
+  writeSignalsHeader(text);
+  writeSignalRow(text, {0.5, "n4_5", "rrrrGGGggrrrrGGGgg"});
+  writeSignalRow(text, {1.0, "joined,tls", "yyrr"});
+  const auto rows = readSignals(text, "mem");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].t, 0.5);
+  EXPECT_EQ(rows[0].tls, "n4_5");
+  EXPECT_EQ(rows[0].state, "rrrrGGGggrrrrGGGgg");
+  EXPECT_EQ(rows[1].tls, "joined_tls");
+  std::istringstream bad(signalsHeader() + "\nx,a,rr\n");
+  EXPECT_THROW(readSignals(bad, "mem"), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace standoff::record

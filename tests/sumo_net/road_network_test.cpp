@@ -188,5 +188,23 @@ TEST(LoadRoadNetwork, CorruptGzipIsReported) {
   EXPECT_THAT(message, ::testing::HasSubstr(dir.file("broken.net.xml.gz")));
 }
 
+TEST(LoadRoadNetwork, ReadsWhichLightAndLinkIndexControlAConnection) {
+  TempDir dir;
+  std::string xml = smallNetXml();
+  xml.replace(xml.find("</net>"), 6,
+              R"(<connection from="road" to="footway" fromLane="1" toLane="0" via=":J1_0_0" )"
+              R"(tl="J1" linkIndex="3" dir="s" state="o"/>
+    <connection from="road" to="footway" fromLane="0" toLane="0" dir="s" state="M"/>
+</net>)");
+  writeText(dir.file("lit.net.xml"), xml);
+  const RoadNetwork net = loadRoadNetwork(dir.file("lit.net.xml"));
+  ASSERT_EQ(net.connections.size(), 2u);
+  EXPECT_EQ(net.connections[0].tl, "J1");
+  EXPECT_EQ(net.connections[0].link_index, 3);
+  EXPECT_EQ(net.connections[0].via, ":J1_0_0");
+  EXPECT_EQ(net.connections[1].tl, "");
+  EXPECT_EQ(net.connections[1].link_index, -1);
+}
+
 }  // namespace
 }  // namespace standoff::sumo_net
