@@ -12,6 +12,7 @@
 #include "cosim/errors.h"
 #include "cosim/run_folder.h"
 #include "cosim/scenario.h"
+#include "cosim/video_seam.h"
 #include "record/timeseries.h"
 #include "record/traffic.h"
 #include "render/chase_video.h"
@@ -53,6 +54,7 @@ fs::path runFile(const fs::path& run_dir, const char* name) {
 struct RecordedRun {
   std::string net_path;
   std::vector<std::string> laws;  // the guidance laws the run flew
+  std::string caption;            // as the live video had it
 };
 
 RecordedRun readSummary(const fs::path& run_dir) {
@@ -79,6 +81,13 @@ RecordedRun readSummary(const fs::path& run_dir) {
   if (guidance == summary.end() || !guidance->is_object())
     throw BadInput(where + "key 'guidance' is missing or not an object");
   for (const auto& item : guidance->items()) run.laws.push_back(item.key());
+  const auto seed = summary.find("seed");
+  const auto scenario = summary.find("scenario");
+  if (seed != summary.end() && seed->is_number_unsigned() && scenario != summary.end() &&
+      scenario->is_string())
+    run.caption =
+        cosim::videoCaption(fs::path(run.net_path).filename().string(),
+                            seed->get<unsigned long long>(), scenario->get<std::string>());
   return run;
 }
 
@@ -129,6 +138,7 @@ int execute(const RenderArgs& a) {
     o.speed = a.speed;
     o.frames_dir = a.frames_dir;
     if (a.whole_network) o.camera = render::CameraMode::kWholeNetwork;
+    o.caption = run.caption;
     if (const std::string bad = o.validate(); !bad.empty()) throw BadInput(bad);
     if (rows.empty()) throw BadInput(a.run_dir + "/timeseries.csv: no rows to render");
     // A recording with non-finite or absurd positions (a diverged or edited file) would draw

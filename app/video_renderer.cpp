@@ -15,6 +15,7 @@ render::RenderOptions renderOptions(const cosim::VideoRequest& v) {
   ro.speed = v.speed;
   ro.frames_dir = v.frames_dir;
   if (v.whole_network) ro.camera = render::CameraMode::kWholeNetwork;
+  ro.caption = v.caption;
   return ro;
 }
 

@@ -333,8 +333,11 @@ std::unique_ptr<LiveVideo> startVideo(const PreparedChase& p, const ChaseRequest
   if (wanted != folder.dir() / "chase.mp4") folder.publishElsewhere("chase.mp4", wanted);
   std::vector<std::string> names;
   for (Law law : r.laws) names.push_back(lawName(law));
+  VideoRequest request = r.video;
+  request.caption =
+      videoCaption(fs::path(p.inputs.net_path).filename().string(), r.seed, r.scenario.name);
   try {
-    return r.renderer.start_video(*p.inputs.network, r.video, folder.staged("chase.mp4").string(),
+    return r.renderer.start_video(*p.inputs.network, request, folder.staged("chase.mp4").string(),
                                   names, r.scenario.standoff.rd);
   } catch (const std::exception& e) {
     throw OutputError(std::string("--video: ") + e.what());

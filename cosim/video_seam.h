@@ -20,6 +20,7 @@ struct VideoRequest {
   double speed = 4;  // simulated seconds per video second
   std::string frames_dir;
   bool whole_network = false;
+  std::string caption;  // network, seed, scenario (the run fills it in)
 };
 
 // A video drawn while the chase runs, from each control step's rows.
@@ -31,6 +32,12 @@ class LiveVideo {
                        const record::StepTraffic& traffic) = 0;
   virtual void finish() = 0;  // publishes the video at the path it was started with
 };
+
+// The caption of a run's video, the same live and when `standoff render` redraws it.
+inline std::string videoCaption(const std::string& network_file, unsigned long long seed,
+                                const std::string& scenario) {
+  return network_file + ", seed " + std::to_string(seed) + ", scenario " + scenario;
+}
 
 struct Renderer {
   // "" when the video options are usable for `duration_s` of simulation, else the problem.

@@ -162,6 +162,8 @@ void ChaseRenderer::render(const PanelScene& scene, double dt_video_s, cv::Mat& 
   drawScene(scene, viewport);
   drawScaleBar(viewport);
   drawNorthArrow(viewport);
+  drawLegend(viewport);
+  drawCaption(scene, viewport);
   drawHud(scene, panel);
 }
 
@@ -233,17 +235,27 @@ void ChaseRenderer::drawScene(const PanelScene& scene, cv::Mat& img) {
                mix(style::uavColour(uav.index), style::kGround, 0.35), 6 * k);
   }
 
-  // Estimate: 2-sigma covariance ellipse and a cross.
+  // Estimate: 2-sigma covariance ellipse and a cross. A few metres are a pixel or two at the
+  // zoom that shows the whole circle: an ellipse smaller than the cross is drawn magnified, with
+  // its shape kept and the factor written beside it.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(scene.estimate_covariance);
   if (eig.info() == Eigen::Success && eig.eigenvalues().maxCoeff() > 0) {
     const Eigen::Vector2d major = eig.eigenvectors().col(1);
-    const double a = 2 * std::sqrt(std::max(0.0, eig.eigenvalues()(1))) * px_per_m;
-    const double b = 2 * std::sqrt(std::max(0.0, eig.eigenvalues()(0))) * px_per_m;
+    double a = 2 * std::sqrt(std::max(0.0, eig.eigenvalues()(1))) * px_per_m;
+    double b = 2 * std::sqrt(std::max(0.0, eig.eigenvalues()(0))) * px_per_m;
+    const double smallest = 12 * k;
+    const double magnified = a < smallest ? smallest / std::max(a, 1e-9) : 1.0;
+    a *= magnified, b *= magnified;
     const double angle_deg = -std::atan2(major.y(), major.x()) * 180 / kPi;
     cv::ellipse(img, fixed(estimate),
                 cv::Size(static_cast<int>(std::lround(std::max(a, 1.5) * kOne)),
                          static_cast<int>(std::lround(std::max(b, 1.5) * kOne))),
                 angle_deg, 0, 360, style::kEstimate, 1, cv::LINE_AA, kShift);
+    if (magnified > 1.05)
+      label(
+          ellipse_scale_label_, img, format("2-sigma x%.0f", magnified),
+          cv::Point(static_cast<int>(estimate.x + a + 4 * k), static_cast<int>(estimate.y - 4 * k)),
+          0.36 * k, style::kEstimate);
   }
   const double arm = 6 * k;
   cv::line(img, fixed(estimate + cv::Point2d(-arm, 0)), fixed(estimate + cv::Point2d(arm, 0)),
@@ -356,6 +368,62 @@ void ChaseRenderer::drawNorthArrow(cv::Mat& img) {
   label(north_label_, img, "N",
         cv::Point(static_cast<int>(base.x - 6 * k), static_cast<int>(base.y - len - 6 * k)),
         0.5 * k, style::kText, 1);
+}
+
+void ChaseRenderer::drawLegend(cv::Mat& img) {
+  const double k = layout_.ui_scale;
+  static const char* const kItems[] = {"true target", "estimate, 2-sigma ellipse",
+                                       "UAV slot on the circle", "other vehicles",
+                                       "err = | |UAV - true target| - r_d |"};
+  const int line_h = static_cast<int>(std::lround(15 * k));
+  const int x0 = static_cast<int>(std::lround(8 * k)), y0 = static_cast<int>(std::lround(8 * k));
+  const int text_x = x0 + static_cast<int>(std::lround(22 * k));
+  const cv::Rect box(x0 - 4, y0 - 4, static_cast<int>(std::lround(225 * k)),
+                     static_cast<int>(5 * line_h + 8));
+  cv::Mat area = img(box & cv::Rect(0, 0, img.cols, img.rows));
+  area.convertTo(area, -1, 0.45);  // darkened in place, so the legend reads over any road
+  for (int i = 0; i < 5; ++i) {
+    const cv::Point2d mark(x0 + 8 * k, y0 + (i + 0.5) * line_h);
+    switch (i) {
+      case 0:
+        cv::rectangle(img, fixed(mark + cv::Point2d(-6 * k, -3 * k)),
+                      fixed(mark + cv::Point2d(6 * k, 3 * k)), style::kTarget, cv::FILLED,
+                      cv::LINE_AA, kShift);
+        break;
+      case 1:
+        cv::ellipse(img, fixed(mark),
+                    cv::Size(static_cast<int>(7 * k * kOne), static_cast<int>(4 * k * kOne)), 0, 0,
+                    360, style::kEstimate, 1, cv::LINE_AA, kShift);
+        cv::line(img, fixed(mark + cv::Point2d(-3 * k, 0)), fixed(mark + cv::Point2d(3 * k, 0)),
+                 style::kEstimate, 1, cv::LINE_AA, kShift);
+        break;
+      case 2:
+        cv::line(img, fixed(mark + cv::Point2d(0, -5 * k)), fixed(mark + cv::Point2d(0, 5 * k)),
+                 style::uavColour(0), std::max(1, static_cast<int>(std::lround(2 * k))),
+                 cv::LINE_AA, kShift);
+        break;
+      case 3:
+        cv::rectangle(img, fixed(mark + cv::Point2d(-5 * k, -2 * k)),
+                      fixed(mark + cv::Point2d(5 * k, 2 * k)), style::kTraffic, cv::FILLED,
+                      cv::LINE_AA, kShift);
+        break;
+      default:
+        break;
+    }
+    legend_labels_[i].draw(img, kItems[i],
+                           cv::Point(i == 4 ? x0 : text_x, static_cast<int>(mark.y + 4 * k)),
+                           0.36 * k, style::kTextDim);
+  }
+}
+
+void ChaseRenderer::drawCaption(const PanelScene& scene, cv::Mat& img) {
+  if (scene.caption.empty()) return;
+  const double k = layout_.ui_scale;
+  const double scale = 0.38 * k;
+  const int width = cv::getTextSize(scene.caption, kFont, scale, 1, nullptr).width;
+  label(caption_label_, img, scene.caption,
+        cv::Point((img.cols - width) / 2, img.rows - static_cast<int>(std::lround(8 * k))), scale,
+        style::kTextDim);
 }
 
 void ChaseRenderer::drawHud(const PanelScene& scene, cv::Mat& panel) {

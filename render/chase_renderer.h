@@ -45,6 +45,9 @@ class ChaseRenderer {
   void drawHud(const PanelScene& scene, cv::Mat& panel);
   void drawScaleBar(cv::Mat& viewport);
   void drawNorthArrow(cv::Mat& viewport);
+  // What the marks mean (top left of the map), and the caption line (bottom centre).
+  void drawLegend(cv::Mat& viewport);
+  void drawCaption(const PanelScene& scene, cv::Mat& viewport);
 
   PanelLayout layout_;
   CameraMode mode_;
@@ -59,6 +62,8 @@ class ChaseRenderer {
   // One stamp per place a string is drawn: each string is rasterised only when it changes.
   std::vector<TextStamp> uav_labels_, hud_errors_;  // by position in PanelScene::uavs
   TextStamp scale_label_, north_label_, hud_title_, hud_time_, hud_speed_, hud_phase_;
+  TextStamp caption_label_, ellipse_scale_label_;
+  std::array<TextStamp, 5> legend_labels_;
   std::vector<cv::Point2d> trail_px_;  // per-frame scratch, kept to avoid reallocation
   std::vector<cv::Scalar> trail_colours_;
 };

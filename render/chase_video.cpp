@@ -165,6 +165,7 @@ PanelScene ChaseVideo::buildScene(const std::string& law, const Step& a, const S
   scene.law = law;
   scene.t = t;
   scene.standoff_radius_m = rd_m_;
+  if (!options_.caption.empty()) scene.caption = options_.caption + ", " + law;
   const auto ia = a.by_law.find(law);
   if (ia == a.by_law.end() || ia->second.empty()) return scene;
   const auto ib = b.by_law.find(law);

@@ -45,6 +45,7 @@ struct PanelScene {
   std::vector<UavScene> uavs;
   std::vector<VehicleScene> traffic;
   std::vector<SignalScene> signals;
+  std::string caption;  // what the video is of: network, seed, scenario, law ("" for none)
 };
 
 }  // namespace standoff::render

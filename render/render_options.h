@@ -33,6 +33,9 @@ struct RenderOptions {
   EncoderChoice encoder = EncoderChoice::kAuto;
   int crf = 23;                     // x264 constant rate factor (ffmpeg route)
   std::string preset = "veryfast";  // x264 preset (ffmpeg route)
+  // The caption line under each panel ("urban.net.xml.gz, seed 3, scenario default"); the
+  // panel's law is appended. Empty: no caption.
+  std::string caption;
 
   // Empty when valid, else a message naming the first bad field.
   std::string validate() const;

@@ -23,12 +23,13 @@ std::vector<std::string> framesIn(const std::string& dir) {
   return frames;
 }
 
-// Pixels of colour c in the map below the HUD, over every frame.
+// Pixels of colour c in the map below the HUD and the legend (which shows a sample of each
+// mark), over every frame.
 long pixelsOf(const cv::Scalar& c, const std::string& frames_dir) {
   long count = 0;
   for (const std::string& path : framesIn(frames_dir)) {
     const cv::Mat frame = cv::imread(path, cv::IMREAD_COLOR);
-    for (int y = frame.rows / 5; y < frame.rows; ++y)
+    for (int y = frame.rows * 2 / 5; y < frame.rows; ++y)
       for (int x = 0; x < frame.cols; ++x) {
         const cv::Vec3b p = frame.at<cv::Vec3b>(y, x);
         bool match = true;

@@ -128,5 +128,49 @@ TEST(ChaseRenderer, SteadyCameraReusesTheRoadRaster) {
   EXPECT_EQ(renderer.background().rebuildCount(), 1);
 }
 
+// A track a few metres wide is a pixel or two at the zoom that shows the whole circle: the
+// ellipse is drawn magnified to stay visible, and only then.
+TEST(ChaseRenderer, ASmallEstimateEllipseIsDrawnMagnifiedAroundTheEstimate) {
+  const auto net = test::gridNetwork();
+  auto yellowRing = [&](const Eigen::Matrix2d& covariance) {
+    ChaseRenderer renderer(net, {1280, 720}, CameraMode::kFollow, 0.6, true);
+    PanelScene scene = sceneAt({1000, 1000});
+    scene.estimate_covariance = covariance;
+    cv::Mat panel;
+    renderer.render(scene, 1.0 / 30, panel);
+    // Estimate-coloured pixels 8-14 px from the estimate, away from the cross's arms.
+    const cv::Point2d centre = renderer.panelPixel(scene.estimate);
+    int count = 0;
+    for (int dy = -14; dy <= 14; ++dy)
+      for (int dx = -14; dx <= 14; ++dx) {
+        const double r = std::hypot(dx, dy);
+        if (r < 8 || r > 14 || std::abs(dx) < 3 || std::abs(dy) < 3) continue;
+        count += colourDistance(at(panel, centre + cv::Point2d(dx, dy)), style::kEstimate) < 120;
+      }
+    return count;
+  };
+  Eigen::Matrix2d tiny;
+  tiny << 0.25, 0, 0, 0.25;  // 1 m at 2 sigma: well under a pixel here
+  EXPECT_GT(yellowRing(tiny), 6);
+}
+
+TEST(ChaseRenderer, TheCaptionIsWrittenUnderTheMap) {
+  const auto net = test::gridNetwork();
+  auto textPixels = [&](const std::string& caption) {
+    ChaseRenderer renderer(net, {1280, 720}, CameraMode::kFollow, 0.6, true);
+    PanelScene scene = sceneAt({1000, 1000});
+    scene.caption = caption;
+    cv::Mat panel;
+    renderer.render(scene, 1.0 / 30, panel);
+    int count = 0;
+    for (int y = panel.rows - 20; y < panel.rows; ++y)
+      for (int x = panel.cols / 4; x < panel.cols * 3 / 4; ++x)
+        count += colourDistance(panel.at<cv::Vec3b>(y, x), style::kTextDim) < 60;
+    return count;
+  };
+  EXPECT_GT(textPixels("urban.net.xml.gz, seed 3, scenario default, nmpc"),
+            10 * (textPixels("") + 5));
+}
+
 }  // namespace
 }  // namespace standoff::render
