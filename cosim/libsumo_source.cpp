@@ -17,14 +17,6 @@ struct LibsumoApi {
   using VehicleType = libsumo::VehicleType;
   using TrafficLight = libsumo::TrafficLight;
   using Junction = libsumo::Junction;
-  // Context subscription of the vehicles around the target (SumoSource::watchNearby).
-  using Result = libsumo::TraCIResult;
-  using Position = libsumo::TraCIPosition;
-  using Double = libsumo::TraCIDouble;
-  static constexpr int kVehicleDomain = libsumo::CMD_GET_VEHICLE_VARIABLE;
-  static constexpr int kPosition = libsumo::VAR_POSITION;
-  static constexpr int kAngle = libsumo::VAR_ANGLE;
-  static constexpr int kLength = libsumo::VAR_LENGTH;
 };
 
 // Loads the simulation; throws SimulationError("SUMO could not load: <SUMO's reason>").

@@ -11,11 +11,16 @@
 #include <string>
 #include <vector>
 
+// The data types and protocol constants both backends share (namespace libsumo in both).
+#include <libsumo/TraCIConstants.h>
+#include <libsumo/TraCIDefs.h>
+
 #include "cosim/traffic_source.h"
 
 namespace standoff::cosim::detail {
 
-// Api supplies: Simulation, Vehicle, Route, Edge, Lane (the static classes of one backend).
+// Api supplies: Simulation, Vehicle, Route, Edge, Lane, VehicleType, TrafficLight, Junction (the
+// static classes of one backend).
 template <class Api>
 class SumoSource : public TrafficSource {
  public:
@@ -105,8 +110,9 @@ class SumoSource : public TrafficSource {
   void watchNearby() {
     try {
       if (request_.nearby_radius_m > 0)
-        Api::Vehicle::subscribeContext(target_, Api::kVehicleDomain, request_.nearby_radius_m,
-                                       {Api::kPosition, Api::kAngle, Api::kLength});
+        Api::Vehicle::subscribeContext(
+            target_, libsumo::CMD_GET_VEHICLE_VARIABLE, request_.nearby_radius_m,
+            {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH});
       if (!(request_.nearby_signal_radius_m > 0)) return;
       for (const std::string& id : Api::TrafficLight::getIDList()) {
         Eigen::Vector2d sum(0, 0);
@@ -138,7 +144,7 @@ class SumoSource : public TrafficSource {
   void readNearby() {
     nearby_.clear();
     if (!(request_.nearby_radius_m > 0)) return;
-    std::map<std::string, std::map<int, std::shared_ptr<typename Api::Result>>> around;
+    std::map<std::string, std::map<int, std::shared_ptr<libsumo::TraCIResult>>> around;
     try {
       around = Api::Vehicle::getContextSubscriptionResults(target_);
     } catch (const std::exception& e) {
@@ -146,13 +152,13 @@ class SumoSource : public TrafficSource {
     }
     for (const auto& [id, values] : around) {
       if (id == target_) continue;
-      const auto position = values.find(Api::kPosition);
-      const auto angle = values.find(Api::kAngle);
-      const auto length = values.find(Api::kLength);
+      const auto position = values.find(libsumo::VAR_POSITION);
+      const auto angle = values.find(libsumo::VAR_ANGLE);
+      const auto length = values.find(libsumo::VAR_LENGTH);
       if (position == values.end() || angle == values.end() || length == values.end()) continue;
-      const auto* front = dynamic_cast<const typename Api::Position*>(position->second.get());
-      const auto* angle_deg = dynamic_cast<const typename Api::Double*>(angle->second.get());
-      const auto* length_m = dynamic_cast<const typename Api::Double*>(length->second.get());
+      const auto* front = dynamic_cast<const libsumo::TraCIPosition*>(position->second.get());
+      const auto* angle_deg = dynamic_cast<const libsumo::TraCIDouble*>(angle->second.get());
+      const auto* length_m = dynamic_cast<const libsumo::TraCIDouble*>(length->second.get());
       if (!front || !angle_deg || !length_m) continue;
       // As readTruth: SUMO's front bumper and compass degrees to our centre and radians.
       NearbyVehicle v;

@@ -21,14 +21,6 @@ struct LibtraciApi {
   using VehicleType = libtraci::VehicleType;
   using TrafficLight = libtraci::TrafficLight;
   using Junction = libtraci::Junction;
-  // Context subscription of the vehicles around the target (SumoSource::watchNearby).
-  using Result = libsumo::TraCIResult;
-  using Position = libsumo::TraCIPosition;
-  using Double = libsumo::TraCIDouble;
-  static constexpr int kVehicleDomain = libsumo::CMD_GET_VEHICLE_VARIABLE;
-  static constexpr int kPosition = libsumo::VAR_POSITION;
-  static constexpr int kAngle = libsumo::VAR_ANGLE;
-  static constexpr int kLength = libsumo::VAR_LENGTH;
 };
 
 // The oldest TraCI API level whose commands we use (SUMO 1.0 answers 18; 1.15 answers 20).

@@ -4,6 +4,7 @@
 
 #include <time.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -37,6 +38,22 @@ std::vector<TimeseriesRow> recording(double duration_s) {
     r.x += dx, r.y += dy, r.target_x += dx, r.target_y += dy, r.est_x += dx, r.est_y += dy;
   }
   return rows;
+}
+
+// 30 other vehicles around the target at every control step, as a busy street has them.
+std::vector<standoff::record::TrafficRow> trafficAround(const std::vector<TimeseriesRow>& rows) {
+  std::vector<standoff::record::TrafficRow> traffic;
+  double last_t = -1;
+  for (const TimeseriesRow& r : rows) {
+    if (r.t == last_t) continue;
+    last_t = r.t;
+    for (int i = 0; i < 30; ++i) {
+      const double angle = 0.21 * i + 0.02 * r.t, distance = 50 + 7.5 * i;
+      traffic.push_back({r.t, "bg" + std::to_string(i), r.target_x + distance * std::cos(angle),
+                         r.target_y + distance * std::sin(angle), angle + 1.57, 4.5});
+    }
+  }
+  return traffic;
 }
 
 double threadCpuSeconds() {
@@ -86,13 +103,16 @@ BENCHMARK(BM_DrawFrame1280x720_BothLaws)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// Render + encode vs encode-only of the same 300 frames (ffmpeg libx264 veryfast).
+// Render + encode vs encode-only of the same 300 frames (ffmpeg libx264 veryfast), with the
+// traffic around the car and the caption drawn.
 void BM_RenderAndEncode300(benchmark::State& state) {
   const auto rows = recording(50);  // 300 frames at speed 5, 30 fps
+  const auto traffic = trafficAround(rows);
   RenderOptions options;
   options.speed = 5;
   options.output_path = "/tmp/render_bench.mp4";
-  for (auto _ : state) renderRecording(network(), rows, options, 500);
+  options.caption = "bench.net.xml, seed 1, scenario default";
+  for (auto _ : state) renderRecording(network(), rows, options, 500, {}, nullptr, traffic);
 }
 void BM_EncodeOnly300(benchmark::State& state) {
   const auto rows = recording(50);
