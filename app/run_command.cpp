@@ -140,6 +140,9 @@ Action addRunCommand(CLI::App& app) {
                   "replay a target trajectory CSV (t,x,y[,speed,heading]) instead of SUMO");
   run->add_option("--traci", r.traci,
                   "attach to a running SUMO server HOST:PORT instead of embedded libsumo");
+  run->add_flag("--sumo-gui", r.sumo_gui,
+                "run the traffic in sumo-gui (started by standoff), with the UAVs, the estimate "
+                "and the standoff circle drawn into it; needs a display");
   run->add_option("--traci-timeout", r.traci_timeout_s,
                   "seconds a --traci server may leave a request unanswered before the run fails "
                   "(0 = wait forever)")

@@ -32,6 +32,7 @@ add_library(cosim STATIC
   scenario.cpp
   summary_json.cpp
   sumocfg.cpp
+  sumo_gui.cpp
   sumo_messages.cpp
   scratch_dir.cpp
   team.cpp

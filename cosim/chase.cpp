@@ -33,6 +33,7 @@
 #include "cosim/scratch_dir.h"
 #include "cosim/seeds.h"
 #include "cosim/summary_json.h"
+#include "cosim/sumo_gui.h"
 #include "cosim/team.h"
 #include "cosim/traffic_source.h"
 #include "cosim/traffic_start_check.h"
@@ -495,6 +496,9 @@ nlohmann::json runChase(const ChaseRequest& r) {
     const ChaseLoopOptions options{s.control.Ts, r.duration_s, runInterrupted};
     std::vector<ChaseObserver*> observers{&measured, &record, &fcd, &drive, &progress};
     if (geo_tracks) observers.push_back(&*geo_tracks);
+    const std::unique_ptr<ChaseObserver> gui =
+        r.sumo_gui ? makeSumoGuiOverlay(s.standoff.rd, source->targetId()) : nullptr;
+    if (gui) observers.push_back(gui.get());
     loop = runChaseLoop(*source, teams, options, observers);
   }
   fcd.finish();

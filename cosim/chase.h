@@ -24,6 +24,9 @@ constexpr double kMaxTraciTimeout_s = 1e6;
 struct ChaseRequest {
   std::string net, sumocfg, osm, trajectory, traci;  // at most one traffic input besides --net
   std::string target;                                // follow this vehicle (else a random car)
+  // Run the traffic in a sumo-gui that the run starts, with the chase drawn into it
+  // (cosim/sumo_gui.h); needs a display.
+  bool sumo_gui = false;
   // netconvert typemaps read after SUMO's default one when converting --osm
   std::vector<std::string> osm_typemaps;
   uint64_t seed = 1;

@@ -8,6 +8,7 @@
 
 #include "cosim/route_vehicles.h"
 #include "cosim/seeds.h"
+#include "cosim/sumo_gui.h"
 #include "cosim/sumocfg.h"
 #include "cosim/traci_server_check.h"
 #include "cosim/traffic_start_check.h"
@@ -180,6 +181,14 @@ void checkRequestOptions(const ChaseRequest& r) {
   if (traffic_inputs > 1) throw InputError("choose one of --sumocfg, --osm and --trajectory");
   if (!r.traci.empty() && !r.trajectory.empty())
     throw InputError("--traci cannot be combined with --trajectory");
+  if (r.sumo_gui && (!r.traci.empty() || !r.trajectory.empty()))
+    throw InputError(std::string("--sumo-gui cannot be combined with ") +
+                     (r.traci.empty() ? "--trajectory (no SUMO runs the car)"
+                                      : "--traci (the server shows its own GUI, or none)"));
+  if (r.sumo_gui) {
+    if (const std::string why = sumoGuiRefusal(); !why.empty())
+      throw InputError("--sumo-gui: " + why);
+  }
   if (!r.target.empty() && !r.trajectory.empty())
     throw InputError(
         "--target cannot be combined with --trajectory (the trajectory is the target)");
@@ -324,6 +333,7 @@ std::unique_ptr<TrafficSource> makeTrafficSource(const ChaseRequest& r, Resolved
     t.accept_server = [&r, &in](const ServerFacts& f) { acceptTraciServer(r, f, in); };
     return makeTraciSource(t, in.traci_host, in.traci_port);
   }
+  if (r.sumo_gui) return makeSumoGuiSource(t);
   return makeLibsumoSource(t);
 }
 
