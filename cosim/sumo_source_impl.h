@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -18,6 +17,21 @@
 #include "cosim/traffic_source.h"
 
 namespace standoff::cosim::detail {
+
+// A vehicle as SUMO gives it (its front bumper, compass degrees: 0 = north, clockwise) and as
+// standoff has it (its centre, radians from the x axis, counter-clockwise).
+struct VehiclePose {
+  Eigen::Vector2d centre;
+  Eigen::Vector2d direction;  // unit vector of the heading
+  double heading_rad;         // in (-pi, pi]
+};
+
+inline VehiclePose centrePose(double front_x, double front_y, double angle_deg, double length_m) {
+  const double heading = M_PI / 2 - angle_deg * M_PI / 180.0;
+  const Eigen::Vector2d dir(std::cos(heading), std::sin(heading));
+  return {Eigen::Vector2d(front_x, front_y) - 0.5 * length_m * dir, dir,
+          std::atan2(dir.y(), dir.x())};
+}
 
 // Api supplies: Simulation, Vehicle, Route, Edge, Lane, VehicleType, TrafficLight, Junction (the
 // static classes of one backend).
@@ -144,7 +158,7 @@ class SumoSource : public TrafficSource {
   void readNearby() {
     nearby_.clear();
     if (!(request_.nearby_radius_m > 0)) return;
-    std::map<std::string, std::map<int, std::shared_ptr<libsumo::TraCIResult>>> around;
+    libsumo::SubscriptionResults around;
     try {
       around = Api::Vehicle::getContextSubscriptionResults(target_);
     } catch (const std::exception& e) {
@@ -160,15 +174,8 @@ class SumoSource : public TrafficSource {
       const auto* angle_deg = dynamic_cast<const libsumo::TraCIDouble*>(angle->second.get());
       const auto* length_m = dynamic_cast<const libsumo::TraCIDouble*>(length->second.get());
       if (!front || !angle_deg || !length_m) continue;
-      // As readTruth: SUMO's front bumper and compass degrees to our centre and radians.
-      NearbyVehicle v;
-      v.id = id;
-      v.heading_rad = M_PI / 2 - angle_deg->value * M_PI / 180.0;
-      v.length_m = length_m->value;
-      const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
-      v.position = Eigen::Vector2d(front->x, front->y) - 0.5 * v.length_m * dir;
-      v.heading_rad = std::atan2(dir.y(), dir.x());
-      nearby_.push_back(std::move(v));
+      const VehiclePose pose = centrePose(front->x, front->y, angle_deg->value, length_m->value);
+      nearby_.push_back({id, pose.centre, pose.heading_rad, length_m->value});
     }
   }
 
@@ -388,18 +395,14 @@ class SumoSource : public TrafficSource {
 
   void readTruth() {
     const auto front = Api::Vehicle::getPosition(target_);
-    const double angle_deg = Api::Vehicle::getAngle(target_);
     const double length = Api::Vehicle::getLength(target_);
-    // SUMO: compass degrees (0 = north, clockwise) and the front bumper; we: radians from x,
-    // centre.
-    const double heading = M_PI / 2 - angle_deg * M_PI / 180.0;
-    const Eigen::Vector2d dir(std::cos(heading), std::sin(heading));
+    const VehiclePose pose = centrePose(front.x, front.y, Api::Vehicle::getAngle(target_), length);
     truth_.t = Api::Simulation::getTime() - depart_time_;
-    truth_.heading_rad = std::atan2(dir.y(), dir.x());
+    truth_.heading_rad = pose.heading_rad;
     truth_.speed_mps = Api::Vehicle::getSpeed(target_);
-    truth_.position = Eigen::Vector2d(front.x, front.y) - 0.5 * length * dir;
+    truth_.position = pose.centre;
     truth_.length_m = length;
-    truth_.velocity = truth_.speed_mps * dir;
+    truth_.velocity = truth_.speed_mps * pose.direction;
     truth_.edge = Api::Vehicle::getRoadID(target_);
     odometer_m_ = Api::Vehicle::getDistance(target_);
     if (!truth_.edge.empty() && truth_.edge[0] != ':' &&
