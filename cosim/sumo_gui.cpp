@@ -15,25 +15,12 @@
 #include <vector>
 
 #include "common/subprocess.h"
+#include "common/uav_palette.h"
 #include "cosim/agent_config.h"
 #include "cosim/sumo_source_impl.h"
 
 namespace standoff::cosim {
 namespace {
-
-bool onPath(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (!path) return false;
-  std::string dirs = path;
-  for (size_t start = 0; start <= dirs.size();) {
-    const size_t colon = dirs.find(':', start);
-    const std::string dir = dirs.substr(start, colon == std::string::npos ? colon : colon - start);
-    if (!dir.empty() && ::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
-    if (colon == std::string::npos) break;
-    start = colon + 1;
-  }
-  return false;
-}
 
 // A loopback port nothing listens on now (sumo-gui binds it a moment later).
 int freePort() {
@@ -127,11 +114,10 @@ class SumoGuiSource : public TrafficSource {
   std::unique_ptr<TrafficSource> inner_;
 };
 
+// The video's colour of the slot (common/uav_palette.h).
 libsumo::TraCIColor colourOfSlot(int slot) {
-  // The video's UAV hues (render/road_style.h), as RGBA.
-  static const int kHues[4][3] = {{40, 170, 240}, {230, 80, 230}, {250, 170, 40}, {120, 220, 90}};
-  const int* h = kHues[slot % 4];
-  return libsumo::TraCIColor(h[0], h[1], h[2], 255);
+  const common::Rgb c = common::uavRgb(slot);
+  return libsumo::TraCIColor(c.r, c.g, c.b, 255);
 }
 
 class SumoGuiOverlay : public ChaseObserver {
@@ -203,7 +189,8 @@ std::string sumoGuiRefusal() {
   if ((!x11 || !*x11) && (!wayland || !*wayland))
     return "no display to show sumo-gui on (DISPLAY is not set); on a machine without one, run "
            "standoff under xvfb-run, or leave --sumo-gui out";
-  if (!onPath("sumo-gui")) return "sumo-gui is not on PATH (Debian's sumo package has it)";
+  if (common::findOnPath("sumo-gui").empty())
+    return "sumo-gui is not on PATH (Debian's sumo package has it)";
   return "";
 }
 

@@ -2,6 +2,8 @@
 // Colours and line widths of the map, shared by the background, the inset and the overlays.
 #include <opencv2/core.hpp>
 
+#include "common/uav_palette.h"
+
 #include "sumo_net/road_network.h"
 
 namespace standoff::render::style {
@@ -33,9 +35,8 @@ inline cv::Scalar roadColour(double speed_mps) {
 
 // Distinct, colour-blind-friendly hues for UAV 0, 1, 2, ... (BGR).
 inline cv::Scalar uavColour(int index) {
-  static const cv::Scalar colours[] = {{255, 190, 40},  {230, 90, 240},  {60, 220, 255},
-                                       {120, 255, 120}, {255, 255, 255}, {40, 120, 255}};
-  return colours[static_cast<unsigned>(index) % 6];
+  const common::Rgb c = common::uavRgb(index);
+  return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)};
 }
 
 }  // namespace standoff::render::style
