@@ -11,8 +11,14 @@
 #include <string_view>
 #include <system_error>
 
+#include "record/csv_fields.h"
+
 namespace standoff::record {
 namespace {
+
+using csv::fail;
+using csv::splitFields;
+using csv::stripCarriageReturn;
 
 enum class Kind { kText, kReal, kInteger, kFlag };
 
@@ -125,32 +131,13 @@ void appendInteger(std::string& out, long long value) {
   out.append(buffer, result.ptr);
 }
 
-std::vector<std::string_view> splitFields(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    if (comma == std::string_view::npos) {
-      fields.push_back(line.substr(start));
-      return fields;
-    }
-    fields.push_back(line.substr(start, comma - start));
-    start = comma + 1;
-  }
-}
-
-[[noreturn]] void fail(const std::string& source, std::size_t line, const std::string& what) {
-  throw std::runtime_error(source + ":" + std::to_string(line) + ": " + what);
-}
-
+// A number, or NaN as the writer spells it (and as other tools do).
 bool parseReal(std::string_view text, double& value) {
   if (text == "nan" || text == "NaN" || text == "-nan") {
     value = std::numeric_limits<double>::quiet_NaN();
     return true;
   }
-  const char* end = text.data() + text.size();
-  const auto result = std::from_chars(text.data(), end, value);
-  return result.ec == std::errc() && result.ptr == end;
+  return csv::parseNumber(text, value);
 }
 
 bool parseInteger(std::string_view text, int& value) {
@@ -176,10 +163,6 @@ std::vector<int> mapHeader(std::string_view header, const std::string& source) {
     }
   }
   return position;
-}
-
-void stripCarriageReturn(std::string& line) {
-  if (!line.empty() && line.back() == '\r') line.pop_back();
 }
 
 }  // namespace

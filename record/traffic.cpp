@@ -1,27 +1,17 @@
 #include "record/traffic.h"
 
-#include <charconv>
 #include <fstream>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
 #include <string_view>
-#include <system_error>
+#include <vector>
 
+#include "record/csv_fields.h"
 #include "record/timeseries.h"
 
 namespace standoff::record {
 namespace {
-
-[[noreturn]] void fail(const std::string& source, std::size_t line, const std::string& what) {
-  throw std::runtime_error(source + ":" + std::to_string(line) + ": " + what);
-}
-
-bool parseReal(std::string_view text, double& value) {
-  const char* end = text.data() + text.size();
-  const auto result = std::from_chars(text.data(), end, value);
-  return !text.empty() && result.ec == std::errc() && result.ptr == end;
-}
 
 // A SUMO id holds no comma or newline in practice; one that did would break the columns, so it
 // is written with those replaced.
@@ -38,32 +28,25 @@ template <int n, class Row>
 void readRows(std::istream& in, const std::string& source, const std::string& header, Row row) {
   std::string line;
   std::size_t number = 1;
-  if (!std::getline(in, line)) fail(source, 1, "empty file (no header line)");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != header) fail(source, 1, "header is not '" + header + "'");
+  if (!std::getline(in, line)) csv::fail(source, 1, "empty file (no header line)");
+  csv::stripCarriageReturn(line);
+  if (line != header) csv::fail(source, 1, "header is not '" + header + "'");
   while (std::getline(in, line)) {
     ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    csv::stripCarriageReturn(line);
     if (line.empty()) continue;
-    std::string_view fields[n];
-    std::size_t start = 0;
-    int count = 0;
-    for (; count < n; ++count) {
-      const std::size_t comma = line.find(',', start);
-      fields[count] =
-          std::string_view(line).substr(start, comma == std::string::npos ? comma : comma - start);
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    if (count != n - 1) fail(source, number, "expected " + std::to_string(n) + " fields");
-    row(fields, number);
+    const std::vector<std::string_view> fields = csv::splitFields(line);
+    if (fields.size() != static_cast<std::size_t>(n))
+      csv::fail(source, number, "expected " + std::to_string(n) + " fields");
+    row(fields.data(), number);
   }
-  if (in.bad()) fail(source, number, "read error");
+  if (in.bad()) csv::fail(source, number, "read error");
 }
 
 double realField(std::string_view text, const std::string& source, std::size_t line) {
   double value = 0;
-  if (!parseReal(text, value)) fail(source, line, "not a number '" + std::string(text) + "'");
+  if (!csv::parseNumber(text, value))
+    csv::fail(source, line, "not a number '" + std::string(text) + "'");
   return value;
 }
 
