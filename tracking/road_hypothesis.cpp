@@ -86,6 +86,23 @@ AlongEstimate RoadHypothesis::combined() const {
   return out;
 }
 
+std::string FreeFlowOptions::validate() const {
+  auto probability = [](double p) { return p >= 0 && p <= 1; };
+  if (!(accel_mps2 >= 0 && accel_mps2 <= 10)) return "free_flow.accel_mps2 must be in [0, 10]";
+  if (!(alpha > 0 && alpha <= 100)) return "free_flow.alpha must be in (0, 100]";
+  if (!(sigma_a > 0 && sigma_a <= 100)) return "free_flow.sigma_a must be in (0, 100]";
+  if (!probability(p_to_free)) return "free_flow.p_to_free must be in [0, 1]";
+  if (!probability(p_to_cruise)) return "free_flow.p_to_cruise must be in [0, 1]";
+  if (!probability(p_to_manoeuvre)) return "free_flow.p_to_manoeuvre must be in [0, 1]";
+  if (!probability(pull_away_share)) return "free_flow.pull_away_share must be in [0, 1]";
+  return {};
+}
+
+double freeRoadAcceleration(double a_max, double v, double v_limit) {
+  const double ratio = std::max(0.0, v) / v_limit;
+  return a_max * (1.0 - ratio * ratio * ratio * ratio);
+}
+
 AlongModels makeAlongModels(const AlongModelOptions& o) {
   AlongModels m;
   m.Ts = o.Ts;
@@ -97,12 +114,13 @@ AlongModels makeAlongModels(const AlongModelOptions& o) {
   m.F[kStopped](0, 0) = 1.0;
   const double creep = o.creep_sigma_m * o.creep_sigma_m;
   m.Q[kStopped] = AlongVector(creep, kStoppedFloor, kStoppedFloor).asDiagonal();
-  m.F[kFreeFlow] = singerAxisTransition(o.Ts, o.free_alpha);
-  m.Q[kFreeFlow] = singerAxisProcessNoise(o.Ts, o.free_alpha, o.free_sigma_a);
-  m.free_accel_mps2 = o.free_accel_mps2;
+  const FreeFlowOptions& free = o.free_flow;
+  m.F[kFreeFlow] = singerAxisTransition(o.Ts, free.alpha);
+  m.Q[kFreeFlow] = singerAxisProcessNoise(o.Ts, free.alpha, free.sigma_a);
+  m.free_accel_mps2 = free.accel_mps2;
   const double a = o.p_cruise_to_manoeuvre, c = o.p_manoeuvre_to_cruise;
-  const double b = o.p_move_to_stop, d = o.p_stop_to_move, f = o.p_to_free;
-  const double g = o.p_free_to_cruise, h = o.p_free_to_manoeuvre, q = o.pull_away_free_share;
+  const double b = o.p_move_to_stop, d = o.p_stop_to_move, f = free.p_to_free;
+  const double g = free.p_to_cruise, h = free.p_to_manoeuvre, q = free.pull_away_share;
   m.pull_away_mean_mps2 = o.pull_away_mean_mps2;
   m.pull_away_variance = o.pull_away_sigma_mps2 * o.pull_away_sigma_mps2;
   m.transition << 1.0 - a - b - f, a, b, f,  //
@@ -116,12 +134,12 @@ AlongVector freeFlowStep(const AlongModels& models, const AlongVector& x, double
                          AlongMatrix* jacobian) {
   const AlongMatrix& F = models.F[kFreeFlow];
   const double T = models.Ts;
-  const double ratio = std::max(0.0, x(1)) / v_limit;
-  const double ratio3 = ratio * ratio * ratio;
-  const double u = models.free_accel_mps2 * (1.0 - ratio3 * ratio);
+  const double u = freeRoadAcceleration(models.free_accel_mps2, x(1), v_limit);
   const AlongVector held(0.5 * T * T, T, 1.0);  // what a constant acceleration adds per m/s^2
   const AlongVector drift = held - F.col(2);
   if (jacobian) {
+    const double ratio = std::max(0.0, x(1)) / v_limit;
+    const double ratio3 = ratio * ratio * ratio;
     const double du_dv = x(1) > 0 ? -4.0 * models.free_accel_mps2 * ratio3 / v_limit : 0.0;
     *jacobian = F;
     jacobian->col(1) += drift * du_dv;

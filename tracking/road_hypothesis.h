@@ -12,6 +12,8 @@
 // The lateral position inside the lane is not state: the radar sees the car anywhere across the
 // lane, so a lateral offset of variance lateral_variance (width^2 / 12, uniform over the lane,
 // plus the map's own error) is added to the measurement noise through the radar's Jacobian.
+#include <string>
+
 #include <Eigen/Core>
 
 #include "tracking/road_map.h"
@@ -39,6 +41,31 @@ struct RoadHypothesis {
   AlongEstimate combined() const;
 };
 
+// The free-flow model: a driver on a free road speeds up towards his lane's limit. Its
+// acceleration settles (at alpha [1/s], with sigma_a [m/s^2] around it) on the free-road
+// acceleration of the intelligent driver model, a_max (1 - (v / v_limit)^4) with a_max =
+// accel_mps2 (SUMO's passenger car: accel 2.6 m/s^2). p_to_free is the share of the other moving
+// models' cars that start driving freely per period, p_to_cruise and p_to_manoeuvre the share of
+// free drivers that stop doing so, pull_away_share the share of a stopped car's pull-away that is
+// free (the rest is manoeuvre). Measured: without it the fused speed lagged cars accelerating out
+// of junctions and away from lights by ~5 m/s (RMS).
+struct FreeFlowOptions {
+  double accel_mps2 = 2.6;
+  double alpha = 2.0;
+  double sigma_a = 0.5;
+  double p_to_free = 0.02;
+  double p_to_cruise = 0.05;
+  double p_to_manoeuvre = 0.02;
+  double pull_away_share = 0.5;
+
+  // Empty when valid, otherwise a message naming the offending field.
+  std::string validate() const;
+};
+
+// The free-road acceleration a_max (1 - (v / v_limit)^4) at speed v >= 0 on a lane whose limit
+// is v_limit > 0 (negative above the limit).
+double freeRoadAcceleration(double a_max, double v, double v_limit);
+
 // The along-road models' matrices for a filter period, computed once.
 struct AlongModels {
   double Ts = 0.5;
@@ -47,7 +74,7 @@ struct AlongModels {
   AlongMatrix F[kRoadModels];
   AlongMatrix Q[kRoadModels];
   Eigen::Matrix4d transition;  // transition(i, j) = P(model j at k+1 | model i at k)
-  double free_accel_mps2 = 2.6;
+  double free_accel_mps2 = FreeFlowOptions().accel_mps2;
   // The stopped model's state as the manoeuvre model takes it over (v = 0, a ~ N(mean, var)).
   double pull_away_mean_mps2 = 1.5;
   double pull_away_variance = 1.0;
@@ -75,17 +102,7 @@ struct AlongModelOptions {
   // light while the stopped model still explains the returns.
   double pull_away_mean_mps2 = 1.5;
   double pull_away_sigma_mps2 = 1.0;
-  // Free flow: the free-road acceleration a_max (SUMO's passenger car: accel 2.6 m/s^2, less
-  // its driver's dawdling, sigma 0.5), how fast the acceleration settles on it [1/s], and the
-  // spread around it [m/s^2]; the share of moving cars that start or stop driving freely per
-  // period, and the share of a stopped car's pull-away that is free (the rest is manoeuvre).
-  double free_accel_mps2 = 2.6;
-  double free_alpha = 2.0;
-  double free_sigma_a = 0.5;
-  double p_to_free = 0.02;
-  double p_free_to_cruise = 0.05;
-  double p_free_to_manoeuvre = 0.02;
-  double pull_away_free_share = 0.5;
+  FreeFlowOptions free_flow;
 };
 
 AlongModels makeAlongModels(const AlongModelOptions& options);

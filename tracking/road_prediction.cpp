@@ -124,9 +124,8 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays
   if (br.v > cap) br.v = cap + 0.5 * (br.v - cap), br.a = std::min(br.a, 0.0);
   // Free drivers' acceleration settles on the free-road one towards this lane's limit (as the
   // filter's free-flow model has it), the others' on 0.
-  const double ratio = br.v / limit;
-  const double free_target = std::max(
-      -options.free_accel_mps2, options.free_accel_mps2 * (1.0 - ratio * ratio * ratio * ratio));
+  const double a_max = options.free_flow.accel_mps2;
+  const double free_target = std::max(-a_max, freeRoadAcceleration(a_max, br.v, limit));
   br.a = decay.free_flow * (free_target + (br.a - free_target) * decay.free) +
          (1.0 - decay.free_flow) * br.a * decay.singer;
   br.s += br.v * options.Ts;
@@ -155,7 +154,7 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
     }
   }
   const Decays decay{std::exp(-options.alpha * options.Ts),
-                     std::exp(-options.free_alpha * options.Ts),
+                     std::exp(-options.free_flow.alpha * options.Ts),
                      std::clamp(start.free_flow, 0.0, 1.0)};
   const double offset_decay = std::exp(-options.Ts / options.offset_decay_s);
   Eigen::Vector2d offset = start.offset;

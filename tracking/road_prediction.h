@@ -27,9 +27,8 @@ struct RoadPredictionStart {
 struct RoadPredictionOptions {
   double Ts = 0.5;
   double alpha = 0.5;  // the along-road acceleration decays as exp(-alpha t)
-  // The free-flow model's a_max [m/s^2] and settling rate [1/s] (road_hypothesis.h).
-  double free_accel_mps2 = 2.6;
-  double free_alpha = 2.0;
+  // The free-flow model (road_hypothesis.h): its a_max and settling rate.
+  FreeFlowOptions free_flow;
   double speed_limit_factor = 1.2;  // drivers exceed limits by ~10 % (SUMO's speedFactor)
   double offset_decay_s = 2.0;      // the lateral offset of the estimate fades over this time
   // Without evidence past a split, a successor's weight is the turn prior (turn_prior.h).

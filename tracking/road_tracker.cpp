@@ -89,17 +89,11 @@ std::string RoadTrackerOptions::validate() const {
     return "stopped_creep_sigma_m must be finite and > 0";
   if (!probability(p_move_to_stop)) return "p_move_to_stop must be in [0, 1]";
   if (!probability(p_stop_to_move)) return "p_stop_to_move must be in [0, 1]";
-  if (!(free_accel_mps2 >= 0 && free_accel_mps2 <= 10)) return "free_accel_mps2 must be in [0, 10]";
-  if (!(free_alpha > 0 && free_alpha <= 100)) return "free_alpha must be in (0, 100]";
-  if (!(free_sigma_a > 0 && free_sigma_a <= 100)) return "free_sigma_a must be in (0, 100]";
-  if (!probability(p_to_free)) return "p_to_free must be in [0, 1]";
-  if (!probability(p_free_to_cruise)) return "p_free_to_cruise must be in [0, 1]";
-  if (!probability(p_free_to_manoeuvre)) return "p_free_to_manoeuvre must be in [0, 1]";
-  if (!probability(pull_away_free_share)) return "pull_away_free_share must be in [0, 1]";
+  if (const std::string free = free_flow.validate(); !free.empty()) return free;
   // Every row of the models' transition matrix must be a distribution.
-  if (p_cruise_to_manoeuvre + p_move_to_stop + p_to_free > 1 ||
-      p_manoeuvre_to_cruise + p_move_to_stop + p_to_free > 1 ||
-      p_free_to_cruise + p_free_to_manoeuvre + p_move_to_stop > 1)
+  if (p_cruise_to_manoeuvre + p_move_to_stop + free_flow.p_to_free > 1 ||
+      p_manoeuvre_to_cruise + p_move_to_stop + free_flow.p_to_free > 1 ||
+      free_flow.p_to_cruise + free_flow.p_to_manoeuvre + p_move_to_stop > 1)
     return "p_move_to_stop plus a moving model's switch probabilities must not exceed 1";
   if (!probability(p_road_to_off)) return "p_road_to_off must be in [0, 1]";
   if (!probability(p_off_to_road)) return "p_off_to_road must be in [0, 1]";
@@ -142,13 +136,7 @@ AlongModelOptions alongModelOptions(const RoadTrackerOptions& o) {
   a.p_stop_to_move = o.p_stop_to_move;
   a.pull_away_mean_mps2 = o.pull_away_mean_mps2;
   a.pull_away_sigma_mps2 = o.pull_away_sigma_mps2;
-  a.free_accel_mps2 = o.free_accel_mps2;
-  a.free_alpha = o.free_alpha;
-  a.free_sigma_a = o.free_sigma_a;
-  a.p_to_free = o.p_to_free;
-  a.p_free_to_cruise = o.p_free_to_cruise;
-  a.p_free_to_manoeuvre = o.p_free_to_manoeuvre;
-  a.pull_away_free_share = o.pull_away_free_share;
+  a.free_flow = o.free_flow;
   return a;
 }
 
@@ -171,8 +159,7 @@ RoadTracker::RoadTracker(std::shared_ptr<const RoadMap> map, const RoadTrackerOp
   prediction_.alpha = options.along_alpha;
   prediction_.turn_sigma_rad = options.turn_sigma_rad;
   prediction_.start_wave_mps = options.start_wave_mps;
-  prediction_.free_accel_mps2 = options.free_accel_mps2;
-  prediction_.free_alpha = options.free_alpha;
+  prediction_.free_flow = options.free_flow;
   partners_.reserve(std::max(0, max_partners));
   fusion_scratch_.reserve(std::max(0, max_partners));
   disagreeing_.reserve(std::max(0, max_partners) + 1);

@@ -75,18 +75,8 @@ struct RoadTrackerOptions {
   // with this acceleration and spread [m/s^2] (road_hypothesis.h).
   double pull_away_mean_mps2 = 1.5;
   double pull_away_sigma_mps2 = 1.0;
-  // The free-flow model (road_hypothesis.h): a driver speeding up towards the lane's limit at
-  // up to free_accel_mps2, settling at free_alpha [1/s] with free_sigma_a [m/s^2] around it;
-  // p_to_free per period from either other moving model, back at p_free_to_cruise and
-  // p_free_to_manoeuvre; pull_away_free_share of a stopped car's start goes into it. Measured:
-  // the fused speed lagged cars accelerating out of junctions and lights by ~5 m/s (RMS).
-  double free_accel_mps2 = 2.6;
-  double free_alpha = 2.0;
-  double free_sigma_a = 0.5;
-  double p_to_free = 0.02;
-  double p_free_to_cruise = 0.05;
-  double p_free_to_manoeuvre = 0.02;
-  double pull_away_free_share = 0.5;
+  // The free-flow model (road_hypothesis.h), in the filter and in the prediction.
+  FreeFlowOptions free_flow;
   double p_road_to_off = 0.0002;
   double p_off_to_road = 0.05;
   // Map error across the lane [m], on top of the lane width's uniform spread.

@@ -43,9 +43,9 @@ TEST(FreeFlowModel, ACarAtRestSpeedsUpAtTheFreeRoadAccelerationAndSettlesAtTheLi
   AlongModelOptions options;
   const AlongModels models = makeAlongModels(options);
   AlongVector x(0, 0, 0);
-  // The acceleration settles on a_max within a few 1 / free_alpha ...
+  // The acceleration settles on a_max within a few 1 / alpha ...
   for (int k = 0; k < 4; ++k) x = freeFlowStep(models, x, kLimit, nullptr);
-  EXPECT_NEAR(x(2), options.free_accel_mps2, 0.3);
+  EXPECT_NEAR(x(2), options.free_flow.accel_mps2, 0.3);
   // ... and the speed on the limit, without overshooting it by more than a few per cent.
   double fastest = 0;
   for (int k = 0; k < 120; ++k) {
@@ -76,8 +76,8 @@ TEST(AlongModels, AStoppedCarPullsAwayIntoBothMovingModelsWithTheirAcceleration)
   h.probability[kStopped] = 1.0;
   predictHypothesis(models, h, kLimit, 1.0);  // a light just turned green: it starts now
   EXPECT_NEAR(h.probability[kStopped], 0.0, 1e-12);
-  EXPECT_NEAR(h.probability[kFreeFlow], options.pull_away_free_share, 1e-12);
-  EXPECT_NEAR(h.probability[kManoeuvre], 1.0 - options.pull_away_free_share, 1e-12);
+  EXPECT_NEAR(h.probability[kFreeFlow], options.free_flow.pull_away_share, 1e-12);
+  EXPECT_NEAR(h.probability[kManoeuvre], 1.0 - options.free_flow.pull_away_share, 1e-12);
   // Both start from the pull-away prior; the free driver's acceleration heads for a_max.
   EXPECT_GT(h.model[kManoeuvre].x(1), 0.0);
   EXPECT_GT(h.model[kFreeFlow].x(2), h.model[kManoeuvre].x(2));

@@ -134,8 +134,9 @@ TEST(RoadTracker, ACarStoppingAtALightAndPullingAwayIsTrackedOnTheRoad) {
   plain.p_stop_at_line = 0;
   plain.pull_away_mean_mps2 = 0;
   plain.pull_away_sigma_mps2 = 0;
-  plain.p_to_free = 0;  // the free-flow model would find the pull-away's acceleration itself
-  plain.pull_away_free_share = 0;
+  plain.free_flow.p_to_free =
+      0;  // the free-flow model would find the pull-away's acceleration itself
+  plain.free_flow.pull_away_share = 0;
   const DriveComparison without = compareOnDrive(map, drive, 240, kRuns, 1.0, plain);
   std::printf("    without the stop line and the pull-away prior: fused %.2f m\n",
               without.road.fused.rmse());
@@ -196,8 +197,8 @@ TEST(RoadTracker, SpeedingUpAfterATurnTheFreeFlowModelKeepsUpWithTheCar) {
   });
   const DriveComparison c = compareOnDrive(map, drive, 240, kRuns);
   RoadTrackerOptions no_free_flow;
-  no_free_flow.p_to_free = 0;
-  no_free_flow.pull_away_free_share = 0;
+  no_free_flow.free_flow.p_to_free = 0;
+  no_free_flow.free_flow.pull_away_share = 0;
   const DriveComparison without = compareOnDrive(map, drive, 240, kRuns, 1.0, no_free_flow);
   std::printf("    fused %.2f m, 8 s prediction %.2f m; without free flow: %.2f / %.2f m\n",
               c.road.fused.rmse(), c.road.predicted.rmse(), without.road.fused.rmse(),
