@@ -97,7 +97,7 @@ ChaseVideo::ChaseVideo(const sumo_net::RoadNetwork& network, const RenderOptions
       light_links_[c.tl].emplace_back(c.link_index, via->second->shape.front());
       continue;
     }
-    const auto from = lanes.find(c.from + "_" + std::to_string(c.from_lane));
+    const auto from = lanes.find(c.fromLaneId());
     if (from != lanes.end() && !from->second->shape.empty())
       light_links_[c.tl].emplace_back(c.link_index, from->second->shape.back());
   }

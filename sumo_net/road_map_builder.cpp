@@ -66,10 +66,10 @@ tracking::RoadMap buildRoadMap(const RoadNetwork& net) {
     if (std::find(next.begin(), next.end(), to) == next.end()) next.push_back(to);
   };
   for (const Connection& c : net.connections) {
-    const auto from = lane_index.find(c.from + "_" + std::to_string(c.from_lane));
+    const auto from = lane_index.find(c.fromLaneId());
     if (from == lane_index.end()) continue;
     const auto via = c.via.empty() ? lane_index.end() : lane_index.find(c.via);
-    const auto to = lane_index.find(c.to + "_" + std::to_string(c.to_lane));
+    const auto to = lane_index.find(c.toLaneId());
     if (via != lane_index.end())
       link(from->second, via->second);
     else if (to != lane_index.end())

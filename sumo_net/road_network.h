@@ -48,6 +48,10 @@ struct Connection {
   // for an uncontrolled connection.
   std::string tl;
   int link_index = -1;
+
+  // The ids of the lanes it joins (SUMO names a lane <edge>_<index>).
+  std::string fromLaneId() const { return from + "_" + std::to_string(from_lane); }
+  std::string toLaneId() const { return to + "_" + std::to_string(to_lane); }
 };
 
 // The network's <location>: how its coordinates came from the input's. A network converted from
