@@ -382,6 +382,20 @@ std::unique_ptr<TrafficSource> startTraffic(const ChaseRequest& r, ResolvedInput
   return source;
 }
 
+// One of the run's record files (`name` inside the staging folder), opened for writing: the run
+// checked DIR beforehand, so a failure here is an output failure (exit 4).
+std::ofstream openRecordFile(const fs::path& staging, const std::string& name,
+                             const ChaseRequest& r) {
+  std::ofstream file(staging / name, std::ios::trunc);
+  if (!file) throw OutputError("--out " + r.out_dir + ": cannot write " + name);
+  return file;
+}
+
+void closeRecordFile(std::ofstream& file, const std::string& name) {
+  file.close();
+  if (!file) throw OutputError(name + ": write failed (disk full?)");
+}
+
 // The SUMO step the traffic ran at: a TraCI server's own, else control.sumo_step_s (or the
 // configuration's).
 double sumoStepLength(const ResolvedInputs& in) {
@@ -469,17 +483,13 @@ nlohmann::json runChase(const ChaseRequest& r) {
   if (!r.video.path.empty() && !in.network)
     throw InputError("--video needs a road network (give --net)");
   std::unique_ptr<LiveVideo> video = startVideo(p, r, folder);
-  std::ofstream ts(folder.staged("timeseries.csv"), std::ios::trunc);
-  if (!ts) throw OutputError("--out " + r.out_dir + ": cannot write timeseries.csv");
+  std::ofstream ts = openRecordFile(folder.staging(), "timeseries.csv", r);
   record::writeTimeseriesHeader(ts, record::TimeseriesLayout{in.geo != nullptr});
-  std::ofstream fcd_file(sumo_dir / "fcd.xml", std::ios::trunc);
-  if (!fcd_file) throw OutputError("--out " + r.out_dir + ": cannot write sumo/fcd.xml");
+  std::ofstream fcd_file = openRecordFile(folder.staging(), "sumo/fcd.xml", r);
   MetricsObserver measured(s, teams.size());
-  std::ofstream traffic(folder.staged("traffic.csv"), std::ios::trunc);
-  if (!traffic) throw OutputError("--out " + r.out_dir + ": cannot write traffic.csv");
+  std::ofstream traffic = openRecordFile(folder.staging(), "traffic.csv", r);
   record::writeTrafficHeader(traffic);
-  std::ofstream signals_file(folder.staged("signals.csv"), std::ios::trunc);
-  if (!signals_file) throw OutputError("--out " + r.out_dir + ": cannot write signals.csv");
+  std::ofstream signals_file = openRecordFile(folder.staging(), "signals.csv", r);
   record::writeSignalsHeader(signals_file);
   RecordObserver record(r, ts, traffic, signals_file, video.get(), in.geo.get());
   // SUMO's own --fcd-output labels the state after a step with that step's start.
@@ -502,20 +512,16 @@ nlohmann::json runChase(const ChaseRequest& r) {
     loop = runChaseLoop(*source, teams, options, observers);
   }
   fcd.finish();
-  fcd_file.close();
-  if (!fcd_file) throw OutputError("sumo/fcd.xml: write failed (disk full?)");
+  closeRecordFile(fcd_file, "sumo/fcd.xml");
   timing.traffic += loop.traffic_s;
   timing.guidance += loop.guidance_s;
   timing.render += record.renderSeconds();
   timing.recording += record.recordingSeconds();
   const double sumo_end = source->targetDepartTime() + loop.last.t + s.control.Ts;
   source->close();
-  ts.close();
-  if (!ts) throw OutputError("timeseries.csv: write failed (disk full?)");
-  traffic.close();
-  if (!traffic) throw OutputError("traffic.csv: write failed (disk full?)");
-  signals_file.close();
-  if (!signals_file) throw OutputError("signals.csv: write failed (disk full?)");
+  closeRecordFile(ts, "timeseries.csv");
+  closeRecordFile(traffic, "traffic.csv");
+  closeRecordFile(signals_file, "signals.csv");
   finishVideo(r, video.get(), timing);
   const auto t_replay = Clock::now();
   writeReplay(r, in, *source, sumo_dir, generated_routes, sumo_end);
