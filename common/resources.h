@@ -8,7 +8,10 @@
 namespace standoff::common {
 
 // <dir>/share/standoff for the nearest ancestor <dir> of the executable's folder that has one
-// (up to three levels: bin/, app/ and tests/<module>/ all find it); empty when none has.
+// (up to three levels: bin/, app/ and tests/<module>/ all find it); empty when none has. Inside
+// the Python extension module the search starts from the module's folder instead (the build
+// tree's python/standoff/ finds build/share/standoff; an installed package carries its own
+// share/standoff/).
 const std::string& resourceDir();
 
 // The path of a shipped file: $env_override when set and not empty, else resourceDir()/name.

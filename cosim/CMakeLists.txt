@@ -8,6 +8,7 @@ find_path(TINYXML2_INCLUDE_DIR tinyxml2.h REQUIRED)
 find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 
 add_library(cosim STATIC
+  callback_law.cpp
   chase.cpp
   chase_loop.cpp
   fault_metrics.cpp

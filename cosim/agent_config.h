@@ -1,5 +1,6 @@
 #pragma once
 // The options of one UAV agent: its slot, its team, and the options of each module it runs.
+#include <functional>
 #include <memory>
 
 #include "cosim/tracker_model.h"
@@ -14,11 +15,18 @@
 namespace standoff::cosim {
 
 // The guidance laws the registry (cosim/law_registry.h) knows; the key of a law's registration.
-enum class Law { Nmpc, Lvfg };
+// External is a law from outside the registry (a Python callable, python/), flown under its own
+// name through AgentConfig::law_factory.
+enum class Law { Nmpc, Lvfg, External };
 const char* lawName(Law law);
+
+class GuidanceLaw;
+struct AgentConfig;
+using LawFactory = std::function<std::unique_ptr<GuidanceLaw>(const AgentConfig&)>;
 
 struct AgentConfig {
   Law law = Law::Nmpc;
+  LawFactory law_factory;                       // makes the law when law is External
   TrackerModel tracker = TrackerModel::Singer;  // the target estimator (cosim/tracker_registry.h)
   // The run's road network as the road tracker sees it; shared by every agent of every team
   // (read-only). Null unless the tracker is road.

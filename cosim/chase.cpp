@@ -58,12 +58,12 @@ std::string partnerAges(const UavAgent& agent, int team_size) {
   return out;
 }
 
-record::TimeseriesRow makeRow(Law law, double t, const UavAgent& agent, const AgentDecision& d,
-                              const TargetTruth& truth, const Scenario& s, double gap_rad,
-                              bool lost) {
+record::TimeseriesRow makeRow(const std::string& law, double t, const UavAgent& agent,
+                              const AgentDecision& d, const TargetTruth& truth, const Scenario& s,
+                              double gap_rad, bool lost) {
   record::TimeseriesRow row;
   const auto& x = agent.state();
-  row.guidance = lawName(law);
+  row.guidance = law;
   row.t = t;
   row.uav = agent.id();
   row.x = x(0);
@@ -158,7 +158,7 @@ class RecordObserver : public ChaseObserver {
         while (next != i && law.samples[next].lost) next = (next + 1) % team.size();
         const double gap =
             slotGap(step.truth.position, law.samples[i].position, law.samples[next].position);
-        rows_.push_back(makeRow(team.law(), step.truth.t, team.agent(i), law.decisions[i],
+        rows_.push_back(makeRow(team.name(), step.truth.t, team.agent(i), law.decisions[i],
                                 step.truth, request_.scenario, gap, law.samples[i].lost));
         if (geo_) addLonLat(rows_.back(), law.decisions[i].has_estimate);
       }
@@ -320,7 +320,7 @@ nlohmann::json summaryJson(const ChaseRequest& r, const ResolvedInputs& in,
     nlohmann::json law = lawJson(measured.metrics(l).result());
     if (const auto fault = measured.faults(l).result())
       law["fault"] = faultJson(*fault, measured.faultOptions());
-    laws[lawName(teams[l].law())] = law;
+    laws[teams[l].name()] = law;
   }
   summary["guidance"] = laws;
   return summary;
@@ -451,93 +451,138 @@ void drawFigures(const ChaseRequest& r, const RunFolder& folder, nlohmann::json&
 
 }  // namespace
 
-nlohmann::json runChase(const ChaseRequest& r) {
+// Everything a chase holds between its start and its end, in the order it is made (and so
+// unmade in reverse: the observers before the files they write, the traffic before the folder).
+struct ChaseSession::State {
+  explicit State(const ChaseRequest& request) : r(request) {}
+
+  const ChaseRequest& r;
   Timing timing;
+  PreparedChase p;
+  std::optional<RunFolder> folder;
+  fs::path sumo_dir;
+  std::vector<std::string> generated_routes;
+  std::unique_ptr<TrafficSource> source;
+  TrackerModel tracker = TrackerModel::Singer;
+  std::shared_ptr<const tracking::RoadSignals> signals;
+  std::vector<Team> teams;
+  std::unique_ptr<LiveVideo> video;
+  std::ofstream ts, fcd_file, traffic, signals_file;
+  std::optional<MetricsObserver> measured;
+  std::optional<RecordObserver> record;
+  std::optional<FcdObserver> fcd;
+  DriveObserver drive;
+  std::optional<GeoTracksObserver> geo_tracks;
+  std::optional<ProgressObserver> progress;
+  std::unique_ptr<ChaseObserver> gui;
+  std::vector<ChaseObserver*> observers;
+  std::optional<ChaseLoop> loop;
+};
+
+ChaseSession::ChaseSession(const ChaseRequest& r) : state_(std::make_unique<State>(r)) {
+  State& st = *state_;
+  Timing& timing = st.timing;
   const Scenario& s = r.scenario;
-  PreparedChase p = prepareChase(r, r.osm_cache_dir);
-  ResolvedInputs& in = p.inputs;
-  RunFolder folder(r.out_dir);
-  const fs::path sumo_dir = startSumoFolder(r, in, folder);
+  st.p = prepareChase(r, r.osm_cache_dir);
+  ResolvedInputs& in = st.p.inputs;
+  RunFolder& folder = st.folder.emplace(r.out_dir);
+  st.sumo_dir = startSumoFolder(r, in, folder);
   common::writeFileAtomically(folder.staged("scenario.yaml").string(), scenarioToYaml(s));
 
-  std::vector<std::string> generated_routes;
   timing.startup += secondsSince(timing.start);
   auto t0 = Clock::now();
-  const std::unique_ptr<TrafficSource> source = startTraffic(r, in, sumo_dir, generated_routes);
+  st.source = startTraffic(r, in, st.sumo_dir, st.generated_routes);
+  TrafficSource& source = *st.source;
   timing.traffic += secondsSince(t0);
   // Every law starts from the same placement around the target's first position.
   const auto placement =
-      initialPlacement(source->current().position, s, deriveSeed(r.seed, SeedStream::Placement));
+      initialPlacement(source.current().position, s, deriveSeed(r.seed, SeedStream::Placement));
   // A TraCI server's network is known only now.
   const auto t_map = Clock::now();
-  if (!p.road_map) p.road_map = runRoadMap(s, in);
-  const TrackerModel tracker = flownTrackerModel(s.tracker.model, p.road_map != nullptr);
-  const std::string tracking_note = trackerFallbackNote(s.tracker.model, tracker);
+  if (!st.p.road_map) st.p.road_map = runRoadMap(s, in);
+  st.tracker = flownTrackerModel(s.tracker.model, st.p.road_map != nullptr);
+  const std::string tracking_note = trackerFallbackNote(s.tracker.model, st.tracker);
   if (r.notice && !tracking_note.empty()) r.notice(tracking_note);
-  const auto signals = runSignals(s, tracker == TrackerModel::Road ? p.road_map.get() : nullptr,
-                                  source->signalFacts());
+  st.signals = runSignals(s, st.tracker == TrackerModel::Road ? st.p.road_map.get() : nullptr,
+                          source.signalFacts());
   timing.startup += secondsSince(t_map);
-  std::vector<Team> teams;
-  for (Law law : r.laws) teams.emplace_back(s, law, placement, r.seed, p.road_map, signals);
+  st.teams.reserve(r.laws.size() + r.external_laws.size());
+  for (Law law : r.laws)
+    st.teams.emplace_back(s, law, placement, r.seed, st.p.road_map, st.signals);
+  for (const ExternalLaw& law : r.external_laws)
+    st.teams.emplace_back(s, law, placement, r.seed, st.p.road_map, st.signals);
 
   if (!r.video.path.empty() && !in.network)
     throw InputError("--video needs a road network (give --net)");
-  std::unique_ptr<LiveVideo> video = startVideo(p, r, folder);
-  std::ofstream ts = openRecordFile(folder.staging(), "timeseries.csv", r);
-  record::writeTimeseriesHeader(ts, record::TimeseriesLayout{in.geo != nullptr});
-  std::ofstream fcd_file = openRecordFile(folder.staging(), "sumo/fcd.xml", r);
-  MetricsObserver measured(s, teams.size());
-  std::ofstream traffic = openRecordFile(folder.staging(), "traffic.csv", r);
-  record::writeTrafficHeader(traffic);
-  std::ofstream signals_file = openRecordFile(folder.staging(), "signals.csv", r);
-  record::writeSignalsHeader(signals_file);
-  RecordObserver record(r, ts, traffic, signals_file, video.get(), in.geo.get());
+  st.video = startVideo(st.p, r, folder);
+  st.ts = openRecordFile(folder.staging(), "timeseries.csv", r);
+  record::writeTimeseriesHeader(st.ts, record::TimeseriesLayout{in.geo != nullptr});
+  st.fcd_file = openRecordFile(folder.staging(), "sumo/fcd.xml", r);
+  st.measured.emplace(s, st.teams.size());
+  st.traffic = openRecordFile(folder.staging(), "traffic.csv", r);
+  record::writeTrafficHeader(st.traffic);
+  st.signals_file = openRecordFile(folder.staging(), "signals.csv", r);
+  record::writeSignalsHeader(st.signals_file);
+  st.record.emplace(r, st.ts, st.traffic, st.signals_file, st.video.get(), in.geo.get());
   // SUMO's own --fcd-output labels the state after a step with that step's start.
-  const double sumo_step_s = source->sourceName() == "trajectory" ? 0.0 : sumoStepLength(in);
-  FcdObserver fcd(fcd_file, source->targetId(), source->targetDepartTime() - sumo_step_s);
-  DriveObserver drive;
-  std::optional<GeoTracksObserver> geo_tracks;
+  const double sumo_step_s = source.sourceName() == "trajectory" ? 0.0 : sumoStepLength(in);
+  st.fcd.emplace(st.fcd_file, source.targetId(), source.targetDepartTime() - sumo_step_s);
   if (in.geo)
-    geo_tracks.emplace(*in.geo, source->targetId(), s.control.Ts,
-                       static_cast<int>(std::ceil(r.duration_s / s.control.Ts)));
-  ChaseLoopResult loop;
-  {
-    ProgressObserver progress(r.progress, r.duration_s);
-    const ChaseLoopOptions options{s.control.Ts, r.duration_s, runInterrupted};
-    std::vector<ChaseObserver*> observers{&measured, &record, &fcd, &drive, &progress};
-    if (geo_tracks) observers.push_back(&*geo_tracks);
-    const std::unique_ptr<ChaseObserver> gui =
-        r.sumo_gui ? makeSumoGuiOverlay(s.standoff.rd, source->targetId()) : nullptr;
-    if (gui) observers.push_back(gui.get());
-    loop = runChaseLoop(*source, teams, options, observers);
-  }
-  fcd.finish();
-  closeRecordFile(fcd_file, "sumo/fcd.xml");
+    st.geo_tracks.emplace(*in.geo, source.targetId(), s.control.Ts,
+                          static_cast<int>(std::ceil(r.duration_s / s.control.Ts)));
+  st.progress.emplace(r.progress, r.duration_s);
+  st.observers = {&*st.measured, &*st.record, &*st.fcd, &st.drive, &*st.progress};
+  if (st.geo_tracks) st.observers.push_back(&*st.geo_tracks);
+  st.gui = r.sumo_gui ? makeSumoGuiOverlay(s.standoff.rd, source.targetId()) : nullptr;
+  if (st.gui) st.observers.push_back(st.gui.get());
+  const ChaseLoopOptions options{
+      s.control.Ts, r.duration_s,
+      r.interrupted ? r.interrupted : std::function<bool()>(runInterrupted)};
+  st.loop.emplace(source, st.teams, options, st.observers);
+}
+
+ChaseSession::~ChaseSession() = default;
+
+ChaseLoop& ChaseSession::loop() { return *state_->loop; }
+const std::vector<Team>& ChaseSession::teams() const { return state_->teams; }
+
+nlohmann::json ChaseSession::finish() {
+  State& st = *state_;
+  const ChaseRequest& r = st.r;
+  const Scenario& s = r.scenario;
+  ResolvedInputs& in = st.p.inputs;
+  RunFolder& folder = *st.folder;
+  Timing& timing = st.timing;
+  TrafficSource& source = *st.source;
+  const ChaseLoopResult& loop = st.loop->result();
+  st.progress.reset();  // ends its line
+  st.fcd->finish();
+  closeRecordFile(st.fcd_file, "sumo/fcd.xml");
   timing.traffic += loop.traffic_s;
   timing.guidance += loop.guidance_s;
-  timing.render += record.renderSeconds();
-  timing.recording += record.recordingSeconds();
-  const double sumo_end = source->targetDepartTime() + loop.last.t + s.control.Ts;
-  source->close();
-  closeRecordFile(ts, "timeseries.csv");
-  closeRecordFile(traffic, "traffic.csv");
-  closeRecordFile(signals_file, "signals.csv");
-  finishVideo(r, video.get(), timing);
+  timing.render += st.record->renderSeconds();
+  timing.recording += st.record->recordingSeconds();
+  const double sumo_end = source.targetDepartTime() + loop.last.t + s.control.Ts;
+  source.close();
+  closeRecordFile(st.ts, "timeseries.csv");
+  closeRecordFile(st.traffic, "traffic.csv");
+  closeRecordFile(st.signals_file, "signals.csv");
+  finishVideo(r, st.video.get(), timing);
   const auto t_replay = Clock::now();
-  writeReplay(r, in, *source, sumo_dir, generated_routes, sumo_end);
-  if (geo_tracks)
-    common::writeFileAtomically(folder.staged("tracks.geojson").string(), geo_tracks->geojson());
+  writeReplay(r, in, source, st.sumo_dir, st.generated_routes, sumo_end);
+  if (st.geo_tracks)
+    common::writeFileAtomically(folder.staged("tracks.geojson").string(), st.geo_tracks->geojson());
   timing.recording += secondsSince(t_replay);
 
   double estimation_s = 0;
-  for (const Team& team : teams) estimation_s += team.estimationSeconds();
-  nlohmann::json summary = summaryJson(r, in, *source, loop, drive, teams, measured);
+  for (const Team& team : st.teams) estimation_s += team.estimationSeconds();
+  nlohmann::json summary = summaryJson(r, in, source, loop, st.drive, st.teams, *st.measured);
   summary["network"]["path"] = folder.publishedPath(in.net_path);
-  summary["tracking_model"] = trackerModelName(tracker);
+  summary["tracking_model"] = trackerModelName(st.tracker);
   // The traffic lights the road prediction knew (0: none, or tracking.signals off); null when
   // the UAVs flew another tracker.
-  summary["tracking_signals"] = tracker == TrackerModel::Road
-                                    ? nlohmann::json(signals ? signals->programCount() : 0)
+  summary["tracking_signals"] = st.tracker == TrackerModel::Road
+                                    ? nlohmann::json(st.signals ? st.signals->programCount() : 0)
                                     : nlohmann::json(nullptr);
   drawFigures(r, folder, summary, timing);
   summary["timing_s"] = {{"startup", timing.startup},          {"traffic", timing.traffic},
@@ -550,6 +595,14 @@ nlohmann::json runChase(const ChaseRequest& r) {
       summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   folder.commit();
   return summary;
+}
+
+nlohmann::json runChase(const ChaseRequest& r) {
+  ChaseSession session(r);
+  ChaseLoop& loop = session.loop();
+  do loop.perceive();
+  while (loop.finishStep());
+  return session.finish();
 }
 
 }  // namespace standoff::cosim

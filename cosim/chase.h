@@ -3,14 +3,17 @@
 // guidance law tracks it, and the run's outputs (summary.json, timeseries.csv, scenario.yaml,
 // sumo/run.sumocfg, optionally chase.mp4) are written to the output directory.
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "cosim/chase_loop.h"
 #include "cosim/errors.h"
 #include "cosim/scenario.h"
+#include "cosim/team.h"
 #include "cosim/uav_agent.h"
 #include "cosim/video_seam.h"
 
@@ -32,6 +35,8 @@ struct ChaseRequest {
   uint64_t seed = 1;
   double duration_s = 600;
   std::vector<Law> laws{Law::Nmpc, Law::Lvfg};
+  // Laws from outside the registry (the Python API's), flown after `laws` on the same drive.
+  std::vector<ExternalLaw> external_laws;
   Scenario scenario;
   std::string out_dir;
   VideoRequest video;
@@ -52,6 +57,9 @@ struct ChaseRequest {
   // Told what the user should know about how their inputs were read (e.g. "--target F is a
   // flow; following its first vehicle, F.0"); the library itself never prints.
   std::function<void(const std::string&)> notice;
+  // Polled once per control step; true ends the run with Interrupted. Null: the SIGINT/SIGTERM
+  // flag of cosim/interrupt.h.
+  std::function<bool()> interrupted;
 };
 
 // The bundled default network: share/standoff/urban.net.xml.gz beside the binary's folder
@@ -61,6 +69,29 @@ std::string defaultNetworkPath();
 // Runs the chase and writes its outputs; returns the summary. Throws InputError (exit 2) or
 // SimulationError (exit 3); on either, no summary.json is left behind.
 nlohmann::json runChase(const ChaseRequest& request);
+
+// runChase in three parts, for a caller that steps the loop itself (the Python environment,
+// python/): the constructor does everything before the first control step (it validates, starts
+// the traffic, makes the teams and opens the outputs in the staging folder), loop() is the one
+// control loop, which the caller runs to its end, and finish() writes and publishes the outputs
+// and returns the summary. Destroyed without finish() (an error, an abandoned environment), the
+// session leaves DIR as it was. The request must outlive the session.
+class ChaseSession {
+ public:
+  explicit ChaseSession(const ChaseRequest& request);
+  ~ChaseSession();
+  ChaseSession(const ChaseSession&) = delete;
+  ChaseSession& operator=(const ChaseSession&) = delete;
+
+  ChaseLoop& loop();
+  const std::vector<Team>& teams() const;
+  // Once loop().finishStep() has returned false.
+  nlohmann::json finish();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // What runChase checks before it simulates (scenario ranges, the input files, the network), and
 // whether the traffic starts (embedded SUMO loads the inputs, warms up and lets the target

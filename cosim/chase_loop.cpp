@@ -27,8 +27,7 @@ void checkFinite(const Team& team, const TargetTruth& truth) {
   if (what)
     throw SimulationError(
         std::string(what) +
-        (uav >= 0 ? " of " + std::string(lawName(team.law())) + " UAV " + std::to_string(uav)
-                  : std::string()) +
+        (uav >= 0 ? " of " + team.name() + " UAV " + std::to_string(uav) : std::string()) +
         " became NaN or infinite at t = " + std::to_string(truth.t) +
         " s (the integration diverged: check uav.tau_v, uav.tau_w, "
         "uav.truth_substeps and the coordinates)");
@@ -59,44 +58,57 @@ void fillSamples(const Team& team, const std::vector<AgentDecision>& decisions,
 
 }  // namespace
 
+ChaseLoop::ChaseLoop(TrafficSource& source, std::vector<Team>& teams,
+                     const ChaseLoopOptions& options, const std::vector<ChaseObserver*>& observers)
+    : source_(source),
+      teams_(teams),
+      options_(options),
+      observers_(observers),
+      truth_(source.current()) {
+  for (const Team& team : teams_) samples_.emplace_back(team.size());
+  laws_.reserve(teams_.size());
+}
+
+void ChaseLoop::perceive() {
+  if (options_.interrupted && options_.interrupted()) throw Interrupted("interrupted");
+  for (Team& team : teams_) team.perceive(step_, truth_.position);
+}
+
+bool ChaseLoop::finishStep() {
+  for (size_t l = 0; l < teams_.size(); ++l) {
+    const std::vector<AgentDecision>& decisions = teams_[l].decide(step_);
+    if (l < laws_.size() && &laws_[l].decisions != &decisions)
+      throw std::logic_error("Team::decide must return its own, stable decisions");
+    checkFinite(teams_[l], truth_);
+    fillSamples(teams_[l], decisions, samples_[l], result_.guidance_s);
+    // A team's decisions live in the team, so the views made at the first step stay valid.
+    if (laws_.size() == l) laws_.push_back({teams_[l], decisions, samples_[l]});
+  }
+  const ChaseStep view{step_, truth_, laws_, source_.nearbyVehicles(), source_.nearbySignals()};
+  for (ChaseObserver* o : observers_) o->onStep(view);
+  result_.last = truth_;
+  if (finalStep()) return false;
+  for (Team& team : teams_) team.fly();
+  const auto t0 = Clock::now();
+  truth_ = source_.advance(options_.Ts);
+  result_.traffic_s += secondsSince(t0);
+  ++step_;
+  if (source_.driveEnd() != DriveEnd::Running) {
+    result_.end_reason = source_.driveEnd() == DriveEnd::Arrived ? "arrived" : "teleported";
+    return false;
+  }
+  return true;
+}
+
+bool ChaseLoop::finalStep() const { return truth_.t + options_.Ts > options_.duration_s + 1e-9; }
+
 ChaseLoopResult runChaseLoop(TrafficSource& source, std::vector<Team>& teams,
                              const ChaseLoopOptions& options,
                              const std::vector<ChaseObserver*>& observers) {
-  ChaseLoopResult result;
-  // Sized once: the loop itself allocates nothing per step.
-  std::vector<std::vector<UavSample>> samples;
-  for (const Team& team : teams) samples.emplace_back(team.size());
-  std::vector<const std::vector<AgentDecision>*> decisions(teams.size(), nullptr);
-  std::vector<LawStep> laws;
-  laws.reserve(teams.size());
-  TargetTruth truth = source.current();
-  for (int step = 0;; ++step) {
-    if (options.interrupted && options.interrupted()) throw Interrupted("interrupted");
-    for (size_t l = 0; l < teams.size(); ++l) {
-      decisions[l] = &teams[l].decide(step, truth.position);
-      if (!laws.empty() && &laws[l].decisions != decisions[l])
-        throw std::logic_error("Team::decide must return its own, stable decisions");
-      checkFinite(teams[l], truth);
-      fillSamples(teams[l], *decisions[l], samples[l], result.guidance_s);
-    }
-    // A team's decisions live in the team, so the views made at the first step stay valid.
-    if (laws.empty())
-      for (size_t l = 0; l < teams.size(); ++l)
-        laws.push_back({teams[l], *decisions[l], samples[l]});
-    const ChaseStep view{step, truth, laws, source.nearbyVehicles(), source.nearbySignals()};
-    for (ChaseObserver* o : observers) o->onStep(view);
-    result.last = truth;
-    if (truth.t + options.Ts > options.duration_s + 1e-9) break;
-    for (Team& team : teams) team.fly();
-    const auto t0 = Clock::now();
-    truth = source.advance(options.Ts);
-    result.traffic_s += secondsSince(t0);
-    if (source.driveEnd() != DriveEnd::Running) {
-      result.end_reason = source.driveEnd() == DriveEnd::Arrived ? "arrived" : "teleported";
-      break;
-    }
-  }
-  return result;
+  ChaseLoop loop(source, teams, options, observers);
+  do loop.perceive();
+  while (loop.finishStep());
+  return loop.result();
 }
 
 }  // namespace standoff::cosim

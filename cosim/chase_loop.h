@@ -51,6 +51,43 @@ struct ChaseLoopResult {
   double guidance_s = 0;                // wall time of the guidance computations
 };
 
+// The loop as an object, so that a caller outside it (the Python environment, python/) can
+// hand a law its command between the two halves of a step. A step is perceive() then
+// finishStep(); runChaseLoop is exactly that, repeated.
+class ChaseLoop {
+ public:
+  // Starts from the source's current truth (the source has been started). The source, the
+  // teams and the observers must outlive the loop (the list of observers is copied).
+  ChaseLoop(TrafficSource& source, std::vector<Team>& teams, const ChaseLoopOptions& options,
+            const std::vector<ChaseObserver*>& observers);
+
+  // Every team senses, exchanges and fuses at the current step (Team::perceive). Throws
+  // Interrupted when options.interrupted says so.
+  void perceive();
+  // Every law decides, the observers see the step, and then, unless the chase ends with it, the
+  // aircraft fly and the traffic advances one period. Returns false once the chase has ended
+  // (result().end_reason says why). Throws SimulationError when a state becomes NaN/infinite.
+  bool finishStep();
+
+  // The current step is the chase's last: finishStep() will end the chase after it.
+  bool finalStep() const;
+  int step() const { return step_; }
+  const TargetTruth& truth() const { return truth_; }
+  const ChaseLoopResult& result() const { return result_; }
+
+ private:
+  TrafficSource& source_;
+  std::vector<Team>& teams_;
+  ChaseLoopOptions options_;
+  std::vector<ChaseObserver*> observers_;
+  // Sized once: the loop itself allocates nothing per step.
+  std::vector<std::vector<UavSample>> samples_;
+  std::vector<LawStep> laws_;
+  TargetTruth truth_;
+  int step_ = 0;
+  ChaseLoopResult result_;
+};
+
 // Runs control steps from the source's current truth (the source has been started) until the
 // duration or the end of the drive. Throws SimulationError when a state becomes NaN/infinite.
 ChaseLoopResult runChaseLoop(TrafficSource& source, std::vector<Team>& teams,

@@ -51,7 +51,7 @@ void FcdObserver::onStep(const ChaseStep& step) {
     for (int i = 0; i < team.size(); ++i) {
       if (law.samples[i].lost) continue;
       const guidance::UavState& uav = team.agent(i).state();
-      std::snprintf(id, sizeof id, "%s.uav%d", lawName(team.law()), i);
+      std::snprintf(id, sizeof id, "%s.uav%d", team.name().c_str(), i);
       vehicle(id, "uav", uav(guidance::kX), uav(guidance::kY), uav(guidance::kPsi),
               uav(guidance::kV));
     }

@@ -48,7 +48,7 @@ void GeoTracksObserver::onStep(const ChaseStep& step) {
   // Tracks are found by a scan of a handful of names (no strings are built); they exist from
   // the first step on, so nothing is allocated after it.
   for (const LawStep& law : step.laws) {
-    const char* name = lawName(law.team.law());
+    const char* name = law.team.name().c_str();
     for (size_t i = 0; i < law.samples.size(); ++i) {
       const UavSample& sample = law.samples[i];
       const int slot = static_cast<int>(i);

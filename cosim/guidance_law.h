@@ -3,6 +3,7 @@
 // and the link; a law only turns what the agent knows this step into a command and the plan it
 // tells its partners. Each law owns a workspace sized once, at construction, for the team and the
 // horizon, so that decide() does not touch the heap.
+#include <optional>
 #include <vector>
 
 #include "cosim/link.h"
@@ -24,6 +25,8 @@ struct LawInput {
   // By slot: the newest message of each partner the agent still takes as alive; nullptr for
   // itself, for a partner never heard and for one taken as lost.
   const std::vector<const AgentMessage*>& partners;
+  // The agent's own radar return of this step; empty when the car was not detected.
+  const std::optional<tracking::Measurement>& measurement;
 };
 
 struct LawOutput {

@@ -35,11 +35,16 @@ const Registration* find(Law law) {
 }  // namespace
 
 const char* lawName(Law law) {
+  if (law == Law::External) return "external";
   const Registration* r = find(law);
   return r ? r->name : "?";
 }
 
 std::unique_ptr<GuidanceLaw> makeGuidanceLaw(const AgentConfig& config) {
+  if (config.law == Law::External) {
+    if (!config.law_factory) throw std::invalid_argument("an external law without a factory");
+    return config.law_factory(config);
+  }
   const Registration* r = find(config.law);
   if (!r)
     throw std::invalid_argument("no guidance law registered for key " +

@@ -8,8 +8,9 @@
 
 namespace standoff::cosim {
 
-// The law `config.law` for one agent, its workspace sized for config's team and horizon.
-// Throws std::invalid_argument for a law without a registration.
+// The law `config.law` for one agent, its workspace sized for config's team and horizon (an
+// External law: config.law_factory's). Throws std::invalid_argument for a law without a
+// registration or factory.
 std::unique_ptr<GuidanceLaw> makeGuidanceLaw(const AgentConfig& config);
 
 }  // namespace standoff::cosim

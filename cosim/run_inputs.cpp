@@ -202,7 +202,20 @@ void checkRequestOptions(const ChaseRequest& r) {
   if (r.duration_s / r.scenario.control.Ts > kMaxControlSteps)
     throw InputError("--duration " + shortNumber(r.duration_s) + " at control.Ts = " +
                      shortNumber(r.scenario.control.Ts) + " would be more than 2e6 control steps");
-  if (r.laws.empty()) throw InputError("--guidance: no guidance law selected");
+  if (r.laws.empty() && r.external_laws.empty())
+    throw InputError("--guidance: no guidance law selected");
+  for (size_t i = 0; i < r.external_laws.size(); ++i) {
+    const std::string& name = r.external_laws[i].name;
+    if (const std::string bad = externalLawNameProblem(name); !bad.empty())
+      throw InputError("laws: " + bad);
+    for (size_t j = 0; j < i; ++j)
+      if (r.external_laws[j].name == name) throw InputError("laws: '" + name + "' appears twice");
+    if (!r.external_laws[i].make) throw InputError("laws: '" + name + "' has no law to fly");
+  }
+  if (!r.external_laws.empty() && !r.video.path.empty())
+    throw InputError(
+        "--video draws the built-in laws only; it cannot be made with laws from "
+        "outside the program");
   if (!r.osm_typemaps.empty() && r.osm.empty())
     throw InputError("--osm-typemap needs --osm (it applies to the OpenStreetMap conversion)");
 }

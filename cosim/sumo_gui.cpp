@@ -133,7 +133,7 @@ class SumoGuiOverlay : public ChaseObserver {
         libtraci::GUI::setZoom("View #0", 150);
       }
       for (const LawStep& law : step.laws) {
-        const std::string name = lawName(law.team.law());
+        const std::string& name = law.team.name();
         for (size_t i = 0; i < law.samples.size(); ++i) {
           const UavSample& uav = law.samples[i];
           place(name + ".uav" + std::to_string(i), uav.position, colourOfSlot(static_cast<int>(i)),

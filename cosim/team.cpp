@@ -63,23 +63,54 @@ int64_t faultStep(double fault_at_s, double Ts) {
   return static_cast<int64_t>(std::max(0.0, k));
 }
 
+std::string externalLawNameProblem(const std::string& name) {
+  if (name.empty()) return "a law's name must not be empty";
+  if (name.size() > 32) return "'" + name + "' is longer than 32 characters";
+  const auto letter = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+  };
+  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  if (!letter(name[0]) ||
+      !std::all_of(name.begin(), name.end(), [&](char c) { return letter(c) || digit(c); }))
+    return "'" + name + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)";
+  for (Law builtin : {Law::Nmpc, Law::Lvfg})
+    if (name == lawName(builtin)) return "'" + name + "' is the name of a built-in law";
+  return "";
+}
+
 Team::Team(const Scenario& s, Law law, const std::vector<guidance::UavState>& initial,
            uint64_t seed, std::shared_ptr<const tracking::RoadMap> road_map,
            std::shared_ptr<const tracking::RoadSignals> signals)
+    : Team(s, law, lawName(law), nullptr, initial, seed, std::move(road_map), std::move(signals)) {}
+
+Team::Team(const Scenario& s, const ExternalLaw& law,
+           const std::vector<guidance::UavState>& initial, uint64_t seed,
+           std::shared_ptr<const tracking::RoadMap> road_map,
+           std::shared_ptr<const tracking::RoadSignals> signals)
+    : Team(s, Law::External, law.name, law.make, initial, seed, std::move(road_map),
+           std::move(signals)) {}
+
+Team::Team(const Scenario& s, Law law, std::string name, const LawFactory& factory,
+           const std::vector<guidance::UavState>& initial, uint64_t seed,
+           std::shared_ptr<const tracking::RoadMap> road_map,
+           std::shared_ptr<const tracking::RoadSignals> signals)
     : law_(law),
+      name_(std::move(name)),
       link_(s.uav.count, s.link, deriveSeed(seed, SeedStream::Link), s.nmpc.horizon),
       lost_(s.uav.count, false),
       fault_uav_(s.fault.uav),
       fault_step_(faultStep(s.fault.at_s, s.control.Ts)) {
-  for (int i = 0; i < s.uav.count; ++i)
-    // Radar streams depend on the seed and the slot only, so both laws see the same noise.
-    agents_.emplace_back(agentConfig(s, law, i, road_map, signals), initial[i],
-                         deriveSeed(seed, SeedStream::Radar, i));
+  for (int i = 0; i < s.uav.count; ++i) {
+    AgentConfig config = agentConfig(s, law, i, road_map, signals);
+    config.law_factory = factory;
+    // Radar streams depend on the seed and the slot only, so every law sees the same noise.
+    agents_.emplace_back(config, initial[i], deriveSeed(seed, SeedStream::Radar, i));
+  }
   decisions_.resize(s.uav.count);
   outbox_.plan.setZero(2, s.nmpc.horizon);
 }
 
-const std::vector<AgentDecision>& Team::decide(int step, const Eigen::Vector2d& target_true) {
+void Team::perceive(int step, const Eigen::Vector2d& target_true) {
   const auto start = std::chrono::steady_clock::now();
   if (fault_uav_ >= 0 && step >= fault_step_ && !lost_[fault_uav_]) {
     lost_[fault_uav_] = true;
@@ -92,15 +123,24 @@ const std::vector<AgentDecision>& Team::decide(int step, const Eigen::Vector2d& 
     a.writeMessage(step, outbox_);
     link_.send(outbox_, step);
   }
+  for (UavAgent& a : agents_) {
+    if (lost_[a.id()]) continue;
+    a.receive(link_.deliver(a.id(), step));
+    a.perceive(step);
+  }
+  perceive_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+const std::vector<AgentDecision>& Team::decide(int step) {
+  const auto start = std::chrono::steady_clock::now();
   double guidance_s = 0;
   for (UavAgent& a : agents_) {
     if (lost_[a.id()]) continue;  // its last decision stays, for the record
-    a.receive(link_.deliver(a.id(), step));
     decisions_[a.id()] = a.decide(step);
     guidance_s += decisions_[a.id()].solve_us * 1e-6;
   }
   const double total =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      perceive_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   estimation_s_ += total - guidance_s;
   return decisions_;
 }

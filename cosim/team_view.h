@@ -18,6 +18,7 @@ class TeamView {
   // Re-evaluates who is alive at `step`; the queries below answer for the last update.
   void update(int step);
 
+  int self() const { return self_; }
   bool alive(int slot) const { return alive_[slot]; }  // self is always alive
   int size() const { return size_; }                   // alive slots, self included
   // Steps since the newest message of `slot` was sent (since step 0 when never heard: the team

@@ -43,8 +43,7 @@ void UavAgent::sense(const Eigen::Vector2d& target_true) {
   const Eigen::Vector2d own(state_(guidance::kX), state_(guidance::kY));
   const std::optional<tracking::Measurement> z = radar_.sample(target_true, own);
   measured_ = tracker_->step(z, own, radar_.noiseCovariance());
-  last_range_.reset();
-  if (z) last_range_ = z->range_m;
+  last_measurement_ = z;
 }
 
 void UavAgent::writeMessage(int step, AgentMessage& out) const {
@@ -71,7 +70,7 @@ bool UavAgent::heard(int slot) const {
   return slot != config_.id && has_latest_[slot] && view_.alive(slot);
 }
 
-AgentDecision UavAgent::decide(int step) {
+void UavAgent::perceive(int step) {
   view_.update(step);
   for (int j = 0; j < config_.team_size; ++j) heard_[j] = heard(j) ? &latest_[j] : nullptr;
   // Fusion: own track with what the partners still heard last said about theirs.
@@ -79,21 +78,32 @@ AgentDecision UavAgent::decide(int step) {
   if (config_.fusion)
     for (const AgentMessage* m : heard_)
       if (m && m->has_track) tracker_->addPartner(m->track, step - m->sent_step);
+  has_estimate_ = tracker_->fuse(fused_);
+  predict_us_ = 0;
+  if (!has_estimate_) return;
+  const auto start = std::chrono::steady_clock::now();
+  tracker_->predictPositions(fused_.x, target_positions_);
+  predict_us_ = microsecondsSince(start);
+}
 
+LawInput UavAgent::lawInput(int step) const {
+  return {step, state_, fused_, target_positions_, view_, heard_, last_measurement_};
+}
+
+AgentDecision UavAgent::decide(int step) {
   AgentDecision d;
-  d.has_estimate = tracker_->fuse(d.fused);
-
+  d.has_estimate = has_estimate_;
+  d.fused = fused_;
   if (!d.has_estimate) {
     // Nothing known of the target yet: hold a nominal orbit until a detection arrives.
     d.command = Control(config_.limits.v0, config_.limits.v0 / config_.nmpc.rd);
   } else {
     const auto start = std::chrono::steady_clock::now();
-    tracker_->predictPositions(d.fused.x, target_positions_);
-    const LawOutput out = law_->decide({step, state_, d.fused, target_positions_, view_, heard_});
+    const LawOutput out = law_->decide(lawInput(step));
     d.command = out.command;
     d.iterations = out.iterations;
     d.status = out.status;
-    d.solve_us = microsecondsSince(start);
+    d.solve_us = predict_us_ + microsecondsSince(start);
   }
   d.flown = config_.limits.applied(d.command);
   return d;

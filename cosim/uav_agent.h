@@ -43,8 +43,13 @@ class UavAgent {
   void writeMessage(int step, AgentMessage& out) const;
   // Keeps the newest message of each partner (and so learns who is still alive).
   void receive(const std::vector<const AgentMessage*>& messages);
-  // Fusion, prediction over the horizon and the guidance law.
+  // Fusion and the target's prediction over the horizon: what the law will see (lawInput()).
+  void perceive(int step);
+  // The guidance law, on what perceive() found at this step.
   AgentDecision decide(int step);
+  // What the law sees at the step of the last perceive() (the chase's Python environment hands
+  // it to a controller outside the loop); valid until the next sense().
+  LawInput lawInput(int step) const;
   // Flies the decided command over one control period.
   void fly(const guidance::Control& flown);
 
@@ -52,7 +57,13 @@ class UavAgent {
   // The target estimator (local track, fusion, prediction) as decide() uses it.
   const tracking::TargetTracker& tracker() const { return *tracker_; }
   bool measuredThisStep() const { return measured_; }
-  std::optional<double> lastRange() const { return last_range_; }
+  // Whether perceive() found a fused track this step (what lawInput()'s track is worth).
+  bool hasEstimate() const { return has_estimate_; }
+  std::optional<double> lastRange() const {
+    return last_measurement_ ? std::optional<double>(last_measurement_->range_m) : std::nullopt;
+  }
+  // The radar's return of this step, if the car was detected.
+  const std::optional<tracking::Measurement>& lastMeasurement() const { return last_measurement_; }
   int id() const { return config_.id; }
   // The team as this agent saw it at its last decide().
   const TeamView& teamView() const { return view_; }
@@ -71,10 +82,13 @@ class UavAgent {
   std::vector<char> has_latest_;
   TeamView view_;
   bool measured_ = false;
-  std::optional<double> last_range_;
-  // Workspace of decide(), sized once.
+  std::optional<tracking::Measurement> last_measurement_;
+  // What perceive() found, for decide(); sized once.
   std::vector<const AgentMessage*> heard_;  // by slot: latest_ of a heard partner, else nullptr
+  tracking::Track fused_;
+  bool has_estimate_ = false;
   guidance::PositionSequence target_positions_;
+  double predict_us_ = 0;  // wall time of the prediction, counted as guidance time
 };
 
 }  // namespace standoff::cosim

@@ -43,7 +43,9 @@ TEST(ServerStepsPerControlStep, AStepThatDoesNotDivideTsNamesBoth) {
 class AcceptTraciServer : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = testing::TempDir() + "traci_server_check";
+    // One folder per test: ctest runs this suite's tests in parallel processes.
+    dir_ = testing::TempDir() + "traci_server_check_" +
+           testing::UnitTest::GetInstance()->current_test_info()->name();
     std::filesystem::create_directories(dir_);
     net_ = dir_ + "/line.net.xml";
     std::ofstream(net_) << "<net><location convBoundary=\"0,0,100,10\"/>"
