@@ -20,6 +20,12 @@ add_compile_options(-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
 
 option(STANDOFF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STANDOFF_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The Python package (python/, pybind11): its extension module links the static module libraries,
+# so they are built position-independent.
+option(STANDOFF_BUILD_PYTHON "Build the standoff Python package" ON)
+if(STANDOFF_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -54,6 +60,9 @@ add_subdirectory(render)
 add_subdirectory(cosim)
 add_subdirectory(batch)
 add_subdirectory(app)
+if(STANDOFF_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # Install: bin/standoff, share/standoff/ (the resources above), and the estimator and guidance
 # libraries (plain Eigen) with their headers and a CMake package, so another project can

@@ -20,3 +20,6 @@ foreach(module common options tracking guidance sumo_net record render cosim bat
     add_subdirectory(${module})
   endif()
 endforeach()
+if(STANDOFF_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -28,9 +28,11 @@ MODULES = {
     "cosim": "cosim",
     "batch": "batch",
     "app": "standoff",
+    "python": "standoff_python",
 }
-# Nothing links an executable, so its headers are its own business.
-EXECUTABLES = {"app"}
+# Nothing links an executable (or the Python extension module), so its headers are its own
+# business.
+EXECUTABLES = {"app", "python"}
 # Known breaks of the rule, each (file, included header), to be removed once fixed; anything
 # else breaking it fails.
 KNOWN_EXCEPTIONS = set()
