@@ -10,6 +10,8 @@ add_library(guidance STATIC
   dense_step_model.cpp
   nmpc_controller.cpp
   lvfg.cpp
+  dryden.cpp
+  wind_estimator.cpp
   section_options.cpp
 )
 add_library(standoff::guidance ALIAS guidance)

@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "guidance/dryden.h"
 #include "guidance/nmpc_options.h"
+#include "guidance/wind.h"
 #include "options/option_keys.h"
 
 namespace standoff::guidance {
@@ -22,6 +24,9 @@ struct UavSection {
   double tau_w = 1.0 / 3.0;
   bool hard_limits = true;  // the aircraft saturates its commands (false: the paper's soft limits)
   int truth_substeps = 10;  // RK4 sub-steps per Ts for the flown aircraft
+  // Flight altitude above the ground, m: sets the Dryden turbulence's scales (guidance/dryden.h).
+  // 150 m: a small UAV's usual ceiling is 120-150 m, inside Dryden's low-altitude model.
+  double altitude_m = 150;
 
   static const std::vector<options::Key<UavSection>>& keys() {
     using S = UavSection;
@@ -38,6 +43,8 @@ struct UavSection {
         {"hard_limits", &S::hard_limits, "the aircraft saturates commands"},
         {"truth_substeps", &S::truth_substeps, options::closed(1, 1000),
          "RK4 sub-steps per control.Ts for the flown aircraft"},
+        {"altitude_m", &S::altitude_m, options::closed(kDrydenMinAltitudeM, kDrydenMaxAltitudeM),
+         "flight altitude above the ground, m (Dryden's low-altitude model: 10-1000 ft)"},
     };
     return k;
   }
@@ -148,6 +155,38 @@ struct LvfgSection {
         {"kw", &S::kw, options::atLeast(0), "heading gain, 1/s"},
         {"exact_heading_rate", &S::exact_heading_rate,
          "false: eq. 62 as printed; true: the exact rate of the desired heading"},
+    };
+    return k;
+  }
+  void validate() const { options::checkRanges(*this); }
+};
+
+// The air the team flies in (guidance/wind.h, guidance/dryden.h) and what the aircraft make of
+// it (guidance/wind_estimator.h).
+struct WindSection {
+  static constexpr const char* kSection = "wind";
+  double speed_mps = 0;  // steady wind speed, m/s
+  double from_deg = 0;   // the direction it blows from, clockwise from north (meteorological)
+  Turbulence turbulence = Turbulence::None;
+  // Each law predicts and compensates with its aircraft's own wind estimate; false: the laws
+  // fly as in still air (the paper), to measure what the compensation is worth.
+  bool compensation = true;
+  double estimate_tau_s = 10;  // averaging time of each aircraft's wind estimate, s
+
+  static const std::vector<options::Key<WindSection>>& keys() {
+    using S = WindSection;
+    static const std::vector<options::Key<S>> k = {
+        {"speed_mps", &S::speed_mps, options::closed(0, 30), "steady wind speed, m/s"},
+        {"from_deg", &S::from_deg, options::closed(0, 360),
+         "direction the wind blows from, deg clockwise from north (270: a west wind)"},
+        {"turbulence", &S::turbulence,
+         "Dryden gusts (MIL-F-8785C low altitude, at uav.altitude_m): none, light, moderate, "
+         "severe"},
+        {"compensation", &S::compensation,
+         "the laws predict and compensate with each aircraft's wind estimate (false: as in "
+         "still air)"},
+        {"estimate_tau_s", &S::estimate_tau_s, options::leftOpen(0, 3600),
+         "averaging time of each aircraft's wind estimate (ground minus air velocity), s"},
     };
     return k;
   }

@@ -36,18 +36,25 @@ class NmpcController {
   // Eq. 58 in place: {u1, ..., u_{N-1}, u_{N-1}}.
   static void shiftWarmStart(ControlSequence& controls) { shiftControls(controls); }
   // A partner's predicted positions k = 0..N from its message (state, plan already shifted),
-  // with this controller's prediction model.
+  // with this controller's prediction model, in `wind`.
   void predictPartner(const UavState& partner_state, const ControlSequence& partner_shifted,
-                      PositionSequence& out) const {
-    predictPositions(partner_state, partner_shifted, options_.horizon, model(), out);
+                      PositionSequence& out,
+                      const Eigen::Vector2d& wind = Eigen::Vector2d::Zero()) const {
+    PredictionModel in_wind = model();
+    in_wind.wind = wind;
+    predictPositions(partner_state, partner_shifted, options_.horizon, in_wind, out);
   }
   // The same from a message as it arrived: the partner's plan as sent (not yet shifted) and the
   // message's age in control steps, which the partner is rolled past (predictPartnerPositions;
   // with age 0 and plan of N columns, exactly the overload above on the shifted plan). A
-  // partner without a plan flies (v0, 0).
+  // partner without a plan flies (v0, 0). `wind`: the air it flies in (this aircraft's
+  // estimate: the partners fly in the same air).
   void predictPartner(const UavState& partner_state, const ControlSequence& partner_plan,
-                      int age_steps, PositionSequence& out) const {
-    predictPartnerPositions(partner_state, partner_plan, age_steps, options_.horizon, model(),
+                      int age_steps, PositionSequence& out,
+                      const Eigen::Vector2d& wind = Eigen::Vector2d::Zero()) const {
+    PredictionModel in_wind = model();
+    in_wind.wind = wind;
+    predictPartnerPositions(partner_state, partner_plan, age_steps, options_.horizon, in_wind,
                             Control(options_.v0, 0.0), out);
   }
 

@@ -49,8 +49,9 @@ Eigen::Vector2d NmpcObjective::partnerRotation(const NmpcProblem& problem, size_
   return Eigen::Vector2d(std::cos(phi), std::sin(phi));
 }
 
-void NmpcObjective::rollout(const UavState& x0, const ControlSequence& controls) {
-  trajectory_.col(0) = x0;
+void NmpcObjective::rollout(const NmpcProblem& problem, const ControlSequence& controls) {
+  trajectory_.col(0) = problem.x0;
+  const Eigen::Vector2d drift = model_.ts * problem.wind;
   for (int k = 0; k < horizon_; ++k) {
     // The same step as PredictionModel::step, keeping cos/sin psi_k for the derivatives.
     const auto x = trajectory_.col(k);
@@ -58,8 +59,8 @@ void NmpcObjective::rollout(const UavState& x0, const ControlSequence& controls)
     heading_cos_sin_(0, k) = c;
     heading_cos_sin_(1, k) = s;
     auto next = trajectory_.col(k + 1);
-    next(kX) = x(kX) + model_.ts * x(kV) * c;
-    next(kY) = x(kY) + model_.ts * x(kV) * s;
+    next(kX) = x(kX) + model_.ts * x(kV) * c + drift.x();
+    next(kY) = x(kY) + model_.ts * x(kV) * s + drift.y();
     next(kPsi) = x(kPsi) + model_.ts * x(kOmega);
     next(kV) = model_.a_v * x(kV) + (1.0 - model_.a_v) * controls(0, k);
     next(kOmega) = model_.a_w * x(kOmega) + (1.0 - model_.a_w) * controls(1, k);
@@ -162,7 +163,7 @@ double NmpcObjective::controlTerms(const Control& u, Eigen::Vector2d* gradient,
 
 double NmpcObjective::cost(const NmpcProblem& problem, const ControlSequence& controls) {
   cachePartnerRotations(problem);
-  rollout(problem.x0, controls);
+  rollout(problem, controls);
   double total = 0.0;
   for (int k = 0; k <= horizon_; ++k) total += positionTerms(problem, k, nullptr, nullptr);
   for (int k = 0; k < horizon_; ++k) total += controlTerms(controls.col(k), nullptr, nullptr);
@@ -174,7 +175,7 @@ double NmpcObjective::cost(const NmpcProblem& problem, const ControlSequence& co
 double NmpcObjective::costAndGradient(const NmpcProblem& problem, const ControlSequence& controls,
                                       ControlSequence& gradient) {
   cachePartnerRotations(problem);
-  rollout(problem.x0, controls);
+  rollout(problem, controls);
   const double ts = model_.ts;
   double total = 0.0;
   // lambda_N = d phi / d x_N; lambda_k = dL_k/dx_k + A_k^T lambda_{k+1}.
@@ -210,7 +211,7 @@ double NmpcObjective::costAndGradient(const NmpcProblem& problem, const ControlS
 double NmpcObjective::gaussNewton(const NmpcProblem& problem, const ControlSequence& controls,
                                   Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian) {
   cachePartnerRotations(problem);
-  rollout(problem.x0, controls);
+  rollout(problem, controls);
   const double ts = model_.ts;
   const int n = 2 * horizon_;
   gradient.setZero();
@@ -276,7 +277,7 @@ double NmpcObjective::gaussNewton(const NmpcProblem& problem, const ControlSeque
 double NmpcObjective::stageModel(const NmpcProblem& problem, const ControlSequence& controls,
                                  StageModel& stages) {
   cachePartnerRotations(problem);
-  rollout(problem.x0, controls);
+  rollout(problem, controls);
   double total = positionTerms(problem, 0, nullptr, nullptr);  // independent of U
   stages.position_gradient.col(0).setZero();
   stages.position_curvature.col(0).setZero();

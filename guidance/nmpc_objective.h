@@ -40,7 +40,7 @@ class NmpcObjective {
   const StateTrajectory& trajectory() const { return trajectory_; }
 
  private:
-  void rollout(const UavState& x0, const ControlSequence& controls);
+  void rollout(const NmpcProblem& problem, const ControlSequence& controls);
   // Cost of the position-dependent terms at step k, and their gradient wrt (x_k, y_k) and
   // Gauss-Newton curvature (2x2) when the pointers are non-null.
   double positionTerms(const NmpcProblem& problem, int k, Eigen::Vector2d* gradient,

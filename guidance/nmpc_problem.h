@@ -24,6 +24,9 @@ struct NmpcProblem {
   UavState x0 = UavState::Zero();     // own state now
   PositionSequence target_positions;  // 2 x (N+1): predicted target positions k = 0..N
   std::vector<PartnerPrediction> partners;
+  // The wind the own aircraft is predicted to fly in, m/s, held over the horizon (its estimate;
+  // zero in still air, the paper's case).
+  Eigen::Vector2d wind = Eigen::Vector2d::Zero();
 };
 
 }  // namespace standoff::guidance

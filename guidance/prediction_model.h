@@ -15,18 +15,21 @@ using PositionSequence = Eigen::Matrix<double, 2, Eigen::Dynamic>;  // column k 
 
 // x_{k+1} = f_d(x_k, u_k). Kinematics are Euler in both modes; the lag states are
 // v' = a_v v + (1 - a_v) u_v with a_v = 1 - Ts/tau_v (Euler, eq. 4) or e^{-Ts/tau_v} (exact),
-// so that one code path serves both and the Jacobians stay simple.
+// so that one code path serves both and the Jacobians stay simple. A constant wind (the
+// aircraft's estimate) drifts the positions by Ts w per step: v is the airspeed and psi the
+// heading, and a constant drift leaves every Jacobian as it is.
 struct PredictionModel {
   double ts = 0.5;
-  double a_v = -0.5;  // lag retention per step for the speed
-  double a_w = -0.5;  // lag retention per step for the turn rate
+  double a_v = -0.5;                               // lag retention per step for the speed
+  double a_w = -0.5;                               // lag retention per step for the turn rate
+  Eigen::Vector2d wind = Eigen::Vector2d::Zero();  // m/s, held over the horizon
 
   static PredictionModel fromOptions(const NmpcOptions& options);
 
   UavState step(const UavState& x, const Control& u) const {
     UavState next;
-    next(kX) = x(kX) + ts * x(kV) * std::cos(x(kPsi));
-    next(kY) = x(kY) + ts * x(kV) * std::sin(x(kPsi));
+    next(kX) = x(kX) + ts * (x(kV) * std::cos(x(kPsi)) + wind.x());
+    next(kY) = x(kY) + ts * (x(kV) * std::sin(x(kPsi)) + wind.y());
     next(kPsi) = x(kPsi) + ts * x(kOmega);
     next(kV) = a_v * x(kV) + (1.0 - a_v) * u(0);
     next(kOmega) = a_w * x(kOmega) + (1.0 - a_w) * u(1);

@@ -27,10 +27,11 @@ std::string UavDynamics::validate() const {
   return {};
 }
 
-UavState uavDerivative(const UavState& x, const Control& u, const UavDynamics& dynamics) {
+UavState uavDerivative(const UavState& x, const Control& u, const UavDynamics& dynamics,
+                       const Eigen::Vector2d& wind) {
   UavState dx;
-  dx(kX) = x(kV) * std::cos(x(kPsi));
-  dx(kY) = x(kV) * std::sin(x(kPsi));
+  dx(kX) = x(kV) * std::cos(x(kPsi)) + wind.x();
+  dx(kY) = x(kV) * std::sin(x(kPsi)) + wind.y();
   dx(kPsi) = x(kOmega);
   dx(kV) = (u(0) - x(kV)) / dynamics.tau_v;
   dx(kOmega) = (u(1) - x(kOmega)) / dynamics.tau_w;
@@ -38,15 +39,15 @@ UavState uavDerivative(const UavState& x, const Control& u, const UavDynamics& d
 }
 
 UavState integrateTruth(const UavState& x, const Control& u_applied, double dt, int substeps,
-                        const UavDynamics& dynamics) {
+                        const UavDynamics& dynamics, const Eigen::Vector2d& wind) {
   const int n = std::max(substeps, 1);
   const double h = dt / n;
   UavState s = x;
   for (int i = 0; i < n; ++i) {
-    const UavState k1 = uavDerivative(s, u_applied, dynamics);
-    const UavState k2 = uavDerivative(s + 0.5 * h * k1, u_applied, dynamics);
-    const UavState k3 = uavDerivative(s + 0.5 * h * k2, u_applied, dynamics);
-    const UavState k4 = uavDerivative(s + h * k3, u_applied, dynamics);
+    const UavState k1 = uavDerivative(s, u_applied, dynamics, wind);
+    const UavState k2 = uavDerivative(s + 0.5 * h * k1, u_applied, dynamics, wind);
+    const UavState k3 = uavDerivative(s + 0.5 * h * k2, u_applied, dynamics, wind);
+    const UavState k4 = uavDerivative(s + h * k3, u_applied, dynamics, wind);
     s += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   }
   return s;

@@ -1,6 +1,7 @@
 #pragma once
 // The fixed-wing UAV model of the paper (eq. 1): unicycle kinematics with first-order lags on
 // speed and turn rate, and the aircraft's actuator limits (eqs. 2-3).
+#include <cmath>
 #include <string>
 
 #include <Eigen/Core>
@@ -36,12 +37,26 @@ struct UavDynamics {
   std::string validate() const;
 };
 
-// Continuous-time right-hand side of eq. 1.
-UavState uavDerivative(const UavState& x, const Control& u, const UavDynamics& dynamics);
+// The air velocity: the airspeed v along the heading psi (what the aircraft flies through the
+// air mass; eq. 1's kinematics in still air).
+inline Eigen::Vector2d airVelocity(const UavState& x) {
+  return x(kV) * Eigen::Vector2d(std::cos(x(kPsi)), std::sin(x(kPsi)));
+}
+// The wind triangle: the velocity over the ground is the air velocity plus the wind.
+inline Eigen::Vector2d groundVelocity(const UavState& x, const Eigen::Vector2d& wind) {
+  return airVelocity(x) + wind;
+}
+
+// Continuous-time right-hand side of eq. 1, in a wind: psi is the heading and v the airspeed, so
+// the wind only adds to the position's rate (u_v commands airspeed).
+UavState uavDerivative(const UavState& x, const Control& u, const UavDynamics& dynamics,
+                       const Eigen::Vector2d& wind = Eigen::Vector2d::Zero());
 
 // The truth that flies in the co-simulation: classical RK4 over dt split into `substeps`, with
-// the command held constant (zero-order hold). The caller applies AircraftLimits::applied first.
+// the command and the wind held constant (zero-order hold). The caller applies
+// AircraftLimits::applied first.
 UavState integrateTruth(const UavState& x, const Control& u_applied, double dt, int substeps,
-                        const UavDynamics& dynamics);
+                        const UavDynamics& dynamics,
+                        const Eigen::Vector2d& wind = Eigen::Vector2d::Zero());
 
 }  // namespace standoff::guidance

@@ -8,6 +8,8 @@ standoff_test(guidance_nmpc_allocation_test SOURCES nmpc_allocation_test.cpp LIB
 standoff_test(guidance_lvfg_test SOURCES lvfg_test.cpp LIBS guidance)
 standoff_test(guidance_uav_model_test SOURCES uav_model_test.cpp LIBS guidance)
 standoff_test(guidance_closed_loop_test SOURCES closed_loop_test.cpp excursion_test.cpp
-              closed_loop_harness.cpp
+              closed_loop_wind_test.cpp closed_loop_harness.cpp
               LIBS guidance)
 standoff_test(guidance_section_options_test SOURCES section_options_test.cpp LIBS guidance)
+standoff_test(guidance_wind_test SOURCES wind_test.cpp dryden_test.cpp wind_estimator_test.cpp
+              LIBS guidance)

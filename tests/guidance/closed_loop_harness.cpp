@@ -113,6 +113,8 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config) {
   const double ts = nmpc_options.ts;
   const int n_uavs = config.n_uavs;
   const int horizon = nmpc_options.horizon;
+  const Eigen::Vector2d known_wind =
+      config.wind_compensation ? config.wind : Eigen::Vector2d::Zero().eval();
   const SyntheticTarget target(config.drive, config.duration_s + horizon * ts + 1.0,
                                config.brake_at_s);
 
@@ -211,6 +213,7 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config) {
         NmpcController& controller = controllers[i];
         NmpcProblem& problem = problems[i];
         problem.x0 = states[i];
+        problem.wind = known_wind;
         problem.target_positions.resize(2, horizon + 1);
         for (int k = 0; k <= horizon; ++k) {
           problem.target_positions.col(k) = now.position + (k * ts) * now.velocity;
@@ -220,7 +223,8 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config) {
           if (j == i) continue;
           shifted = messages[j];
           if (step > 0) NmpcController::shiftWarmStart(shifted);
-          controller.predictPartner(states[j], shifted, problem.partners[p++].positions);
+          controller.predictPartner(states[j], shifted, problem.partners[p++].positions,
+                                    known_wind);
         }
         if (step > 0) NmpcController::shiftWarmStart(plans[i]);
         if (config.before_solve) config.before_solve(i, problem, plans[i]);
@@ -235,7 +239,7 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config) {
         LvfgOptions lvfg = config.lvfg;
         lvfg.rd = nmpc_options.rd;
         lvfg.vd = nmpc_options.v0;
-        const LvfgCommand c = lvfgCommand(states[i], now.position, now.velocity, gap,
+        const LvfgCommand c = lvfgCommand(states[i], now.position, now.velocity - known_wind, gap,
                                           kTwoPi / std::max(n_uavs, 2), lvfg, limits);
         command = c.commanded;
       }
@@ -250,7 +254,7 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config) {
     }
     if (config.observer) config.observer(t, truth, states, applied);
     for (int i = 0; i < n_uavs; ++i) {
-      states[i] = integrateTruth(states[i], applied[i], ts, config.substeps, dynamics);
+      states[i] = integrateTruth(states[i], applied[i], ts, config.substeps, dynamics, config.wind);
     }
   }
   result.steps = steps;

@@ -56,6 +56,11 @@ struct ClosedLoopConfig {
   double estimate_velocity_sigma_mps = 0.0;
   double estimate_correlation_s = 5.0;
   unsigned seed = 1;  // initial phases and estimate errors
+  // A steady wind the aircraft fly in (m/s, x east, y north). With compensation the laws are
+  // told it exactly (the NMPC predicts the drift, LVFG flies the field in the air mass's frame,
+  // as cosim does with each aircraft's estimate); without, they plan for still air.
+  Eigen::Vector2d wind = Eigen::Vector2d::Zero();
+  bool wind_compensation = true;
   // Optional: sees every step (time, true target, UAV states, applied commands).
   std::function<void(double, const TargetSample&, const std::vector<UavState>&,
                      const std::vector<Control>&)>

@@ -97,12 +97,13 @@ INSTANTIATE_TEST_SUITE_P(BothCases, NmpcVectorTest, ::testing::Values(0, 1));
 
 // Relative error of the adjoint gradient vs central differences, per problem.
 double worstGradientError(const NmpcOptions& options, RandomProblemKind kind, int n_uavs, int cases,
-                          unsigned seed) {
+                          unsigned seed, const Eigen::Vector2d& wind = Eigen::Vector2d::Zero()) {
   std::mt19937 rng(seed);
   NmpcObjective objective(options);
   double worst = 0.0;
   for (int i = 0; i < cases; ++i) {
     RandomProblem rp = makeRandomProblem(options, kind, n_uavs, rng);
+    rp.problem.wind = wind;
     ControlSequence gradient(2, options.horizon);
     objective.costAndGradient(rp.problem, rp.controls, gradient);
     ControlSequence fd(2, options.horizon);
@@ -136,6 +137,15 @@ TEST(NmpcObjectiveTest, GradientMatchesFiniteDifferencesWithAllPenaltiesActive) 
 TEST(NmpcObjectiveTest, GradientMatchesFiniteDifferencesWithExactLagPrediction) {
   NmpcOptions options;  // default scenario
   EXPECT_LT(worstGradientError(options, RandomProblemKind::PenaltiesActive, 2, 100, 3), 1e-6);
+}
+
+TEST(NmpcObjectiveTest, GradientMatchesFiniteDifferencesInWind) {
+  // The wind drifts every predicted position; the adjoint must still see the true trajectory.
+  NmpcOptions options;
+  const Eigen::Vector2d wind(9.0, -5.0);
+  EXPECT_LT(worstGradientError(options, RandomProblemKind::NearOrbit, 2, 100, 11, wind), 1e-6);
+  EXPECT_LT(worstGradientError(options, RandomProblemKind::PenaltiesActive, 3, 100, 12, wind),
+            1e-6);
 }
 
 TEST(NmpcObjectiveTest, GeneralisedPhaseGradientMatchesFiniteDifferencesForThreeUavs) {
