@@ -29,6 +29,13 @@ uav:
   tau_w: 0.3333333333333333
   hard_limits: true  # the aircraft saturates commands
   truth_substeps: 10
+  altitude_m: 150  # flight altitude above the ground, m (Dryden's scales)
+wind:
+  speed_mps: 0  # steady wind speed, m/s
+  from_deg: 0  # direction it blows from, deg clockwise from north
+  turbulence: none  # none | light | moderate | severe (Dryden, MIL-F-8785C)
+  compensation: true  # the laws use each aircraft's wind estimate
+  estimate_tau_s: 10  # averaging time of the wind estimate, s
 standoff:
   rd: 500  # desired standoff distance, m
   rc: 30  # collision radius, m

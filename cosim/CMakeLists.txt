@@ -37,6 +37,7 @@ add_library(cosim STATIC
   sumo_messages.cpp
   scratch_dir.cpp
   team.cpp
+  wind_field.cpp
   team_view.cpp
   traci_relay.cpp
   traci_server_check.cpp

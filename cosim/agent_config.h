@@ -45,6 +45,9 @@ struct AgentConfig {
   guidance::AircraftLimits limits;
   guidance::UavDynamics dynamics;
   int truth_substeps = 10;
+  // The aircraft's own wind estimate (guidance/wind_estimator.h) and whether the law uses it.
+  double wind_estimate_tau_s = 10;
+  bool wind_compensation = true;
 
   // The control period. It has no field of its own: agentConfig() sets every module's period
   // (the EKF's, the NMPC's) from the scenario's one control.Ts.

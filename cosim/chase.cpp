@@ -93,6 +93,9 @@ record::TimeseriesRow makeRow(const std::string& law, double t, const UavAgent& 
   row.iterations = lost ? 0 : d.iterations;
   if (!lost) row.solve_status = guidance::toString(d.status);
   row.target_heading = truth.heading_rad;
+  if (!lost) row.ground_speed = agent.groundVelocity().norm();
+  row.wind_x = agent.wind().x();
+  row.wind_y = agent.wind().y();
   row.lost = lost;
   // A lost UAV's row holds where it was lost; what it measured, solved or believed is no longer
   // news, so those columns stay at their "none" values.

@@ -27,6 +27,9 @@ struct LawInput {
   const std::vector<const AgentMessage*>& partners;
   // The agent's own radar return of this step; empty when the car was not detected.
   const std::optional<tracking::Measurement>& measurement;
+  // The wind the law predicts and compensates with, m/s: the aircraft's own estimate (ground
+  // minus air velocity, smoothed), or zero with wind.compensation off. Never the true wind.
+  const Eigen::Vector2d& wind;
 };
 
 struct LawOutput {

@@ -17,7 +17,11 @@ LvfgLaw::LvfgLaw(const AgentConfig& config)
 
 LawOutput LvfgLaw::decide(const LawInput& in) {
   const Eigen::Vector2d target = tracking::positionOf(in.fused.x);
-  const Eigen::Vector2d target_vel = tracking::velocityOf(in.fused.x);
+  // In the air mass's frame the target moves at v_t - w, and the field is flown through the air
+  // (Summers, Akella and Mears' standoff guidance in wind): the law sees the target's velocity
+  // relative to the air, and the neighbour drifts with the same wind.
+  const Eigen::Vector2d target_vel = tracking::velocityOf(in.fused.x) - in.wind;
+  model_.wind = in.wind;
   const int ccw = in.view.ccwNeighbour();
   const double desired = in.view.desiredGap();
   double gap = desired;  // alone, or no news of the neighbour: no speed correction

@@ -39,6 +39,7 @@ void NmpcLaw::usePartners(int count) {
 LawOutput NmpcLaw::decide(const LawInput& in) {
   problem_.x0 = in.own;
   problem_.target_positions = in.target_positions;
+  problem_.wind = in.wind;
   int count = 0;
   for (const AgentMessage* m : in.partners) count += m != nullptr;
   usePartners(count);
@@ -48,7 +49,8 @@ LawOutput NmpcLaw::decide(const LawInput& in) {
     const AgentMessage* m = in.partners[j];
     if (!m) continue;
     guidance::PartnerPrediction& partner = problem_.partners[p++];
-    controller_.predictPartner(m->state, m->plan, in.step - m->sent_step, partner.positions);
+    controller_.predictPartner(m->state, m->plan, in.step - m->sent_step, partner.positions,
+                               in.wind);
     const std::optional<double> offset = in.view.desiredOffset(j);
     partner.keep_phase = offset.has_value();
     partner.desired_phase_offset = offset.value_or(0.0);

@@ -31,6 +31,7 @@ struct Scenario {
   tracking::EkfSection ekf;
   tracking::FusionSection fusion;
   guidance::UavSection uav;
+  guidance::WindSection wind;
   guidance::StandoffSection standoff;
   guidance::NmpcSection nmpc;
   guidance::LvfgSection lvfg;
@@ -50,6 +51,7 @@ struct Scenario {
     visit(s.ekf);
     visit(s.fusion);
     visit(s.uav);
+    visit(s.wind);
     visit(s.standoff);
     visit(s.nmpc);
     visit(s.lvfg);

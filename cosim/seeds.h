@@ -1,6 +1,7 @@
 #pragma once
-// One --seed seeds everything. Each consumer (SUMO, route, radar i, link, placement, batch run i)
-// gets its own stream, derived with SplitMix64 so that the streams are unrelated to each other.
+// One --seed seeds everything. Each consumer (SUMO, route, radar i, wind i, link, placement, batch
+// run i) gets its own stream, derived with SplitMix64 so that the streams are unrelated to each
+// other.
 #include <cstdint>
 
 namespace standoff::cosim {
@@ -17,6 +18,7 @@ enum class SeedStream : uint64_t {
   Placement = 2,
   Link = 3,
   Radar = 100,
+  Wind = 200,  // + slot: each aircraft's gusts
   BatchRun = 1000
 };
 

@@ -28,6 +28,8 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
   c.timeout_steps = s.link.timeout_steps;
   c.fusion = s.fusion.enabled;
   c.truth_substeps = s.uav.truth_substeps;
+  c.wind_estimate_tau_s = s.wind.estimate_tau_s;
+  c.wind_compensation = s.wind.compensation;
   const double Ts = s.control.Ts;
 
   c.ekf.Ts = Ts;
@@ -97,6 +99,7 @@ Team::Team(const Scenario& s, Law law, std::string name, const LawFactory& facto
     : law_(law),
       name_(std::move(name)),
       link_(s.uav.count, s.link, deriveSeed(seed, SeedStream::Link), s.nmpc.horizon),
+      wind_(s.wind, s.uav, s.control.Ts, seed),
       lost_(s.uav.count, false),
       fault_uav_(s.fault.uav),
       fault_step_(faultStep(s.fault.at_s, s.control.Ts)) {
@@ -117,7 +120,7 @@ void Team::perceive(int step, const Eigen::Vector2d& target_true) {
     link_.silence(fault_uav_);
   }
   for (UavAgent& a : agents_)
-    if (!lost_[a.id()]) a.sense(target_true);
+    if (!lost_[a.id()]) a.sense(target_true, wind_.at(a.id()));
   for (const UavAgent& a : agents_) {
     if (lost_[a.id()]) continue;
     a.writeMessage(step, outbox_);
@@ -148,6 +151,7 @@ const std::vector<AgentDecision>& Team::decide(int step) {
 void Team::fly() {
   for (UavAgent& a : agents_)
     if (!lost_[a.id()]) a.fly(decisions_[a.id()].flown);
+  wind_.advance();
 }
 
 }  // namespace standoff::cosim

@@ -13,6 +13,7 @@
 #include "cosim/link.h"
 #include "cosim/scenario.h"
 #include "cosim/uav_agent.h"
+#include "cosim/wind_field.h"
 
 namespace standoff::cosim {
 
@@ -81,6 +82,7 @@ class Team {
   std::string name_;
   std::vector<UavAgent> agents_;
   Link link_;
+  WindField wind_;       // the air every agent of the team flies in
   AgentMessage outbox_;  // the message being sent, sized for the horizon once
   std::vector<AgentDecision> decisions_;
   std::vector<bool> lost_;

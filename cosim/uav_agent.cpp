@@ -30,6 +30,7 @@ UavAgent::UavAgent(const AgentConfig& config, const guidance::UavState& initial,
                    uint64_t radar_seed)
     : config_(config),
       state_(initial),
+      wind_estimator_(config.Ts(), config.wind_estimate_tau_s),
       radar_(config.radar, radar_seed),
       tracker_(makeTargetTracker(config)),
       law_(makeGuidanceLaw(config)),
@@ -39,7 +40,10 @@ UavAgent::UavAgent(const AgentConfig& config, const guidance::UavState& initial,
       heard_(config.team_size, nullptr),
       target_positions_(2, config.nmpc.horizon + 1) {}
 
-void UavAgent::sense(const Eigen::Vector2d& target_true) {
+void UavAgent::sense(const Eigen::Vector2d& target_true, const Eigen::Vector2d& wind) {
+  wind_ = wind;
+  wind_estimator_.update(groundVelocity(), guidance::airVelocity(state_));
+  if (config_.wind_compensation) law_wind_ = wind_estimator_.estimate();
   const Eigen::Vector2d own(state_(guidance::kX), state_(guidance::kY));
   const std::optional<tracking::Measurement> z = radar_.sample(target_true, own);
   measured_ = tracker_->step(z, own, radar_.noiseCovariance());
@@ -87,7 +91,7 @@ void UavAgent::perceive(int step) {
 }
 
 LawInput UavAgent::lawInput(int step) const {
-  return {step, state_, fused_, target_positions_, view_, heard_, last_measurement_};
+  return {step, state_, fused_, target_positions_, view_, heard_, last_measurement_, law_wind_};
 }
 
 AgentDecision UavAgent::decide(int step) {
@@ -111,7 +115,7 @@ AgentDecision UavAgent::decide(int step) {
 
 void UavAgent::fly(const Control& flown) {
   state_ = guidance::integrateTruth(state_, flown, config_.Ts(), config_.truth_substeps,
-                                    config_.dynamics);
+                                    config_.dynamics, wind_);
 }
 
 }  // namespace standoff::cosim

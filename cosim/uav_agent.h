@@ -12,6 +12,7 @@
 #include "cosim/link.h"
 #include "cosim/team_view.h"
 #include "guidance/uav_model.h"
+#include "guidance/wind_estimator.h"
 #include "tracking/radar.h"
 #include "tracking/target_tracker.h"
 
@@ -36,8 +37,11 @@ class UavAgent {
  public:
   UavAgent(const AgentConfig& config, const guidance::UavState& initial, uint64_t radar_seed);
 
-  // Radar sample of the true target and the estimator's cycle (predict, then update if detected).
-  void sense(const Eigen::Vector2d& target_true);
+  // Radar sample of the true target and the estimator's cycle (predict, then update if detected);
+  // `wind` is the true wind at the aircraft over the coming period: it flies in it (fly()), and
+  // its navigation sees it as ground minus air velocity (windEstimate()).
+  void sense(const Eigen::Vector2d& target_true,
+             const Eigen::Vector2d& wind = Eigen::Vector2d::Zero());
   // What this agent sends at `step` (its state, its last plan, its local track), into `out`; no
   // allocation once out's plan has the horizon's size.
   void writeMessage(int step, AgentMessage& out) const;
@@ -50,10 +54,15 @@ class UavAgent {
   // What the law sees at the step of the last perceive() (the chase's Python environment hands
   // it to a controller outside the loop); valid until the next sense().
   LawInput lawInput(int step) const;
-  // Flies the decided command over one control period.
+  // Flies the decided command over one control period, in the wind of the last sense().
   void fly(const guidance::Control& flown);
 
   const guidance::UavState& state() const { return state_; }
+  // The true wind at the aircraft over the current period, and its velocity over the ground.
+  const Eigen::Vector2d& wind() const { return wind_; }
+  Eigen::Vector2d groundVelocity() const { return guidance::groundVelocity(state_, wind_); }
+  // What the aircraft makes of the wind (guidance/wind_estimator.h).
+  const Eigen::Vector2d& windEstimate() const { return wind_estimator_.estimate(); }
   // The target estimator (local track, fusion, prediction) as decide() uses it.
   const tracking::TargetTracker& tracker() const { return *tracker_; }
   bool measuredThisStep() const { return measured_; }
@@ -74,6 +83,9 @@ class UavAgent {
 
   AgentConfig config_;
   guidance::UavState state_;
+  Eigen::Vector2d wind_ = Eigen::Vector2d::Zero();
+  guidance::WindEstimator wind_estimator_;
+  Eigen::Vector2d law_wind_ = Eigen::Vector2d::Zero();  // what the law is told (LawInput::wind)
   tracking::Radar radar_;
   // The estimator config.tracker names, from the registry (cosim/tracker_registry.h).
   std::unique_ptr<tracking::TargetTracker> tracker_;

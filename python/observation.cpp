@@ -59,6 +59,11 @@ py::dict observationDict(const cosim::LawInput& in, double t, bool has_track) {
     partners.append(p);
   }
   obs["partners"] = partners;
+  // What the aircraft makes of the wind (zero with wind.compensation off), never the true wind.
+  py::list wind(2);
+  wind[0] = in.wind.x();
+  wind[1] = in.wind.y();
+  obs["wind"] = wind;
   return obs;
 }
 

@@ -71,8 +71,8 @@ Column flag(const char* name, bool TimeseriesRow::*member) {
 }
 
 using R = TimeseriesRow;
-const std::array<Column, 38>& columns() {
-  static const std::array<Column, 38> table = {
+const std::array<Column, 41>& columns() {
+  static const std::array<Column, 41> table = {
       text("guidance", &R::guidance),
       real("t", &R::t),
       integer("uav", &R::uav),
@@ -105,6 +105,9 @@ const std::array<Column, 38>& columns() {
       integer("team_n", &R::team_n, false),
       text("partner_age_steps", &R::partner_age_steps, false),
       text("solve_status", &R::solve_status, false),
+      real("ground_speed", &R::ground_speed, false, true),
+      real("wind_x", &R::wind_x, false),
+      real("wind_y", &R::wind_y, false),
       geo("lon", &R::lon),
       geo("lat", &R::lat),
       geo("target_lon", &R::target_lon),

@@ -65,7 +65,8 @@ def test_the_observation_holds_state_fused_track_measurement_and_partners():
     standoff.run(duration=20, guidance=[], laws={"look": law}, set={"control.warmup_s": 5})
     assert seen
     last = seen[-1]
-    assert set(last) == {"t", "slot", "state", "track", "measurement", "partners"}
+    assert set(last) == {"t", "slot", "state", "track", "measurement", "partners", "wind"}
+    assert last["wind"] == [0.0, 0.0]  # still air: the estimate is exactly zero
     assert len(last["state"]) == 5 and all(math.isfinite(s) for s in last["state"])
     track = last["track"]
     assert set(track) == {"x", "y", "vx", "vy", "cov"}
@@ -108,3 +109,17 @@ def test_one_seed_repeats_a_run_with_a_python_law():
     for law in ("lvfg", "field"):
         for key in ("mean_standoff_error_m", "target_rmse_m", "uw_consumption"):
             assert a["guidance"][law][key] == b["guidance"][law][key]
+
+
+def test_a_law_in_wind_sees_the_estimate_of_its_own_wind_triangle():
+    winds = []
+
+    def law(observation):
+        winds.append(observation["wind"])
+        return (NOMINAL_SPEED, 0.0)
+
+    # 8 m/s from 270 deg (the west): the air moves towards +x.
+    standoff.run(duration=60, guidance=[], laws={"look": law},
+                 set={"wind.speed_mps": 8, "wind.from_deg": 270, "control.warmup_s": 5})
+    wx, wy = winds[-1]
+    assert wx == pytest.approx(8.0, abs=1e-6) and wy == pytest.approx(0.0, abs=1e-6)

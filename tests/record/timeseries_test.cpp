@@ -47,6 +47,9 @@ TimeseriesRow awkwardRow() {
   row.team_n = 3;
   row.partner_age_steps = "-;1;9";
   row.solve_status = "max_iterations";
+  row.ground_speed = 47.125;
+  row.wind_x = -6.5;
+  row.wind_y = 1.0 / 3.0;
   return row;
 }
 
@@ -64,15 +67,33 @@ void expectIdentical(const TimeseriesRow& a, const TimeseriesRow& b) {
   EXPECT_EQ(a.team_n, b.team_n);
   EXPECT_EQ(a.partner_age_steps, b.partner_age_steps);
   EXPECT_EQ(a.solve_status, b.solve_status);
-  const double TimeseriesRow::*reals[] = {
-      &TimeseriesRow::t,         &TimeseriesRow::x,         &TimeseriesRow::y,
-      &TimeseriesRow::psi,       &TimeseriesRow::v,         &TimeseriesRow::omega,
-      &TimeseriesRow::u_v,       &TimeseriesRow::u_omega,   &TimeseriesRow::target_x,
-      &TimeseriesRow::target_y,  &TimeseriesRow::target_vx, &TimeseriesRow::target_vy,
-      &TimeseriesRow::est_x,     &TimeseriesRow::est_y,     &TimeseriesRow::est_vx,
-      &TimeseriesRow::est_vy,    &TimeseriesRow::range_m,   &TimeseriesRow::standoff_error_m,
-      &TimeseriesRow::phase_deg, &TimeseriesRow::solve_us,  &TimeseriesRow::est_pxx,
-      &TimeseriesRow::est_pxy,   &TimeseriesRow::est_pyy,   &TimeseriesRow::target_heading};
+  const double TimeseriesRow::*reals[] = {&TimeseriesRow::t,
+                                          &TimeseriesRow::x,
+                                          &TimeseriesRow::y,
+                                          &TimeseriesRow::psi,
+                                          &TimeseriesRow::v,
+                                          &TimeseriesRow::omega,
+                                          &TimeseriesRow::u_v,
+                                          &TimeseriesRow::u_omega,
+                                          &TimeseriesRow::target_x,
+                                          &TimeseriesRow::target_y,
+                                          &TimeseriesRow::target_vx,
+                                          &TimeseriesRow::target_vy,
+                                          &TimeseriesRow::est_x,
+                                          &TimeseriesRow::est_y,
+                                          &TimeseriesRow::est_vx,
+                                          &TimeseriesRow::est_vy,
+                                          &TimeseriesRow::range_m,
+                                          &TimeseriesRow::standoff_error_m,
+                                          &TimeseriesRow::phase_deg,
+                                          &TimeseriesRow::solve_us,
+                                          &TimeseriesRow::est_pxx,
+                                          &TimeseriesRow::est_pxy,
+                                          &TimeseriesRow::est_pyy,
+                                          &TimeseriesRow::target_heading,
+                                          &TimeseriesRow::ground_speed,
+                                          &TimeseriesRow::wind_x,
+                                          &TimeseriesRow::wind_y};
   for (auto member : reals) {
     EXPECT_TRUE(sameBits(a.*member, b.*member)) << a.*member << " vs " << b.*member;
   }
@@ -89,7 +110,7 @@ TEST(Timeseries, HeaderStartsWithTheContractColumnsInOrder) {
   EXPECT_EQ(timeseriesHeader().substr(0, contract.size()), contract);
   EXPECT_EQ(timeseriesHeader().substr(contract.size()),
             ",est_pxx,est_pxy,est_pyy,target_heading,measured,lost,team_n,partner_age_steps,solve_"
-            "status");
+            "status,ground_speed,wind_x,wind_y");
 }
 
 TEST(Timeseries, WriteThenReadGivesIdenticalBits) {
