@@ -127,15 +127,32 @@ double NmpcObjective::terminalTerms(const NmpcProblem& problem,
   const Eigen::Vector2d radial = r / r_norm;
   const Eigen::Vector2d tangent(-radial.y(), radial.x());
   const Eigen::Vector2d heading(std::cos(x(kPsi)), std::sin(x(kPsi)));
-  const Eigen::Vector2d rho = heading - tangent;
-  // d rho / d x (2 x 5): d h / d psi = (-sin, cos); d t / d p = R90 (I - radial radial^T) / |r|.
+  const Eigen::Vector2d heading_rate(-heading.y(), heading.x());  // d h / d psi
+  // d rho / d x (2 x 5): d t / d p = R90 (I - radial radial^T) / |r|.
   Eigen::Matrix<double, 2, 5> jacobian = Eigen::Matrix<double, 2, 5>::Zero();
   const Eigen::Matrix2d projector =
       (Eigen::Matrix2d::Identity() - radial * radial.transpose()) / r_norm;
   Eigen::Matrix2d rotate90;
   rotate90 << 0.0, -1.0, 1.0, 0.0;
   jacobian.leftCols<2>() = -rotate90 * projector;
-  jacobian.col(kPsi) = Eigen::Vector2d(-heading.y(), heading.x());
+  Eigen::Vector2d rho;
+  if (problem.wind.isZero(0.0)) {
+    // Still air: the course is the heading.
+    rho = heading - tangent;
+    jacobian.col(kPsi) = heading_rate;
+  } else {
+    // In wind the aircraft crabs: what must follow the orbit is its course over the ground,
+    // g = (v h + w) / |v h + w|, not its heading (up to asin(w / v) apart). dg/da = (I - g g^T)
+    // / |a| with a = v h + w, da/dpsi = v dh/dpsi, da/dv = h.
+    const Eigen::Vector2d ground = x(kV) * heading + problem.wind;
+    const double speed = std::max(ground.norm(), kMinDistance);
+    const Eigen::Vector2d course = ground / speed;
+    const Eigen::Matrix2d normalise =
+        (Eigen::Matrix2d::Identity() - course * course.transpose()) / speed;
+    rho = course - tangent;
+    jacobian.col(kPsi) = normalise * (x(kV) * heading_rate);
+    jacobian.col(kV) = normalise * heading;
+  }
   const double w = options_.pt;
   if (gradient) gradient->noalias() += w * jacobian.transpose() * rho;
   if (curvature) curvature->noalias() += w * jacobian.transpose() * jacobian;

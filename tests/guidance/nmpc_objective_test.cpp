@@ -146,6 +146,52 @@ TEST(NmpcObjectiveTest, GradientMatchesFiniteDifferencesInWind) {
   EXPECT_LT(worstGradientError(options, RandomProblemKind::NearOrbit, 2, 100, 11, wind), 1e-6);
   EXPECT_LT(worstGradientError(options, RandomProblemKind::PenaltiesActive, 3, 100, 12, wind),
             1e-6);
+  // The orbit-tangent cost-to-go follows the course over the ground in wind.
+  options.terminal_cost = TerminalCost::OrbitTangent;
+  options.pt = 1e6;
+  EXPECT_LT(worstGradientError(options, RandomProblemKind::NearOrbit, 2, 100, 13, wind), 1e-6);
+  EXPECT_LT(worstGradientError(options, RandomProblemKind::PenaltiesActive, 3, 100, 14, wind),
+            1e-6);
+}
+
+// The orbit-tangent cost-to-go of a one-step plan: J with it less J without it.
+double tangentCost(const Eigen::Vector2d& wind, double psi) {
+  NmpcOptions options;
+  options.horizon = 1;
+  options.pt = 1e6;
+  NmpcProblem problem;
+  problem.wind = wind;
+  problem.x0 << 0.0, 0.0, psi, 40.0, 0.0;
+  ControlSequence controls = ControlSequence::Constant(2, 1, 0.0);
+  controls(0, 0) = 40.0;
+  // Put the target so that the UAV sits due north of it (500 m) after the step: there the
+  // counter-clockwise tangent points west (-x).
+  const PredictionModel model = PredictionModel::fromOptions(options);
+  PredictionModel windy = model;
+  windy.wind = wind;
+  const UavState x1 = windy.step(problem.x0, Control(40.0, 0.0));
+  problem.target_positions = PositionSequence::Zero(2, 2);
+  problem.target_positions.col(1) = x1.head<2>() - Eigen::Vector2d(0.0, 500.0);
+  problem.target_positions.col(0) = problem.target_positions.col(1);
+  options.terminal_cost = TerminalCost::OrbitTangent;
+  NmpcObjective with(options);
+  options.terminal_cost = TerminalCost::None;
+  NmpcObjective without(options);
+  return with.cost(problem, controls) - without.cost(problem, controls);
+}
+
+TEST(NmpcObjectiveTest, OrbitTangentTerminalCostInWindFollowsTheCourseNotTheHeading) {
+  const Eigen::Vector2d north_wind(0.0, -8.0);
+  // Across an 8 m/s north wind the aircraft must crab asin(8/40) = 11.5 deg into it (heading
+  // north of west) for its course to follow the westward tangent: that costs nothing ...
+  const double crab = M_PI - std::asin(8.0 / 40.0);
+  EXPECT_NEAR(tangentCost(north_wind, crab), 0.0, 1e-6);
+  // ... while heading along the tangent drifts south across it and pays 1 - cos(11.3 deg).
+  const double drift = std::atan2(8.0, 40.0);
+  EXPECT_NEAR(tangentCost(north_wind, M_PI), 1e6 * (1.0 - std::cos(drift)), 1.0);
+  // In still air the heading is the course, as before the wind existed.
+  EXPECT_NEAR(tangentCost(Eigen::Vector2d::Zero(), M_PI), 0.0, 1e-6);
+  EXPECT_GT(tangentCost(Eigen::Vector2d::Zero(), crab), 1e3);
 }
 
 TEST(NmpcObjectiveTest, GeneralisedPhaseGradientMatchesFiniteDifferencesForThreeUavs) {
