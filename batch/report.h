@@ -16,7 +16,7 @@ inline constexpr const char* kSweepReportSchema = "standoff.sweep_report.v1";
 
 struct MetricSpec {
   const char* name;  // a key of the law's object; dotted for a nested one ("prediction_rmse_m.2")
-  bool higher_is_better;  // only min_separation_m: farther apart is safer
+  bool higher_is_better;  // min_separation_m (farther apart is safer), measured_frac
   bool wall_clock;        // timing metrics differ between machines and runs of the same seed
   // Set for a metric whose best value is not an extreme: closer to it is better (target_nees: a
   // consistent filter's mean NEES is the dimension, 2).

@@ -51,6 +51,7 @@ void fillSamples(const Team& team, const std::vector<AgentDecision>& decisions,
     u.solve_us = d.solve_us;
     u.converged = d.converged();
     u.lost = team.lost(i);
+    u.measured = !u.lost && a.measuredThisStep();
     u.team_size = u.lost ? 0 : a.teamView().size();
     if (!u.lost) guidance_s += d.solve_us * 1e-6;
   }

@@ -118,6 +118,7 @@ void MetricsAccumulator::add(double t, const Eigen::Vector2d& target_true,
                          std::fabs(u.command.y()) > options_.wmax + 1e-9;
     violations_ += outside;
     nonconverged_ += !u.converged;
+    measured_ += u.measured;
     ++commands_;
     solve_us_.push_back(u.solve_us);
   }
@@ -163,6 +164,7 @@ LawMetrics MetricsAccumulator::result() const {
   if (commands_) {
     m.limit_violation_frac = static_cast<double>(violations_) / commands_;
     m.nonconverged_frac = static_cast<double>(nonconverged_) / commands_;
+    m.measured_frac = static_cast<double>(measured_) / commands_;
   }
   if (!solve_us_.empty()) {
     double sum = 0;

@@ -25,6 +25,7 @@ struct UavSample {
   bool lost = false;
   int team_size = 0;      // the team size the UAV's guidance assumed (0 = unknown)
   bool converged = true;  // the guidance computation ended converged (LVFG always)
+  bool measured = false;  // its radar's look at this step returned the car
 };
 
 struct MetricsOptions {
@@ -51,6 +52,7 @@ struct LawMetrics {
   Metric target_nees;  // mean position NEES (dimension 2) of the fused track
   Metric limit_violation_frac;
   Metric nonconverged_frac;  // share of guidance computations that did not converge
+  Metric measured_frac;      // share of the radar looks that returned the car
   Metric solve_us_mean, solve_us_p99;
   int steps = 0;
   // Per UAV, in slot order (the pooled figures above average these).
@@ -92,7 +94,7 @@ class MetricsAccumulator {
   PredictionAccumulator predictions_;
   double sum_nees_ = 0;
   long n_nees_ = 0;
-  long violations_ = 0, commands_ = 0, nonconverged_ = 0;
+  long violations_ = 0, commands_ = 0, nonconverged_ = 0, measured_ = 0;
   std::vector<double> solve_us_;
 };
 

@@ -54,6 +54,7 @@ nlohmann::json lawJson(const LawMetrics& m) {
           {"target_nees", optionalJson(m.target_nees)},
           {"limit_violation_frac", optionalJson(m.limit_violation_frac)},
           {"nonconverged_frac", optionalJson(m.nonconverged_frac)},
+          {"measured_frac", optionalJson(m.measured_frac)},
           {"solve_us_mean", optionalJson(m.solve_us_mean)},
           {"solve_us_p99", optionalJson(m.solve_us_p99)},
           {"steps", m.steps}};

@@ -341,5 +341,22 @@ TEST(Metrics, P99OfFewSamplesIsTheirMax) {
   EXPECT_NEAR(r.p99_standoff_error_m.value(), 20, 1e-9);
 }
 
+TEST(Metrics, MeasuredFractionIsTheShareOfLooksThatReturnedTheCar) {
+  MetricsAccumulator m(2, MetricsOptions{1.0, 0.5, 500, 40, 10, 0.2});
+  UavSample a, b;
+  a.position = {500, 0};
+  b.position = {-500, 0};
+  a.measured = b.measured = true;
+  m.add(0, {0, 0}, {a, b});                // warm-up: not counted
+  EXPECT_FALSE(m.result().measured_frac);  // no look after the warm-up yet: null, not 0
+  a.measured = false;
+  m.add(1.0, {0, 0}, {a, b});
+  b.lost = true;  // a lost UAV looks no more
+  m.add(1.5, {0, 0}, {a, b});
+  a.measured = true;
+  m.add(2.0, {0, 0}, {a, b});
+  EXPECT_NEAR(m.result().measured_frac.value(), 2.0 / 4.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace standoff::cosim
