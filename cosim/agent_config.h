@@ -48,6 +48,8 @@ struct AgentConfig {
   // The aircraft's own wind estimate (guidance/wind_estimator.h) and whether the law uses it.
   double wind_estimate_tau_s = 10;
   bool wind_compensation = true;
+  // Per control step, how much of a gust is still there (exp(-Ts v0 / L_u) at uav.altitude_m).
+  double gust_decay = 0.0;
 
   // The control period. It has no field of its own: agentConfig() sets every module's period
   // (the EKF's, the NMPC's) from the scenario's one control.Ts.

@@ -10,6 +10,7 @@
 #include "cosim/team_view.h"
 #include "guidance/nmpc_controller.h"
 #include "guidance/prediction_model.h"
+#include "guidance/wind_estimator.h"
 #include "tracking/types.h"
 
 namespace standoff::cosim {
@@ -27,9 +28,10 @@ struct LawInput {
   const std::vector<const AgentMessage*>& partners;
   // The agent's own radar return of this step; empty when the car was not detected.
   const std::optional<tracking::Measurement>& measurement;
-  // The wind the law predicts and compensates with, m/s: the aircraft's own estimate (ground
-  // minus air velocity, smoothed), or zero with wind.compensation off. Never the true wind.
-  const Eigen::Vector2d& wind;
+  // The wind the law predicts and compensates with, m/s: the aircraft's own estimate (the mean of
+  // its ground minus air velocity, and the gust of now with its decay), or zero with
+  // wind.compensation off. Never the true wind.
+  const guidance::WindKnowledge& wind;
 };
 
 struct LawOutput {

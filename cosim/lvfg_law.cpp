@@ -20,8 +20,8 @@ LawOutput LvfgLaw::decide(const LawInput& in) {
   // In the air mass's frame the target moves at v_t - w, and the field is flown through the air
   // (Summers, Akella and Mears' standoff guidance in wind): the law sees the target's velocity
   // relative to the air, and the neighbour drifts with the same wind.
-  const Eigen::Vector2d target_vel = tracking::velocityOf(in.fused.x) - in.wind;
-  model_.wind = in.wind;
+  const Eigen::Vector2d target_vel = tracking::velocityOf(in.fused.x) - in.wind.now();
+  model_.wind = in.wind.mean;
   const int ccw = in.view.ccwNeighbour();
   const double desired = in.view.desiredGap();
   double gap = desired;  // alone, or no news of the neighbour: no speed correction

@@ -39,7 +39,9 @@ void NmpcLaw::usePartners(int count) {
 LawOutput NmpcLaw::decide(const LawInput& in) {
   problem_.x0 = in.own;
   problem_.target_positions = in.target_positions;
-  problem_.wind = in.wind;
+  problem_.wind = in.wind.mean;
+  problem_.gust = in.wind.gust;
+  problem_.gust_decay = in.wind.gust_decay;
   int count = 0;
   for (const AgentMessage* m : in.partners) count += m != nullptr;
   usePartners(count);
@@ -49,8 +51,9 @@ LawOutput NmpcLaw::decide(const LawInput& in) {
     const AgentMessage* m = in.partners[j];
     if (!m) continue;
     guidance::PartnerPrediction& partner = problem_.partners[p++];
+    // The partner meets its own gusts, which this aircraft does not know: the mean wind.
     controller_.predictPartner(m->state, m->plan, in.step - m->sent_step, partner.positions,
-                               in.wind);
+                               in.wind.mean);
     const std::optional<double> offset = in.view.desiredOffset(j);
     partner.keep_phase = offset.has_value();
     partner.desired_phase_offset = offset.value_or(0.0);

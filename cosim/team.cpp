@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cosim/seeds.h"
+#include "guidance/dryden.h"
 #include "guidance/section_options.h"
 
 namespace standoff::cosim {
@@ -30,6 +31,11 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
   c.truth_substeps = s.uav.truth_substeps;
   c.wind_estimate_tau_s = s.wind.estimate_tau_s;
   c.wind_compensation = s.wind.compensation;
+  // Dryden's scale length depends on the altitude only, so the aircraft knows how fast a gust
+  // decorrelates whatever the turbulence's severity (Taylor's frozen field at v0).
+  c.gust_decay =
+      std::exp(-s.control.Ts * s.uav.v0 /
+               guidance::drydenScales(guidance::Turbulence::Light, s.uav.altitude_m).length_u);
   const double Ts = s.control.Ts;
 
   c.ekf.Ts = Ts;

@@ -43,7 +43,7 @@ UavAgent::UavAgent(const AgentConfig& config, const guidance::UavState& initial,
 void UavAgent::sense(const Eigen::Vector2d& target_true, const Eigen::Vector2d& wind) {
   wind_ = wind;
   wind_estimator_.update(groundVelocity(), guidance::airVelocity(state_));
-  if (config_.wind_compensation) law_wind_ = wind_estimator_.estimate();
+  if (config_.wind_compensation) law_wind_ = wind_estimator_.knowledge(config_.gust_decay);
   const Eigen::Vector2d own(state_(guidance::kX), state_(guidance::kY));
   const std::optional<tracking::Measurement> z = radar_.sample(target_true, own);
   measured_ = tracker_->step(z, own, radar_.noiseCovariance());

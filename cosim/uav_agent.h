@@ -85,7 +85,7 @@ class UavAgent {
   guidance::UavState state_;
   Eigen::Vector2d wind_ = Eigen::Vector2d::Zero();
   guidance::WindEstimator wind_estimator_;
-  Eigen::Vector2d law_wind_ = Eigen::Vector2d::Zero();  // what the law is told (LawInput::wind)
+  guidance::WindKnowledge law_wind_;  // what the law is told (LawInput::wind)
   tracking::Radar radar_;
   // The estimator config.tracker names, from the registry (cosim/tracker_registry.h).
   std::unique_ptr<tracking::TargetTracker> tracker_;

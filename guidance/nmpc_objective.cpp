@@ -51,8 +51,10 @@ Eigen::Vector2d NmpcObjective::partnerRotation(const NmpcProblem& problem, size_
 
 void NmpcObjective::rollout(const NmpcProblem& problem, const ControlSequence& controls) {
   trajectory_.col(0) = problem.x0;
-  const Eigen::Vector2d drift = model_.ts * problem.wind;
+  Eigen::Vector2d gust = problem.gust;
   for (int k = 0; k < horizon_; ++k) {
+    const Eigen::Vector2d drift = model_.ts * (problem.wind + gust);
+    gust *= problem.gust_decay;
     // The same step as PredictionModel::step, keeping cos/sin psi_k for the derivatives.
     const auto x = trajectory_.col(k);
     const double c = std::cos(x(kPsi)), s = std::sin(x(kPsi));
@@ -136,7 +138,10 @@ double NmpcObjective::terminalTerms(const NmpcProblem& problem,
   rotate90 << 0.0, -1.0, 1.0, 0.0;
   jacobian.leftCols<2>() = -rotate90 * projector;
   Eigen::Vector2d rho;
-  if (problem.wind.isZero(0.0)) {
+  // The wind expected over the last step of the horizon.
+  const Eigen::Vector2d wind =
+      problem.wind + std::pow(problem.gust_decay, horizon_ - 1) * problem.gust;
+  if (wind.isZero(0.0)) {
     // Still air: the course is the heading.
     rho = heading - tangent;
     jacobian.col(kPsi) = heading_rate;
@@ -144,7 +149,7 @@ double NmpcObjective::terminalTerms(const NmpcProblem& problem,
     // In wind the aircraft crabs: what must follow the orbit is its course over the ground,
     // g = (v h + w) / |v h + w|, not its heading (up to asin(w / v) apart). dg/da = (I - g g^T)
     // / |a| with a = v h + w, da/dpsi = v dh/dpsi, da/dv = h.
-    const Eigen::Vector2d ground = x(kV) * heading + problem.wind;
+    const Eigen::Vector2d ground = x(kV) * heading + wind;
     const double speed = std::max(ground.norm(), kMinDistance);
     const Eigen::Vector2d course = ground / speed;
     const Eigen::Matrix2d normalise =

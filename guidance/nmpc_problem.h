@@ -24,9 +24,12 @@ struct NmpcProblem {
   UavState x0 = UavState::Zero();     // own state now
   PositionSequence target_positions;  // 2 x (N+1): predicted target positions k = 0..N
   std::vector<PartnerPrediction> partners;
-  // The wind the own aircraft is predicted to fly in, m/s, held over the horizon (its estimate;
-  // zero in still air, the paper's case).
+  // The wind the own aircraft is predicted to fly in, m/s (its estimate; zero in still air, the
+  // paper's case): the mean wind, plus the gust of now decaying by gust_decay per step, so that
+  // step k flies in wind + gust_decay^k gust.
   Eigen::Vector2d wind = Eigen::Vector2d::Zero();
+  Eigen::Vector2d gust = Eigen::Vector2d::Zero();
+  double gust_decay = 0.0;
 };
 
 }  // namespace standoff::guidance

@@ -61,8 +61,9 @@ py::dict observationDict(const cosim::LawInput& in, double t, bool has_track) {
   obs["partners"] = partners;
   // What the aircraft makes of the wind (zero with wind.compensation off), never the true wind.
   py::list wind(2);
-  wind[0] = in.wind.x();
-  wind[1] = in.wind.y();
+  const Eigen::Vector2d now = in.wind.now();
+  wind[0] = now.x();
+  wind[1] = now.y();
   obs["wind"] = wind;
   return obs;
 }

@@ -104,6 +104,9 @@ double worstGradientError(const NmpcOptions& options, RandomProblemKind kind, in
   for (int i = 0; i < cases; ++i) {
     RandomProblem rp = makeRandomProblem(options, kind, n_uavs, rng);
     rp.problem.wind = wind;
+    // In wind, a gust of now decaying over the horizon too (it moves the whole trajectory).
+    rp.problem.gust = 0.3 * Eigen::Vector2d(-wind.y(), wind.x());
+    rp.problem.gust_decay = 0.85;
     ControlSequence gradient(2, options.horizon);
     objective.costAndGradient(rp.problem, rp.controls, gradient);
     ControlSequence fd(2, options.horizon);

@@ -42,5 +42,18 @@ TEST(WindEstimatorTest, GustsAverageOutAndTheMeanRemains) {
   EXPECT_LT(worst_late, 1.8);
 }
 
+TEST(WindEstimatorTest, KnowledgeSplitsTheWindNowIntoTheMeanAndTheGust) {
+  WindEstimator estimator(0.5, 10.0);
+  const Eigen::Vector2d air(40.0, 0.0);
+  for (int i = 0; i < 400; ++i) estimator.update(air + Eigen::Vector2d(3.0, -2.0), air);
+  estimator.update(air + Eigen::Vector2d(5.0, -2.0), air);  // a 2 m/s gust along x
+  EXPECT_NEAR((estimator.latest() - Eigen::Vector2d(5.0, -2.0)).norm(), 0.0, 1e-12);
+  const WindKnowledge k = estimator.knowledge(0.8);
+  EXPECT_NEAR((k.now() - estimator.latest()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((k.mean - estimator.estimate()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(k.gust.x(), 2.0 * std::exp(-0.05), 1e-9);  // the mean moved by 1 - exp(-0.05)
+  EXPECT_NEAR((k.ahead(3) - (k.mean + 0.512 * k.gust)).norm(), 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace standoff::guidance

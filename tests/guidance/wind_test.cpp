@@ -10,6 +10,7 @@
 #include "guidance/nmpc_options.h"
 #include "guidance/prediction_model.h"
 #include "guidance/uav_model.h"
+#include "guidance/wind_estimator.h"
 
 namespace standoff::guidance {
 namespace {
@@ -104,6 +105,38 @@ TEST(WindTest, ObjectiveRolloutFliesTheProblemsWind) {
   for (int k = 0; k <= options.horizon; ++k) {
     EXPECT_NEAR((trajectory.col(k).head<2>() - expected.col(k)).norm(), 0.0, 1e-9);
   }
+}
+
+TEST(WindTest, RolloutFliesTheGustOfNowDecayingTowardsTheMean) {
+  NmpcOptions options;
+  const PredictionModel model = PredictionModel::fromOptions(options);
+  NmpcObjective objective(options);
+  NmpcProblem problem;
+  problem.x0 << 0, 500, 0, 40.0, 0.08;
+  problem.wind = Eigen::Vector2d(5.0, 0.0);
+  problem.gust = Eigen::Vector2d(-1.0, 2.0);
+  problem.gust_decay = 0.9;
+  problem.target_positions = PositionSequence::Zero(2, options.horizon + 1);
+  ControlSequence controls = ControlSequence::Zero(2, options.horizon);
+  controls.row(0).setConstant(40.0);
+  controls.row(1).setConstant(0.08);
+  objective.cost(problem, controls);
+  // Against still air: step k drifts by Ts (wind + 0.9^k gust).
+  NmpcProblem still = problem;
+  still.wind.setZero();
+  still.gust.setZero();
+  NmpcObjective reference(options);
+  reference.cost(still, controls);
+  const WindKnowledge knowledge{problem.wind, problem.gust, problem.gust_decay};
+  Eigen::Vector2d drift = Eigen::Vector2d::Zero();
+  for (int k = 0; k <= options.horizon; ++k) {
+    const Eigen::Vector2d moved =
+        objective.trajectory().col(k).head<2>() - reference.trajectory().col(k).head<2>();
+    EXPECT_NEAR((moved - drift).norm(), 0.0, 1e-9) << "k = " << k;
+    drift += model.ts * knowledge.ahead(k);
+  }
+  EXPECT_NEAR((knowledge.ahead(0) - knowledge.now()).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((knowledge.ahead(200) - problem.wind).norm(), 0.0, 1e-8);
 }
 
 }  // namespace
