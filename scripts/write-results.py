@@ -195,6 +195,146 @@ def tracking_table(b):
     return lines, changes
 
 
+WIND_KEYS = ["mean_standoff_error_m", "mean_phase_error_deg", "limit_violation_frac"]
+
+
+def wind_section(b, cmd):
+    """The chase in wind: lines for RESULTS.md, or [] when the wind batches were not run."""
+    speed_path = os.path.join(b, "wind-speed", "report.json")
+    if not os.path.exists(speed_path):
+        return []
+    L = []
+    w = L.append
+    w("## Wind")
+    w("")
+    w("The aircraft fly through the air (`u_v` commands airspeed; the ground velocity is the "
+      "airspeed along the heading plus the wind). `wind.speed_mps` is a steady wind from "
+      "`wind.from_deg` (0, the north, by default); `wind.turbulence` adds Dryden gusts "
+      "(MIL-F-8785C low altitude, at `uav.altitude_m` = 150 m: sigma 0.96 / 1.92 / 2.87 m/s, "
+      "L 287 m). Every UAV knows the wind from its own ground and air velocities: the mean (a 10 s "
+      "average) and the wind now; the NMPC predicts its drift with the mean plus the gust of "
+      "now decaying as Dryden's gusts decorrelate, LVFG flies its field in the air mass's frame "
+      "(Summers, Akella and Mears). `limit_violation_frac` is how often a law asked for more than the limits; the "
+      "aircraft fly saturated commands (hard limits), so every flown command is inside them.")
+    w("")
+    L.extend(sweep_table(load(speed_path), WIND_KEYS, ["nmpc", "lvfg"]))
+    w("")
+    turbulence_path = os.path.join(b, "wind-turbulence", "report.json")
+    if os.path.exists(turbulence_path):
+        w("In 8 m/s of wind, each turbulence level:")
+        w("")
+        L.extend(sweep_table(load(turbulence_path), WIND_KEYS, ["nmpc", "lvfg"]))
+        w("")
+    # Each network in 8 m/s with moderate turbulence against its calm batch (the same routes).
+    head = ["network", "air"] + [f"{k} {law.upper()}" for k in WIND_KEYS[:2] for law in ("nmpc", "lvfg")]
+    rows = []
+    for net, _ in TRACKING_NETWORKS:
+        calm_name, calm = tracking_batch(b, net, "road")
+        windy_path = os.path.join(b, f"wind-{net}", "report.json")
+        if calm is None or not os.path.exists(windy_path):
+            continue
+        windy = load(windy_path)
+        for label, report in (("calm", calm), ("8 m/s, moderate", windy)):
+            row = [net, label]
+            for k in WIND_KEYS[:2]:
+                for law in ("nmpc", "lvfg"):
+                    row.append(cell(metric(report, k, law)))
+            rows.append("| " + " | ".join(row) + " |")
+        ratio = [net, "ratio"]
+        for k in WIND_KEYS[:2]:
+            for law in ("nmpc", "lvfg"):
+                c_, w_ = mean_of(calm, k, law), mean_of(windy, k, law)
+                ratio.append(f"{w_ / c_:.2f}x" if c_ and w_ is not None else "")
+        rows.append("| " + " | ".join(ratio) + " |")
+    if rows:
+        w("On every network, 8 m/s from the north with moderate turbulence against still air "
+          "(the same routes; calm is the network's road-tracker batch above):")
+        w("")
+        w("| " + " | ".join(head) + " |")
+        w("|" + "---|" * len(head))
+        L.extend(rows)
+        w("")
+    envelope = []
+    for net in ("bundled", "spider"):
+        calm_path = os.path.join(b, f"envelope-{net}-calm", "report.json")
+        wind_path = os.path.join(b, f"envelope-{net}-wind", "report.json")
+        if not (os.path.exists(calm_path) and os.path.exists(wind_path)):
+            continue
+        calm, windy = load(calm_path), load(wind_path)
+        for law in ("nmpc", "lvfg"):
+            c_ = mean_of(calm, "mean_standoff_error_m", law)
+            w_ = mean_of(windy, "mean_standoff_error_m", law)
+            if c_ and w_ is not None:
+                envelope.append(f"{net} {law.upper()} {fmt(c_)} -> {fmt(w_)} m ({w_ / c_:.2f}x)")
+    if envelope:
+        w("With a +-15 m/s airspeed envelope (`uav.vmax=15`) instead of +-10, the same 8 m/s with "
+          "moderate turbulence against still air, mean standoff error: " + "; ".join(envelope) +
+          ". For the NMPC most of the loss at +-10 m/s is the margin: to hold the circle around a "
+          "car driving at v_t the aircraft needs airspeeds within about v0 +- |v_t - w|, and the "
+          "wind with the car's speed on long fast roads exceeds 10 m/s. LVFG flies its constant "
+          "airspeed vd along its field (its speed command only corrects the phase), so it does "
+          "not use the wider envelope.")
+        w("")
+    naive_path = os.path.join(b, "wind-uncompensated", "report.json")
+    if os.path.exists(naive_path):
+        naive = load(naive_path)
+        w("Without compensation (`wind.compensation=false`: both laws plan as in still air), 8 m/s "
+          "with moderate turbulence on the bundled network: mean standoff error NMPC "
+          f"{cell(metric(naive, 'mean_standoff_error_m', 'nmpc'))} m, LVFG "
+          f"{cell(metric(naive, 'mean_standoff_error_m', 'lvfg'))} m; phase error NMPC "
+          f"{cell(metric(naive, 'mean_phase_error_deg', 'nmpc'))} deg, LVFG "
+          f"{cell(metric(naive, 'mean_phase_error_deg', 'lvfg'))} deg.")
+        w("")
+    for name, c in cmd.items():
+        if name.startswith(("wind-", "envelope-")):
+            w(f"- `{c}`")
+    w("")
+    return L
+
+
+DETECTION_COLUMNS = [
+    ("measured_frac", "nmpc", "looks that measured"),
+    ("target_rmse_m", "nmpc", "fused RMSE (m)"),
+    ("target_nees", "nmpc", "NEES (2 = consistent)"),
+    ("prediction_rmse_m.8", "nmpc", "8 s prediction (m)"),
+    ("mean_standoff_error_m", "nmpc", "NMPC standoff (m)"),
+    ("mean_standoff_error_m", "lvfg", "LVFG standoff (m)"),
+]
+
+
+def detection_section(b, cmd):
+    """Missed detections: lines for RESULTS.md, or [] when those batches were not run."""
+    head = ["network", "detections"] + [c[2] for c in DETECTION_COLUMNS]
+    rows = []
+    for net, _ in TRACKING_NETWORKS:
+        _, full = tracking_batch(b, net, "road")
+        path = os.path.join(b, f"detect-{net}", "report.json")
+        if full is None or not os.path.exists(path):
+            continue
+        lossy = load(path)
+        for label, report in (("every look", full), ("60 %", lossy)):
+            row = [net, label] + [cell(metric(report, k, law)) for k, law, _ in DETECTION_COLUMNS]
+            rows.append("| " + " | ".join(row) + " |")
+        f_, l_ = mean_of(full, "target_rmse_m", "nmpc"), mean_of(lossy, "target_rmse_m", "nmpc")
+        ratio = [net, "ratio", "", f"{l_ / f_:.2f}x" if f_ and l_ is not None else ""]
+        rows.append("| " + " | ".join(ratio + [""] * (len(head) - len(ratio))) + " |")
+    if not rows:
+        return []
+    L = ["## Missed detections", "",
+         "`radar.detection_probability` = 0.6: each look returns the car with probability 0.6; "
+         "the trackers coast on their prediction through the misses and fusion uses the tracks "
+         "as they are. `measured_frac` is the share of the looks that returned the car; the "
+         "tracking columns are the NMPC's UAVs' fused track.", "",
+         "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    L.extend(rows)
+    L.append("")
+    for name, c in cmd.items():
+        if name.startswith("detect-"):
+            L.append(f"- `{c}`")
+    L.append("")
+    return L
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--batches", required=True)
@@ -536,6 +676,8 @@ def main():
     if "fault" in cmd:
         w(f"`{cmd['fault']}`")
     w("")
+    L.extend(wind_section(b, cmd))
+    L.extend(detection_section(b, cmd))
     w("## Figures (one route, seed 1)")
     w("")
     if "showcase" in cmd:

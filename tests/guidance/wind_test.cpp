@@ -85,58 +85,59 @@ TEST(WindTest, PredictionDriftsWithTheWindItIsGiven) {
   }
 }
 
-TEST(WindTest, ObjectiveRolloutFliesTheProblemsWind) {
+// A circling aircraft's problem over the default horizon, in `wind` with `gust` decaying by
+// `decay`, and its constant circling plan.
+struct CirclingProblem {
   NmpcOptions options;
-  const PredictionModel model = PredictionModel::fromOptions(options);
-  NmpcObjective objective(options);
   NmpcProblem problem;
-  problem.x0 << 0, 500, 0, 40.0, 0.08;
-  problem.wind = Eigen::Vector2d(7.0, -3.0);
-  problem.target_positions = PositionSequence::Zero(2, options.horizon + 1);
-  ControlSequence controls = ControlSequence::Zero(2, options.horizon);
-  controls.row(0).setConstant(40.0);
-  controls.row(1).setConstant(0.08);
-  objective.cost(problem, controls);
-  PredictionModel windy = model;
-  windy.wind = problem.wind;
+  ControlSequence controls;
+};
+
+CirclingProblem circling(const Eigen::Vector2d& wind, const Eigen::Vector2d& gust, double decay) {
+  CirclingProblem c;
+  c.problem.x0 << 0, 500, 0, 40.0, 0.08;
+  c.problem.wind = wind;
+  c.problem.gust = gust;
+  c.problem.gust_decay = decay;
+  c.problem.target_positions = PositionSequence::Zero(2, c.options.horizon + 1);
+  c.controls = ControlSequence::Zero(2, c.options.horizon);
+  c.controls.row(0).setConstant(40.0);
+  c.controls.row(1).setConstant(0.08);
+  return c;
+}
+
+TEST(WindTest, ObjectiveRolloutFliesTheProblemsWind) {
+  const CirclingProblem c = circling(Eigen::Vector2d(7.0, -3.0), Eigen::Vector2d::Zero(), 0.0);
+  NmpcObjective objective(c.options);
+  objective.cost(c.problem, c.controls);
+  PredictionModel windy = PredictionModel::fromOptions(c.options);
+  windy.wind = c.problem.wind;
   PositionSequence expected;
-  predictPositions(problem.x0, controls, options.horizon, windy, expected);
-  const auto& trajectory = objective.trajectory();
-  for (int k = 0; k <= options.horizon; ++k) {
-    EXPECT_NEAR((trajectory.col(k).head<2>() - expected.col(k)).norm(), 0.0, 1e-9);
+  predictPositions(c.problem.x0, c.controls, c.options.horizon, windy, expected);
+  for (int k = 0; k <= c.options.horizon; ++k) {
+    EXPECT_NEAR((objective.trajectory().col(k).head<2>() - expected.col(k)).norm(), 0.0, 1e-9);
   }
 }
 
 TEST(WindTest, RolloutFliesTheGustOfNowDecayingTowardsTheMean) {
-  NmpcOptions options;
-  const PredictionModel model = PredictionModel::fromOptions(options);
-  NmpcObjective objective(options);
-  NmpcProblem problem;
-  problem.x0 << 0, 500, 0, 40.0, 0.08;
-  problem.wind = Eigen::Vector2d(5.0, 0.0);
-  problem.gust = Eigen::Vector2d(-1.0, 2.0);
-  problem.gust_decay = 0.9;
-  problem.target_positions = PositionSequence::Zero(2, options.horizon + 1);
-  ControlSequence controls = ControlSequence::Zero(2, options.horizon);
-  controls.row(0).setConstant(40.0);
-  controls.row(1).setConstant(0.08);
-  objective.cost(problem, controls);
+  const CirclingProblem c = circling(Eigen::Vector2d(5.0, 0.0), Eigen::Vector2d(-1.0, 2.0), 0.9);
+  NmpcObjective objective(c.options);
+  objective.cost(c.problem, c.controls);
   // Against still air: step k drifts by Ts (wind + 0.9^k gust).
-  NmpcProblem still = problem;
-  still.wind.setZero();
-  still.gust.setZero();
-  NmpcObjective reference(options);
-  reference.cost(still, controls);
-  const WindKnowledge knowledge{problem.wind, problem.gust, problem.gust_decay};
+  const CirclingProblem still = circling(Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), 0.0);
+  NmpcObjective reference(still.options);
+  reference.cost(still.problem, still.controls);
+  const WindKnowledge knowledge{c.problem.wind, c.problem.gust, c.problem.gust_decay};
+  const double ts = PredictionModel::fromOptions(c.options).ts;
   Eigen::Vector2d drift = Eigen::Vector2d::Zero();
-  for (int k = 0; k <= options.horizon; ++k) {
+  for (int k = 0; k <= c.options.horizon; ++k) {
     const Eigen::Vector2d moved =
         objective.trajectory().col(k).head<2>() - reference.trajectory().col(k).head<2>();
     EXPECT_NEAR((moved - drift).norm(), 0.0, 1e-9) << "k = " << k;
-    drift += model.ts * knowledge.ahead(k);
+    drift += ts * knowledge.ahead(k);
   }
   EXPECT_NEAR((knowledge.ahead(0) - knowledge.now()).norm(), 0.0, 1e-15);
-  EXPECT_NEAR((knowledge.ahead(200) - problem.wind).norm(), 0.0, 1e-8);
+  EXPECT_NEAR((knowledge.ahead(200) - c.problem.wind).norm(), 0.0, 1e-8);
 }
 
 }  // namespace
