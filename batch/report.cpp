@@ -102,7 +102,8 @@ const std::vector<MetricSpec>& reportMetrics() {
       {"prediction_rmse_m.2", false, false},   {"prediction_rmse_m.4", false, false},
       {"prediction_rmse_m.8", false, false},   {"limit_violation_frac", false, false},
       {"nonconverged_frac", false, false},     {"measured_frac", true, false},
-      {"solve_us_mean", false, true},          {"solve_us_p99", false, true},
+      {"blocked_frac", false, false},          {"solve_us_mean", false, true},
+      {"solve_us_p99", false, true},
   };
   return metrics;
 }

@@ -14,6 +14,8 @@ radar:
   sigma_phi_deg: [3.5, 2]  # azimuth noise per UAV, deg
   max_range_m: 0  # 0 = unlimited
   detection_probability: 1
+  occlusion: false  # buildings block the line of sight (docs/contract.md)
+  building_height_m: 10  # for a building whose data give no height, m
 ekf:
   init_velocity_sigma_mps: 10
   init_acceleration_sigma_mps2: 2

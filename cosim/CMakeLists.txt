@@ -29,6 +29,7 @@ add_library(cosim STATIC
   route_vehicles.cpp
   run_inputs.cpp
   run_road_map.cpp
+  run_buildings.cpp
   run_signals.cpp
   scenario.cpp
   summary_json.cpp

@@ -25,6 +25,7 @@
 #include "cosim/metrics_observer.h"
 #include "cosim/placement.h"
 #include "cosim/replay_files.h"
+#include "cosim/run_buildings.h"
 #include "cosim/run_folder.h"
 #include "cosim/run_inputs.h"
 #include "cosim/run_progress.h"
@@ -100,6 +101,7 @@ record::TimeseriesRow makeRow(const std::string& law, double t, const UavAgent& 
   // A lost UAV's row holds where it was lost; what it measured, solved or believed is no longer
   // news, so those columns stay at their "none" values.
   row.measured = !lost && agent.measuredThisStep();
+  row.blocked = !lost && agent.blockedThisStep();
   if (!lost) {
     row.team_n = agent.teamView().size();
     row.partner_age_steps = partnerAges(agent, s.uav.count);
@@ -112,6 +114,7 @@ struct PreparedChase {
   ResolvedInputs inputs;
   // The road tracker's map (tracking.model = road and a network known before the run starts).
   std::shared_ptr<const tracking::RoadMap> road_map;
+  RunBuildings buildings;  // radar.occlusion's buildings
 };
 
 // The one validation layer: `standoff run --check`, the batch preflight and the run all go
@@ -137,6 +140,8 @@ PreparedChase prepareChase(const ChaseRequest& r, const std::string& osm_cache_d
   p.inputs = resolveInputs(r, osm_cache_dir);
   p.road_map = runRoadMap(r.scenario, p.inputs);
   if (r.notice && !p.inputs.target_note.empty()) r.notice(p.inputs.target_note);
+  p.buildings = runBuildings(r, p.inputs, osm_cache_dir);
+  if (r.notice && !p.buildings.note.empty()) r.notice(p.buildings.note);
   // A TraCI server's network is known only after the handshake (runChase checks it then).
   if (!r.video.path.empty() && !p.inputs.network && r.traci.empty())
     throw InputError("--video needs a road network (give --net with --trajectory)");
@@ -514,6 +519,7 @@ ChaseSession::ChaseSession(const ChaseRequest& r) : state_(std::make_unique<Stat
     st.teams.emplace_back(s, law, placement, r.seed, st.p.road_map, st.signals);
   for (const ExternalLaw& law : r.external_laws)
     st.teams.emplace_back(s, law, placement, r.seed, st.p.road_map, st.signals);
+  for (Team& team : st.teams) team.setBuildings(st.p.buildings.map);
 
   if (!r.video.path.empty() && !in.network)
     throw InputError("--video needs a road network (give --net)");
@@ -587,6 +593,10 @@ nlohmann::json ChaseSession::finish() {
   summary["tracking_signals"] = st.tracker == TrackerModel::Road
                                     ? nlohmann::json(st.signals ? st.signals->programCount() : 0)
                                     : nlohmann::json(nullptr);
+  // radar.occlusion's buildings: where they came from and how many; null without occlusion.
+  summary["buildings"] = st.p.buildings.map ? nlohmann::json{{"source", st.p.buildings.source},
+                                                             {"count", st.p.buildings.map->size()}}
+                                            : nlohmann::json(nullptr);
   drawFigures(r, folder, summary, timing);
   summary["timing_s"] = {{"startup", timing.startup},          {"traffic", timing.traffic},
                          {"estimation", estimation_s},         {"guidance", timing.guidance},

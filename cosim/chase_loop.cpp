@@ -52,6 +52,7 @@ void fillSamples(const Team& team, const std::vector<AgentDecision>& decisions,
     u.converged = d.converged();
     u.lost = team.lost(i);
     u.measured = !u.lost && a.measuredThisStep();
+    u.blocked = !u.lost && a.blockedThisStep();
     u.team_size = u.lost ? 0 : a.teamView().size();
     if (!u.lost) guidance_s += d.solve_us * 1e-6;
   }

@@ -119,6 +119,7 @@ void MetricsAccumulator::add(double t, const Eigen::Vector2d& target_true,
     violations_ += outside;
     nonconverged_ += !u.converged;
     measured_ += u.measured;
+    blocked_ += u.blocked;
     ++commands_;
     solve_us_.push_back(u.solve_us);
   }
@@ -165,6 +166,7 @@ LawMetrics MetricsAccumulator::result() const {
     m.limit_violation_frac = static_cast<double>(violations_) / commands_;
     m.nonconverged_frac = static_cast<double>(nonconverged_) / commands_;
     m.measured_frac = static_cast<double>(measured_) / commands_;
+    m.blocked_frac = static_cast<double>(blocked_) / commands_;
   }
   if (!solve_us_.empty()) {
     double sum = 0;

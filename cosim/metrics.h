@@ -26,6 +26,7 @@ struct UavSample {
   int team_size = 0;      // the team size the UAV's guidance assumed (0 = unknown)
   bool converged = true;  // the guidance computation ended converged (LVFG always)
   bool measured = false;  // its radar's look at this step returned the car
+  bool blocked = false;   // a building stood in that look's line of sight
 };
 
 struct MetricsOptions {
@@ -53,6 +54,7 @@ struct LawMetrics {
   Metric limit_violation_frac;
   Metric nonconverged_frac;  // share of guidance computations that did not converge
   Metric measured_frac;      // share of the radar looks that returned the car
+  Metric blocked_frac;       // share of the radar looks that a building blocked
   Metric solve_us_mean, solve_us_p99;
   int steps = 0;
   // Per UAV, in slot order (the pooled figures above average these).
@@ -94,7 +96,7 @@ class MetricsAccumulator {
   PredictionAccumulator predictions_;
   double sum_nees_ = 0;
   long n_nees_ = 0;
-  long violations_ = 0, commands_ = 0, nonconverged_ = 0, measured_ = 0;
+  long violations_ = 0, commands_ = 0, nonconverged_ = 0, measured_ = 0, blocked_ = 0;
   std::vector<double> solve_us_;
 };
 

@@ -55,6 +55,7 @@ nlohmann::json lawJson(const LawMetrics& m) {
           {"limit_violation_frac", optionalJson(m.limit_violation_frac)},
           {"nonconverged_frac", optionalJson(m.nonconverged_frac)},
           {"measured_frac", optionalJson(m.measured_frac)},
+          {"blocked_frac", optionalJson(m.blocked_frac)},
           {"solve_us_mean", optionalJson(m.solve_us_mean)},
           {"solve_us_p99", optionalJson(m.solve_us_p99)},
           {"steps", m.steps}};

@@ -62,6 +62,10 @@ class Team {
   }
   // Every agent still flying flies its decision over Ts.
   void fly();
+  // The buildings that can hide the car from every agent's radar (radar.occlusion).
+  void setBuildings(const std::shared_ptr<const tracking::BuildingMap>& buildings) {
+    for (UavAgent& a : agents_) a.setBuildings(buildings);
+  }
   // True from the fault's control step on, for the UAV the scenario loses.
   bool lost(int i) const { return lost_[i]; }
 

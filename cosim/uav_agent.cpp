@@ -45,7 +45,11 @@ void UavAgent::sense(const Eigen::Vector2d& target_true, const Eigen::Vector2d& 
   wind_estimator_.update(groundVelocity(), guidance::airVelocity(state_));
   if (config_.wind_compensation) law_wind_ = wind_estimator_.knowledge(config_.gust_decay);
   const Eigen::Vector2d own(state_(guidance::kX), state_(guidance::kY));
-  const std::optional<tracking::Measurement> z = radar_.sample(target_true, own);
+  std::optional<tracking::Measurement> z = radar_.sample(target_true, own);
+  // The radar draws its noise whatever the buildings do, so that the noise stream of a run with
+  // occlusion is that of the same run without it.
+  blocked_ = buildings_ && buildings_->blocks(own, config_.altitude_m, target_true, kCarHeightM);
+  if (blocked_) z.reset();
   measured_ = tracker_->step(z, own, radar_.noiseCovariance());
   last_measurement_ = z;
 }

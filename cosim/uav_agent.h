@@ -13,6 +13,7 @@
 #include "cosim/team_view.h"
 #include "guidance/uav_model.h"
 #include "guidance/wind_estimator.h"
+#include "tracking/line_of_sight.h"
 #include "tracking/radar.h"
 #include "tracking/target_tracker.h"
 
@@ -66,6 +67,14 @@ class UavAgent {
   // The target estimator (local track, fusion, prediction) as decide() uses it.
   const tracking::TargetTracker& tracker() const { return *tracker_; }
   bool measuredThisStep() const { return measured_; }
+  // A building stood in the line of sight of this step's look (radar.occlusion).
+  bool blockedThisStep() const { return blocked_; }
+  // The buildings that can hide the car from this aircraft (null: none), shared by the team.
+  void setBuildings(std::shared_ptr<const tracking::BuildingMap> buildings) {
+    buildings_ = std::move(buildings);
+  }
+  // The height of the point on the car the radar looks at, m.
+  static constexpr double kCarHeightM = 1.5;
   // Whether perceive() found a fused track this step (what lawInput()'s track is worth).
   bool hasEstimate() const { return has_estimate_; }
   std::optional<double> lastRange() const {
@@ -94,6 +103,8 @@ class UavAgent {
   std::vector<char> has_latest_;
   TeamView view_;
   bool measured_ = false;
+  bool blocked_ = false;
+  std::shared_ptr<const tracking::BuildingMap> buildings_;
   std::optional<tracking::Measurement> last_measurement_;
   // What perceive() found, for decide(); sized once.
   std::vector<const AgentMessage*> heard_;  // by slot: latest_ of a heard partner, else nullptr

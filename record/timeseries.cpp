@@ -71,8 +71,8 @@ Column flag(const char* name, bool TimeseriesRow::*member) {
 }
 
 using R = TimeseriesRow;
-const std::array<Column, 41>& columns() {
-  static const std::array<Column, 41> table = {
+const std::array<Column, 42>& columns() {
+  static const std::array<Column, 42> table = {
       text("guidance", &R::guidance),
       real("t", &R::t),
       integer("uav", &R::uav),
@@ -108,6 +108,7 @@ const std::array<Column, 41>& columns() {
       real("ground_speed", &R::ground_speed, false, true),
       real("wind_x", &R::wind_x, false),
       real("wind_y", &R::wind_y, false),
+      flag("blocked", &R::blocked),
       geo("lon", &R::lon),
       geo("lat", &R::lat),
       geo("target_lon", &R::target_lon),

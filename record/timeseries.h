@@ -46,7 +46,9 @@ struct TimeseriesRow {
   // The UAV's speed over the ground, m/s (the airspeed v plus the wind, as vectors); NaN in a
   // file written before it existed.
   double ground_speed = std::numeric_limits<double>::quiet_NaN();
-  double wind_x = 0, wind_y = 0;  // the true wind at the UAV (steady + gust), m/s
+  double wind_x = 0, wind_y = 0;
+  bool blocked = false;  // a building stood in this look's line of sight (radar.occlusion)  // the
+                         // true wind at the UAV (steady + gust), m/s
   // --- geo columns: only in runs on geo-referenced networks (TimeseriesLayout::geo) ---
   // WGS84 longitude and latitude in degrees, from the network's projection.
   double lon = std::numeric_limits<double>::quiet_NaN();  // the UAV

@@ -23,6 +23,7 @@ add_library(sumo_net STATIC
   road_map_builder.cpp
   random_trips.cpp
   osm_import.cpp
+  buildings.cpp
   geo_projection.cpp
   xml_text.cpp)
 add_library(standoff::sumo_net ALIAS sumo_net)

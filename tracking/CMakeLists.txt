@@ -14,6 +14,7 @@ add_library(tracking STATIC
   road_prediction.cpp
   turn_prior.cpp
   road_tracker.cpp
+  line_of_sight.cpp
 )
 add_library(standoff::tracking ALIAS tracking)
 target_include_directories(tracking PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

@@ -34,6 +34,9 @@ struct RadarSection {
   std::vector<double> sigma_phi_deg{3.5, 2.0};
   double max_range_m = 0;  // 0 = unlimited
   double detection_probability = 1.0;
+  // Buildings hide the car (tracking/line_of_sight.h); where they come from is the inputs'.
+  bool occlusion = false;
+  double building_height_m = 10.0;  // for a building that gives no height
 
   static const std::vector<options::Key<RadarSection>>& keys() {
     using S = RadarSection;
@@ -44,6 +47,11 @@ struct RadarSection {
         {"max_range_m", &S::max_range_m, options::atLeast(0), "0 = unlimited"},
         {"detection_probability", &S::detection_probability, options::leftOpen(0, 1),
          "probability that a target within range is detected"},
+        {"occlusion", &S::occlusion,
+         "buildings block the line of sight (from --osm, the .sumocfg's polygons, or generated "
+         "blocks)"},
+        {"building_height_m", &S::building_height_m, options::leftOpen(0, 1000),
+         "height of a building whose data give none (OSM: building:levels x 3 m first), m"},
     };
     return k;
   }

@@ -81,6 +81,8 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"radar.sigma_phi_deg", "[4]"},
       {"radar.max_range_m", "900"},
       {"radar.detection_probability", "0.9"},
+      {"radar.occlusion", "true"},
+      {"radar.building_height_m", "12"},
       {"ekf.init_velocity_sigma_mps", "11"},
       {"ekf.init_acceleration_sigma_mps2", "3"},
       {"ekf.gate_probability", "0.99"},

@@ -21,6 +21,7 @@ standoff_test(e2e_test
     sumo_gui_e2e_test.cpp
     wind_e2e_test.cpp
     detection_e2e_test.cpp
+    occlusion_e2e_test.cpp
   LIBS cosim render tinyxml2)
 add_dependencies(e2e_test standoff)
 target_compile_definitions(e2e_test PRIVATE STANDOFF_BINARY="$<TARGET_FILE:standoff>")

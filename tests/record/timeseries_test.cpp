@@ -50,6 +50,7 @@ TimeseriesRow awkwardRow() {
   row.ground_speed = 47.125;
   row.wind_x = -6.5;
   row.wind_y = 1.0 / 3.0;
+  row.blocked = true;
   return row;
 }
 
@@ -67,6 +68,7 @@ void expectIdentical(const TimeseriesRow& a, const TimeseriesRow& b) {
   EXPECT_EQ(a.team_n, b.team_n);
   EXPECT_EQ(a.partner_age_steps, b.partner_age_steps);
   EXPECT_EQ(a.solve_status, b.solve_status);
+  EXPECT_EQ(a.blocked, b.blocked);
   const double TimeseriesRow::*reals[] = {&TimeseriesRow::t,
                                           &TimeseriesRow::x,
                                           &TimeseriesRow::y,
@@ -110,7 +112,7 @@ TEST(Timeseries, HeaderStartsWithTheContractColumnsInOrder) {
   EXPECT_EQ(timeseriesHeader().substr(0, contract.size()), contract);
   EXPECT_EQ(timeseriesHeader().substr(contract.size()),
             ",est_pxx,est_pxy,est_pyy,target_heading,measured,lost,team_n,partner_age_steps,solve_"
-            "status,ground_speed,wind_x,wind_y");
+            "status,ground_speed,wind_x,wind_y,blocked");
 }
 
 TEST(Timeseries, WriteThenReadGivesIdenticalBits) {

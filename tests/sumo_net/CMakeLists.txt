@@ -10,4 +10,5 @@ standoff_test(sumo_net_test
     xml_text_test.cpp
     road_map_builder_test.cpp
     geo_projection_test.cpp
+    buildings_test.cpp
   LIBS sumo_net ZLIB::ZLIB GTest::gmock)

@@ -1,5 +1,6 @@
 standoff_test(tracking_tests
   SOURCES
+    line_of_sight_test.cpp
     singer_model_test.cpp
     angles_test.cpp
     radar_test.cpp
