@@ -13,6 +13,7 @@
 #include "cosim/run_folder.h"
 #include "cosim/scenario.h"
 #include "cosim/video_seam.h"
+#include "record/buildings.h"
 #include "record/timeseries.h"
 #include "record/traffic.h"
 #include "render/chase_video.h"
@@ -122,6 +123,15 @@ int execute(const RenderArgs& a) {
     std::vector<record::SignalRow> signals;
     if (std::filesystem::exists(dir / "signals.csv"))
       signals = record::readSignals((dir / "signals.csv").string());
+    // radar.occlusion's buildings; a run without them (or recorded before) draws none.
+    std::vector<std::vector<Eigen::Vector2d>> buildings;
+    if (std::filesystem::exists(dir / "buildings.csv"))
+      for (const record::BuildingRecord& b :
+           record::readBuildings((dir / "buildings.csv").string())) {
+        std::vector<Eigen::Vector2d> footprint;
+        for (const auto& [x, y] : b.footprint) footprint.emplace_back(x, y);
+        buildings.push_back(std::move(footprint));
+      }
 
     render::RenderOptions o;
     o.output_path = a.out.empty() ? (dir / "chase.mp4").string() : a.out;
@@ -139,6 +149,7 @@ int execute(const RenderArgs& a) {
     o.frames_dir = a.frames_dir;
     if (a.whole_network) o.camera = render::CameraMode::kWholeNetwork;
     o.caption = run.caption;
+    o.buildings = std::move(buildings);
     if (const std::string bad = o.validate(); !bad.empty()) throw BadInput(bad);
     if (rows.empty()) throw BadInput(a.run_dir + "/timeseries.csv: no rows to render");
     // A recording with non-finite or absurd positions (a diverged or edited file) would draw

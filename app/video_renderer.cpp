@@ -16,6 +16,7 @@ render::RenderOptions renderOptions(const cosim::VideoRequest& v) {
   ro.frames_dir = v.frames_dir;
   if (v.whole_network) ro.camera = render::CameraMode::kWholeNetwork;
   ro.caption = v.caption;
+  ro.buildings = v.buildings;
   return ro;
 }
 

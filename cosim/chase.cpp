@@ -38,6 +38,7 @@
 #include "cosim/team.h"
 #include "cosim/traffic_source.h"
 #include "cosim/traffic_start_check.h"
+#include "record/buildings.h"
 #include "record/timeseries.h"
 #include "record/traffic.h"
 #include "sumo_net/road_network.h"
@@ -334,6 +335,20 @@ nlohmann::json summaryJson(const ChaseRequest& r, const ResolvedInputs& in,
   return summary;
 }
 
+// DIR/buildings.csv: radar.occlusion's buildings, which `standoff render` draws again.
+void writeBuildingsFile(const tracking::BuildingMap& map, RunFolder& folder) {
+  std::vector<record::BuildingRecord> records;
+  records.reserve(map.size());
+  for (const tracking::Building& b : map.buildings()) {
+    record::BuildingRecord r{b.height_m, {}};
+    for (const Eigen::Vector2d& p : b.footprint) r.footprint.emplace_back(p.x(), p.y());
+    records.push_back(std::move(r));
+  }
+  std::ostringstream text;
+  record::writeBuildings(text, records);
+  common::writeFileAtomically(folder.staged("buildings.csv").string(), text.str());
+}
+
 std::unique_ptr<LiveVideo> startVideo(const PreparedChase& p, const ChaseRequest& r,
                                       RunFolder& folder) {
   if (r.video.path.empty()) return nullptr;
@@ -345,6 +360,9 @@ std::unique_ptr<LiveVideo> startVideo(const PreparedChase& p, const ChaseRequest
   VideoRequest request = r.video;
   request.caption =
       videoCaption(fs::path(p.inputs.net_path).filename().string(), r.seed, r.scenario.name);
+  if (p.buildings.map)
+    for (const tracking::Building& b : p.buildings.map->buildings())
+      request.buildings.push_back(b.footprint);
   try {
     return r.renderer.start_video(*p.inputs.network, request, folder.staged("chase.mp4").string(),
                                   names, r.scenario.standoff.rd);
@@ -524,6 +542,7 @@ ChaseSession::ChaseSession(const ChaseRequest& r) : state_(std::make_unique<Stat
   if (!r.video.path.empty() && !in.network)
     throw InputError("--video needs a road network (give --net)");
   st.video = startVideo(st.p, r, folder);
+  if (st.p.buildings.map) writeBuildingsFile(*st.p.buildings.map, folder);
   st.ts = openRecordFile(folder.staging(), "timeseries.csv", r);
   record::writeTimeseriesHeader(st.ts, record::TimeseriesLayout{in.geo != nullptr});
   st.fcd_file = openRecordFile(folder.staging(), "sumo/fcd.xml", r);

@@ -67,8 +67,8 @@ void moveInto(const fs::path& from, const fs::path& to) {
 
 const std::vector<std::string>& runOutputNames() {
   static const std::vector<std::string> names = {
-      "summary.json", "timeseries.csv", "scenario.yaml", "chase.mp4",  "figures",
-      "sumo",         "tracks.geojson", "traffic.csv",   "signals.csv"};
+      "summary.json", "timeseries.csv", "scenario.yaml", "chase.mp4",   "figures",
+      "sumo",         "tracks.geojson", "traffic.csv",   "signals.csv", "buildings.csv"};
   return names;
 }
 

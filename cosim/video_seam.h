@@ -21,6 +21,8 @@ struct VideoRequest {
   std::string frames_dir;
   bool whole_network = false;
   std::string caption;  // network, seed, scenario (the run fills it in)
+  // The footprints of radar.occlusion's buildings, to draw (the run fills them in).
+  std::vector<std::vector<Eigen::Vector2d>> buildings;
 };
 
 // A video drawn while the chase runs, from each control step's rows.

@@ -121,11 +121,13 @@ PanelLayout PanelLayout::forPanel(cv::Size panel) {
 }
 
 ChaseRenderer::ChaseRenderer(const sumo_net::RoadNetwork& network, cv::Size panel,
-                             CameraMode camera, double camera_smoothing_s, bool show_inset)
+                             CameraMode camera, double camera_smoothing_s, bool show_inset,
+                             const std::vector<std::vector<Eigen::Vector2d>>& buildings)
     : layout_(PanelLayout::forPanel(panel)),
       mode_(camera),
       show_inset_(show_inset),
-      background_(network),
+      background_(network, buildings),
+      has_buildings_(!buildings.empty()),
       follow_(layout_.viewport().size(), camera_smoothing_s, 28 * layout_.ui_scale),
       boundary_(networkExtent(network)) {
   whole_network_view_ = fitExtent(boundary_, layout_.viewport().size(), 12 * layout_.ui_scale);
@@ -230,9 +232,21 @@ void ChaseRenderer::drawScene(const PanelScene& scene, cv::Mat& img) {
   // Radar lines of sight: each UAV that detected the target this step.
   const cv::Point2d target = view_.toPixel(scene.target_position);
   for (const auto& uav : scene.uavs) {
-    if (uav.lost || !uav.measured) continue;
-    dashedLine(img, view_.toPixel(uav.position), target,
-               mix(style::uavColour(uav.index), style::kGround, 0.35), 6 * k);
+    if (uav.lost) continue;
+    if (uav.measured) {
+      dashedLine(img, view_.toPixel(uav.position), target,
+                 mix(style::uavColour(uav.index), style::kGround, 0.35), 6 * k);
+    } else if (uav.blocked) {
+      // A look a building hid: short dashes in the blocked colour, crossed at the UAV's end.
+      const cv::Point2d from = view_.toPixel(uav.position);
+      dashedLine(img, from, target, style::kBlockedLook, 2.5 * k);
+      const cv::Point2d mid = from + 0.2 * (target - from);
+      const double s = 5 * k;
+      cv::line(img, fixed(mid + cv::Point2d(-s, -s)), fixed(mid + cv::Point2d(s, s)),
+               style::kBlockedLook, 1, cv::LINE_AA, kShift);
+      cv::line(img, fixed(mid + cv::Point2d(-s, s)), fixed(mid + cv::Point2d(s, -s)),
+               style::kBlockedLook, 1, cv::LINE_AA, kShift);
+    }
   }
 
   // Estimate: 2-sigma covariance ellipse and a cross. A few metres are a pixel or two at the
@@ -372,18 +386,25 @@ void ChaseRenderer::drawNorthArrow(cv::Mat& img) {
 
 void ChaseRenderer::drawLegend(cv::Mat& img) {
   const double k = layout_.ui_scale;
-  static const char* const kItems[] = {"true target", "estimate, 2-sigma ellipse",
-                                       "UAV slot on the circle", "other vehicles",
+  // With buildings (radar.occlusion) two more marks come before the err line.
+  static const char* const kItems[] = {"true target",
+                                       "estimate, 2-sigma ellipse",
+                                       "UAV slot on the circle",
+                                       "other vehicles",
+                                       "building",
+                                       "look blocked by a building",
                                        "err = | |UAV - true target| - r_d |"};
+  const int count = has_buildings_ ? 7 : 5;
   const int line_h = static_cast<int>(std::lround(15 * k));
   const int x0 = static_cast<int>(std::lround(8 * k)), y0 = static_cast<int>(std::lround(8 * k));
   const int text_x = x0 + static_cast<int>(std::lround(22 * k));
   const cv::Rect box(x0 - 4, y0 - 4, static_cast<int>(std::lround(225 * k)),
-                     static_cast<int>(5 * line_h + 8));
+                     static_cast<int>(count * line_h + 8));
   cv::Mat area = img(box & cv::Rect(0, 0, img.cols, img.rows));
   area.convertTo(area, -1, 0.45);  // darkened in place, so the legend reads over any road
-  for (int i = 0; i < 5; ++i) {
-    const cv::Point2d mark(x0 + 8 * k, y0 + (i + 0.5) * line_h);
+  for (int row = 0; row < count; ++row) {
+    const int i = row == count - 1 ? 6 : row;  // the err line is always last
+    const cv::Point2d mark(x0 + 8 * k, y0 + (row + 0.5) * line_h);
     switch (i) {
       case 0:
         cv::rectangle(img, fixed(mark + cv::Point2d(-6 * k, -3 * k)),
@@ -407,11 +428,26 @@ void ChaseRenderer::drawLegend(cv::Mat& img) {
                       fixed(mark + cv::Point2d(5 * k, 2 * k)), style::kTraffic, cv::FILLED,
                       cv::LINE_AA, kShift);
         break;
+      case 4:
+        cv::rectangle(img, fixed(mark + cv::Point2d(-5 * k, -4 * k)),
+                      fixed(mark + cv::Point2d(5 * k, 4 * k)), style::kBuilding, cv::FILLED,
+                      cv::LINE_AA, kShift);
+        break;
+      case 5:
+        cv::line(img, fixed(mark + cv::Point2d(-7 * k, 0)), fixed(mark + cv::Point2d(7 * k, 0)),
+                 style::kBlockedLook, 1, cv::LINE_AA, kShift);
+        cv::line(img, fixed(mark + cv::Point2d(-3 * k, -3 * k)),
+                 fixed(mark + cv::Point2d(3 * k, 3 * k)), style::kBlockedLook, 1, cv::LINE_AA,
+                 kShift);
+        cv::line(img, fixed(mark + cv::Point2d(-3 * k, 3 * k)),
+                 fixed(mark + cv::Point2d(3 * k, -3 * k)), style::kBlockedLook, 1, cv::LINE_AA,
+                 kShift);
+        break;
       default:
         break;
     }
     legend_labels_[i].draw(img, kItems[i],
-                           cv::Point(i == 4 ? x0 : text_x, static_cast<int>(mark.y + 4 * k)),
+                           cv::Point(i == 6 ? x0 : text_x, static_cast<int>(mark.y + 4 * k)),
                            0.36 * k, style::kTextDim);
   }
 }

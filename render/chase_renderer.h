@@ -26,7 +26,8 @@ struct PanelLayout {
 class ChaseRenderer {
  public:
   ChaseRenderer(const sumo_net::RoadNetwork& network, cv::Size panel, CameraMode camera,
-                double camera_smoothing_s, bool show_inset);
+                double camera_smoothing_s, bool show_inset,
+                const std::vector<std::vector<Eigen::Vector2d>>& buildings = {});
 
   // Draws `scene` into `panel` (allocated to the panel size unless it already has it and is
   // CV_8UC3: a view into a larger frame is drawn in place). dt_video_s advances the camera's
@@ -53,6 +54,7 @@ class ChaseRenderer {
   CameraMode mode_;
   bool show_inset_;
   RoadBackground background_;
+  bool has_buildings_ = false;  // radar.occlusion: the legend explains the buildings
   FollowCamera follow_;
   CameraView whole_network_view_;
   CameraView view_;
@@ -63,7 +65,7 @@ class ChaseRenderer {
   std::vector<TextStamp> uav_labels_, hud_errors_;  // by position in PanelScene::uavs
   TextStamp scale_label_, north_label_, hud_title_, hud_time_, hud_speed_, hud_phase_;
   TextStamp caption_label_, ellipse_scale_label_;
-  std::array<TextStamp, 5> legend_labels_;
+  std::array<TextStamp, 7> legend_labels_;
   std::vector<cv::Point2d> trail_px_;  // per-frame scratch, kept to avoid reallocation
   std::vector<cv::Scalar> trail_colours_;
 };

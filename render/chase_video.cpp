@@ -72,7 +72,7 @@ ChaseVideo::ChaseVideo(const sumo_net::RoadNetwork& network, const RenderOptions
     const int x0 = options_.width * i / n, x1 = options_.width * (i + 1) / n;
     panels_.push_back(std::make_unique<ChaseRenderer>(network, cv::Size(x1 - x0, options_.height),
                                                       options_.camera, options_.camera_smoothing_s,
-                                                      options_.show_inset));
+                                                      options_.show_inset, options_.buildings));
   }
   if (!sink && options_.write_video) {
     VideoSinkOptions video;
@@ -233,6 +233,7 @@ PanelScene ChaseVideo::buildScene(const std::string& law, const Step& a, const S
     uav.heading = lerpAngle(row.psi, next.psi, row.lost ? 0.0 : w);
     uav.lost = row.lost;
     uav.measured = row.measured;
+    uav.blocked = row.blocked;
     uav.standoff_error_m = lerp(row.standoff_error_m, next.standoff_error_m, w);
     if (law_trails != trails_.end()) {
       const auto trail = law_trails->second.find(row.uav);

@@ -14,6 +14,7 @@ struct UavScene {
   double heading = 0;  // rad from the x axis
   bool lost = false;
   bool measured = false;  // a radar detection arrived at the latest control step
+  bool blocked = false;   // a building hid the target from that look (radar.occlusion)
   double standoff_error_m = 0;
   std::vector<Eigen::Vector2d> trail;  // oldest first, ending at `position`
 };

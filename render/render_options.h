@@ -1,6 +1,9 @@
 #pragma once
 // Options of a chase video: output, frame geometry, time scaling and camera behaviour.
 #include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 namespace standoff::render {
 
@@ -36,6 +39,8 @@ struct RenderOptions {
   // The caption line under each panel ("urban.net.xml.gz, seed 3, scenario default"); the
   // panel's law is appended. Empty: no caption.
   std::string caption;
+  // Building footprints to draw (the run's radar.occlusion buildings); empty: none.
+  std::vector<std::vector<Eigen::Vector2d>> buildings;
 
   // Empty when valid, else a message naming the first bad field.
   std::string validate() const;

@@ -33,7 +33,17 @@ constexpr double kSameScale = 1e-3;
 
 }  // namespace
 
-RoadBackground::RoadBackground(const sumo_net::RoadNetwork& network) {
+RoadBackground::RoadBackground(const sumo_net::RoadNetwork& network,
+                               const std::vector<std::vector<Eigen::Vector2d>>& buildings) {
+  for (const auto& footprint : buildings) {
+    if (footprint.size() < 3) continue;
+    JunctionGeometry g{footprint, footprint.front(), footprint.front()};
+    for (const auto& p : footprint) {
+      g.lo = g.lo.cwiseMin(p);
+      g.hi = g.hi.cwiseMax(p);
+    }
+    buildings_.push_back(std::move(g));
+  }
   for (const auto& edge : network.edges) {
     for (const auto& lane : edge.lanes) {
       if (lane.shape.size() < 2) continue;
@@ -87,6 +97,13 @@ void RoadBackground::draw(const CameraView& view, cv::Mat& image, bool casing) c
   auto thickness = [&](const LaneGeometry& lane, int extra) {
     return std::max(1, static_cast<int>(std::lround(lane.width_m / view.m_per_px)) + extra);
   };
+  for (const auto& building : buildings_) {
+    if (!overlaps(building.lo, building.hi, view_lo, view_hi)) continue;
+    points.clear();
+    for (const auto& p : building.polygon) points.push_back(fixedPoint(view, p));
+    cv::fillPoly(image, std::vector<std::vector<cv::Point>>{points}, style::kBuilding, cv::LINE_AA,
+                 kShift);
+  }
   if (casing) {  // a dark outline under every road keeps adjacent roads apart
     for (const auto& lane : lanes_) {
       if (lane.internal || !overlaps(lane.lo, lane.hi, view_lo, view_hi)) continue;

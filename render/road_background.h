@@ -13,7 +13,9 @@ namespace standoff::render {
 
 class RoadBackground {
  public:
-  explicit RoadBackground(const sumo_net::RoadNetwork& network);
+  // `buildings`: footprints drawn under the roads (radar.occlusion's buildings; may be empty).
+  explicit RoadBackground(const sumo_net::RoadNetwork& network,
+                          const std::vector<std::vector<Eigen::Vector2d>>& buildings = {});
 
   // Writes the background for `wanted` into `out` (resized to wanted.size) and returns the view
   // actually drawn: `wanted` snapped to the raster's pixel grid (a fraction of a pixel off), so
@@ -45,6 +47,7 @@ class RoadBackground {
 
   std::vector<LaneGeometry> lanes_;
   std::vector<JunctionGeometry> junctions_;
+  std::vector<JunctionGeometry> buildings_;  // the same shape: a polygon and its box
   cv::Mat raster_;
   CameraView raster_view_;
   bool valid_ = false;

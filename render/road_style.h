@@ -8,12 +8,14 @@
 
 namespace standoff::render::style {
 
-inline const cv::Scalar kGround{34, 30, 27};      // BGR: dark blue-grey land
-inline const cv::Scalar kJunction{92, 88, 84};    // junction areas: like minor roads
-inline const cv::Scalar kMinorRoad{92, 88, 84};   // <= 50 km/h
-inline const cv::Scalar kArterial{96, 142, 164};  // 50-80 km/h: muted sand
-inline const cv::Scalar kHighway{70, 150, 214};   // > 80 km/h: amber
-inline const cv::Scalar kCasing{22, 20, 18};      // outline under the roads
+inline const cv::Scalar kGround{34, 30, 27};        // BGR: dark blue-grey land
+inline const cv::Scalar kJunction{92, 88, 84};      // junction areas: like minor roads
+inline const cv::Scalar kBuilding{58, 52, 48};      // building footprints (radar.occlusion)
+inline const cv::Scalar kBlockedLook{60, 60, 230};  // a radar look a building blocked (BGR red)
+inline const cv::Scalar kMinorRoad{92, 88, 84};     // <= 50 km/h
+inline const cv::Scalar kArterial{96, 142, 164};    // 50-80 km/h: muted sand
+inline const cv::Scalar kHighway{70, 150, 214};     // > 80 km/h: amber
+inline const cv::Scalar kCasing{22, 20, 18};        // outline under the roads
 inline const cv::Scalar kHudBackground{18, 16, 14};
 inline const cv::Scalar kText{235, 235, 235};
 inline const cv::Scalar kTextDim{170, 170, 170};

@@ -3,11 +3,18 @@
 // look is a missed detection, and bad building data is bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include "e2e/cli_harness.h"
+#include "record/buildings.h"
 #include "record/timeseries.h"
+#include "render/road_style.h"
 
 namespace standoff::test {
 namespace {
@@ -47,6 +54,55 @@ TEST(Occlusion, GeneratedBlocksHideSomeLooksOnTheBundledNetwork) {
     ASSERT_TRUE(std::isnan(row.range_m)) << "t " << row.t;
   }
   EXPECT_GT(blocked_rows, 0);
+}
+
+std::vector<std::string> framesIn(const std::string& dir) {
+  std::vector<std::string> frames;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    frames.push_back(entry.path().string());
+  std::sort(frames.begin(), frames.end());
+  return frames;
+}
+
+// Pixels of colour c below the HUD and the legend, over every frame.
+long pixelsOf(const cv::Scalar& c, const std::string& frames_dir) {
+  long count = 0;
+  for (const std::string& path : framesIn(frames_dir)) {
+    const cv::Mat frame = cv::imread(path, cv::IMREAD_COLOR);
+    for (int y = frame.rows * 2 / 5; y < frame.rows; ++y)
+      for (int x = 0; x < frame.cols; ++x) {
+        const cv::Vec3b p = frame.at<cv::Vec3b>(y, x);
+        bool match = true;
+        for (int k = 0; k < 3; ++k) match = match && std::abs(p[k] - c[k]) <= 3;
+        count += match;
+      }
+  }
+  return count;
+}
+
+TEST(Occlusion, TheVideoDrawsTheBuildingsLiveAndWhenRedrawn) {
+  const std::string base = freshDir("occlusion_video");
+  const CliResult r = runStandoff(
+      "run --seed 3 --duration 40 --set control.warmup_s=10 --set traffic.warmup_s=30 "
+      "--set radar.occlusion=true --set uav.altitude_m=100 --no-progress --video --size 640x360 "
+      "--speed 10 --frames " +
+      base + "/live --out " + base + "/run");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto buildings = record::readBuildings(base + "/run/buildings.csv");
+  EXPECT_EQ(static_cast<int>(buildings.size()),
+            readJson(base + "/run/summary.json")["buildings"]["count"].get<int>());
+  EXPECT_GT(pixelsOf(render::style::kBuilding, base + "/live"), 1000);
+  // `standoff render` redraws the same frames from the record, buildings and blocked looks
+  // included.
+  const CliResult redrawn =
+      runStandoff("render " + base + "/run --size 640x360 --speed 10 --frames " + base +
+                  "/redrawn --out " + base + "/redrawn.mp4");
+  ASSERT_EQ(redrawn.exit_code, 0) << redrawn.err;
+  const auto live = framesIn(base + "/live");
+  const auto offline = framesIn(base + "/redrawn");
+  ASSERT_EQ(live.size(), offline.size());
+  for (size_t i = 0; i < live.size(); i += 5)
+    EXPECT_EQ(readFile(live[i]), readFile(offline[i])) << live[i];
 }
 
 TEST(Occlusion, OsmBuildingsComeThroughPolyconvert) {
