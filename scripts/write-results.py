@@ -335,6 +335,48 @@ def detection_section(b, cmd):
     return L
 
 
+OCCLUSION_COLUMNS = [
+    ("blocked_frac", "nmpc", "looks blocked"),
+    ("measured_frac", "nmpc", "looks that measured"),
+    ("target_rmse_m", "nmpc", "fused RMSE (m)"),
+    ("target_nees", "nmpc", "NEES (2 = consistent)"),
+    ("mean_standoff_error_m", "nmpc", "NMPC standoff (m)"),
+    ("mean_standoff_error_m", "lvfg", "LVFG standoff (m)"),
+]
+
+
+def occlusion_section(b, cmd):
+    """Buildings that hide the car: lines for RESULTS.md, or [] without those batches."""
+    head = ["network", "sky"] + [c[2] for c in OCCLUSION_COLUMNS]
+    rows = []
+    for net, _ in TRACKING_NETWORKS:
+        _, open_sky = tracking_batch(b, net, "road")
+        path = os.path.join(b, f"occlusion-{net}", "report.json")
+        if open_sky is None or not os.path.exists(path):
+            continue
+        for label, report in (("open", open_sky), ("buildings", load(path))):
+            row = [net, label] + [cell(metric(report, k, law)) for k, law, _ in OCCLUSION_COLUMNS]
+            rows.append("| " + " | ".join(row) + " |")
+    if not rows:
+        return []
+    L = ["## Buildings that hide the car", "",
+         "`radar.occlusion=true` at the default `uav.altitude_m` = 150 m: a look is blocked when "
+         "the line from the UAV to the car passes through a building below its roof. These "
+         "networks come without buildings, so each gets blocks generated between its roads (a "
+         "25 m square on a 45 m grid wherever it keeps 8 m from every lane, 8-30 m high); a "
+         "blocked look is a missed detection. The tracking columns are the NMPC's UAVs' fused "
+         "track; the NEES is the mean over routes, which one route's lapse can dominate (the "
+         "per-route values are in each batch's runs.jsonl).", "",
+         "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    L.extend(rows)
+    L.append("")
+    for name, c in cmd.items():
+        if name.startswith("occlusion-"):
+            L.append(f"- `{c}`")
+    L.append("")
+    return L
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--batches", required=True)
@@ -678,6 +720,7 @@ def main():
     w("")
     L.extend(wind_section(b, cmd))
     L.extend(detection_section(b, cmd))
+    L.extend(occlusion_section(b, cmd))
     w("## Figures (one route, seed 1)")
     w("")
     if "showcase" in cmd:
