@@ -10,7 +10,6 @@
 #include <tinyxml2.h>
 
 #include "common/atomic_file.h"
-#include "common/subprocess.h"
 #include "sumo_net/file_bytes.h"
 #include "sumo_net/osm_import.h"
 #include "sumo_net/shape_text.h"
@@ -59,26 +58,6 @@ double heightOf(const tinyxml2::XMLElement* poly, double default_height_m, const
   return levels > 0 ? levels * kStoreyHeightM : default_height_m;
 }
 
-std::string lastLine(const std::string& log_path) {
-  std::ifstream in(log_path);
-  std::string line, last, error;
-  while (std::getline(in, line)) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    last = line;
-    if (line.rfind("Error:", 0) == 0) error = line;
-  }
-  return error.empty() ? last : error;
-}
-
-std::string polyTypemapPath() {
-  if (const char* home = std::getenv("SUMO_HOME")) {
-    const fs::path candidate = fs::path(home) / "data/typemap/osmPolyconvert.typ.xml";
-    std::error_code ec;
-    if (fs::exists(candidate, ec)) return candidate.string();
-  }
-  return "/usr/share/sumo/data/typemap/osmPolyconvert.typ.xml";
-}
-
 // Distance from p to the segment a-b.
 double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                        const Eigen::Vector2d& b) {
@@ -122,7 +101,7 @@ std::string convertOsmBuildings(const std::string& osm_path, const std::string& 
   const auto osmError = [&](const std::string& why) {
     return std::runtime_error("OSM file '" + osm_path + "': " + why);
   };
-  const std::string typemap = polyTypemapPath();
+  const std::string typemap = sumoTypemapPath("osmPolyconvert.typ.xml");
   std::string key = readPossiblyGzippedFile(osm_path, "OSM") + '\0' +
                     readPossiblyGzippedFile(net_path, "road network") + '\0' + "buildings-1";
   const std::string hash = fnv1aHex(key);
@@ -139,18 +118,15 @@ std::string convertOsmBuildings(const std::string& osm_path, const std::string& 
       "polyconvert",      "--osm-files", osm_path, "--net-file",
       net_path,           "--type-file", typemap,  "--all-attributes",
       "--xml-validation", "never",       "-o",     polygons.temporaryPath()};
-  common::SubprocessOptions to_log;
-  to_log.stdout_to = common::OutputTarget::file(log);
-  to_log.stderr_to = common::OutputTarget::sameAsStdout();
-  common::ProcessExit exit;
+  std::string failed;
   try {
-    exit = common::Subprocess::spawn(args, to_log).wait();
-  } catch (const common::SubprocessError& e) {
+    failed = runSumoTool(args, log);
+  } catch (const std::runtime_error& e) {
     throw osmError(e.what());
   }
-  if (!exit.succeeded() || !fs::is_regular_file(polygons.temporaryPath(), ec))
-    throw osmError("polyconvert failed (" + exit.describe() + "): " + lastLine(log) +
-                   " (full log: " + log + ")");
+  if (!failed.empty() || !fs::is_regular_file(polygons.temporaryPath(), ec))
+    throw osmError("polyconvert failed (" + (failed.empty() ? "no output written" : failed) +
+                   "): " + lastErrorLine(log) + " (full log: " + log + ")");
   try {
     polygons.commit();
   } catch (const common::WriteError&) {

@@ -23,16 +23,6 @@ std::runtime_error osmError(const std::string& path, const std::string& problem)
   return std::runtime_error("OSM file '" + path + "': " + problem);
 }
 
-std::string typemapPath() {
-  // SUMO_HOME wins (a self-built SUMO); otherwise the Debian package's location.
-  if (const char* home = std::getenv("SUMO_HOME")) {
-    const fs::path candidate = fs::path(home) / "data/typemap/osmNetconvert.typ.xml";
-    std::error_code ec;
-    if (fs::exists(candidate, ec)) return candidate.string();
-  }
-  return "/usr/share/sumo/data/typemap/osmNetconvert.typ.xml";
-}
-
 // The osmBuild.py defaults (see the module's notes). Part of the cache key, so changing them
 // invalidates earlier conversions.
 const std::vector<std::string>& conversionOptions() {
@@ -43,6 +33,26 @@ const std::vector<std::string>& conversionOptions() {
       // Without SUMO_HOME netconvert fetches XML schemas from the web (and fails offline).
       "--xml-validation", "never"};
   return options;
+}
+
+// The file's bytes; a file that cannot be opened is reported through makeError(reason).
+template <class MakeError>
+std::string readAll(const std::string& path, MakeError makeError) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw makeError("cannot be opened: " + std::string(std::strerror(errno)));
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+std::string sumoTypemapPath(const std::string& file_name) {
+  // SUMO_HOME wins (a self-built SUMO); otherwise the Debian package's location.
+  if (const char* home = std::getenv("SUMO_HOME")) {
+    const fs::path candidate = fs::path(home) / "data/typemap" / file_name;
+    std::error_code ec;
+    if (fs::exists(candidate, ec)) return candidate.string();
+  }
+  return "/usr/share/sumo/data/typemap/" + file_name;
 }
 
 std::string lastErrorLine(const std::string& log_path) {
@@ -56,15 +66,17 @@ std::string lastErrorLine(const std::string& log_path) {
   return !last_error.empty() ? last_error : last_line;
 }
 
-// The file's bytes; a file that cannot be opened is reported through makeError(reason).
-template <class MakeError>
-std::string readAll(const std::string& path, MakeError makeError) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw makeError("cannot be opened: " + std::string(std::strerror(errno)));
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+std::string runSumoTool(const std::vector<std::string>& args, const std::string& log_path) {
+  common::SubprocessOptions to_log;
+  to_log.stdout_to = common::OutputTarget::file(log_path);
+  to_log.stderr_to = common::OutputTarget::sameAsStdout();
+  try {
+    const common::ProcessExit exit = common::Subprocess::spawn(args, to_log).wait();
+    return exit.succeeded() ? std::string() : exit.describe();
+  } catch (const common::SubprocessError& e) {
+    throw std::runtime_error(e.what());
+  }
 }
-
-}  // namespace
 
 std::string fnv1aHex(const std::string& bytes) {
   uint64_t hash = 14695981039346656037ull;
@@ -84,7 +96,7 @@ std::string convertOsm(const std::string& osm_path, const std::string& cache_dir
   std::string key =
       readAll(osm_path, [&](const std::string& why) { return osmError(osm_path, why); });
   for (const std::string& option : conversionOptions()) key += '\0' + option;
-  std::string typemaps = typemapPath();
+  std::string typemaps = sumoTypemapPath("osmNetconvert.typ.xml");
   for (const std::string& typemap : extra_typemaps) {
     const auto typemapError = [&](const std::string& why) {
       return std::runtime_error("typemap '" + typemap + "': " + why);
@@ -112,16 +124,14 @@ std::string convertOsm(const std::string& osm_path, const std::string& cache_dir
   args.push_back("-o");
   args.push_back(network.temporaryPath());
 
-  common::SubprocessOptions to_log;
-  to_log.stdout_to = common::OutputTarget::file(log);
-  to_log.stderr_to = common::OutputTarget::sameAsStdout();
-  common::ProcessExit exit;
+  std::string failed;
   try {
-    exit = common::Subprocess::spawn(args, to_log).wait();
-  } catch (const common::SubprocessError& e) {
+    failed = runSumoTool(args, log);
+  } catch (const std::runtime_error& e) {
     throw osmError(osm_path, e.what());
   }
-  if (!exit.succeeded() || !fs::is_regular_file(network.temporaryPath(), ec)) {
+  if (!failed.empty() || !fs::is_regular_file(network.temporaryPath(), ec)) {
+    if (failed.empty()) failed = "exit status 0 but no network written";
     const std::string error = lastErrorLine(log);
     // The usual reason on a small or special map: every way's type is outside the typemaps or
     // closed to passenger cars (e.g. highway=raceway, which SUMO's default typemap keeps for vip).
@@ -129,7 +139,7 @@ std::string convertOsm(const std::string& osm_path, const std::string& cache_dir
                                  ? " (no way of the file is a road open to passenger cars under "
                                    "the typemaps; --osm-typemap can add types)"
                                  : "";
-    throw osmError(osm_path, "netconvert failed (" + exit.describe() + "): " + error + hint +
+    throw osmError(osm_path, "netconvert failed (" + failed + "): " + error + hint +
                                  " (full log: " + log + ")");
   }
   try {

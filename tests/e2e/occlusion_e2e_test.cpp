@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "e2e/cli_harness.h"
+#include "e2e/frames.h"
 #include "record/buildings.h"
 #include "record/timeseries.h"
 #include "render/road_style.h"
@@ -56,30 +57,6 @@ TEST(Occlusion, GeneratedBlocksHideSomeLooksOnTheBundledNetwork) {
   EXPECT_GT(blocked_rows, 0);
 }
 
-std::vector<std::string> framesIn(const std::string& dir) {
-  std::vector<std::string> frames;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    frames.push_back(entry.path().string());
-  std::sort(frames.begin(), frames.end());
-  return frames;
-}
-
-// Pixels of colour c below the HUD and the legend, over every frame.
-long pixelsOf(const cv::Scalar& c, const std::string& frames_dir) {
-  long count = 0;
-  for (const std::string& path : framesIn(frames_dir)) {
-    const cv::Mat frame = cv::imread(path, cv::IMREAD_COLOR);
-    for (int y = frame.rows * 2 / 5; y < frame.rows; ++y)
-      for (int x = 0; x < frame.cols; ++x) {
-        const cv::Vec3b p = frame.at<cv::Vec3b>(y, x);
-        bool match = true;
-        for (int k = 0; k < 3; ++k) match = match && std::abs(p[k] - c[k]) <= 3;
-        count += match;
-      }
-  }
-  return count;
-}
-
 TEST(Occlusion, TheVideoDrawsTheBuildingsLiveAndWhenRedrawn) {
   const std::string base = freshDir("occlusion_video");
   const CliResult r = runStandoff(
@@ -117,20 +94,28 @@ TEST(Occlusion, OsmBuildingsComeThroughPolyconvert) {
   EXPECT_EQ(s["buildings"]["count"], 4);
 }
 
+// PREFIX.poly.xml holding `polygons` and PREFIX.sumocfg running the bundled network with it as
+// an additional file; returns the .sumocfg's path.
+std::string writeSumocfgWithPolygons(const std::string& prefix, const std::string& polygons) {
+  writeFile(prefix + ".poly.xml", "<additional>" + polygons + "</additional>\n");
+  writeFile(prefix + ".sumocfg", "<configuration><input><net-file value=\"" +
+                                     std::string(STANDOFF_SOURCE_DIR) +
+                                     "/sumo_net/default/urban.net.xml.gz\"/><additional-files "
+                                     "value=\"" +
+                                     prefix + ".poly.xml\"/></input></configuration>\n");
+  return prefix + ".sumocfg";
+}
+
 TEST(Occlusion, ATowerOverTheCityFromTheSumocfgHidesEveryLook) {
   const std::string dir = freshDir("occlusion_sumocfg");
-  writeFile(dir + "_city.poly.xml",
-            "<additional><poly id=\"tower\" type=\"building\" shape=\"-1e5,-1e5 1e5,-1e5 1e5,1e5 "
-            "-1e5,1e5\"><param key=\"height\" value=\"400\"/></poly></additional>\n");
-  writeFile(dir + "_user.sumocfg", "<configuration><input><net-file value=\"" +
-                                       std::string(STANDOFF_SOURCE_DIR) +
-                                       "/sumo_net/default/urban.net.xml.gz\"/><additional-files "
-                                       "value=\"" +
-                                       dir + "_city.poly.xml\"/></input></configuration>\n");
+  const std::string sumocfg = writeSumocfgWithPolygons(
+      dir + "_city",
+      "<poly id=\"tower\" type=\"building\" shape=\"-1e5,-1e5 1e5,-1e5 1e5,1e5 -1e5,1e5\">"
+      "<param key=\"height\" value=\"400\"/></poly>");
   const CliResult r = runStandoff(
       "run --no-progress --duration 60 --set control.warmup_s=10 "
       "--set radar.occlusion=true --sumocfg " +
-      dir + "_user.sumocfg --out " + dir);
+      sumocfg + " --out " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json s = readJson(dir + "/summary.json");
   EXPECT_EQ(s["buildings"]["source"], "sumocfg");
@@ -144,17 +129,12 @@ TEST(Occlusion, ATowerOverTheCityFromTheSumocfgHidesEveryLook) {
 
 TEST(Occlusion, BadBuildingDataAndANetworkLessReplayAreRefused) {
   const std::string dir = freshDir("occlusion_bad");
-  writeFile(dir + "_bad.poly.xml",
-            "<additional><poly id=\"b9\" type=\"building\" shape=\"0,0 1,zz\"/></additional>\n");
-  writeFile(dir + "_bad.sumocfg", "<configuration><input><net-file value=\"" +
-                                      std::string(STANDOFF_SOURCE_DIR) +
-                                      "/sumo_net/default/urban.net.xml.gz\"/><additional-files "
-                                      "value=\"" +
-                                      dir + "_bad.poly.xml\"/></input></configuration>\n");
+  const std::string sumocfg = writeSumocfgWithPolygons(
+      dir + "_bad", "<poly id=\"b9\" type=\"building\" shape=\"0,0 1,zz\"/>");
   const CliResult bad = runStandoff(
       "run --no-progress --duration 60 --set radar.occlusion=true "
       "--sumocfg " +
-      dir + "_bad.sumocfg --out " + dir);
+      sumocfg + " --out " + dir);
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
   EXPECT_NE(bad.err.find("b9"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("_bad.poly.xml"), std::string::npos) << bad.err;

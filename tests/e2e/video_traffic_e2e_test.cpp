@@ -9,36 +9,13 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "e2e/cli_harness.h"
+#include "e2e/frames.h"
 #include "record/traffic.h"
 #include "render/road_style.h"
 
 namespace standoff::test {
 namespace {
 namespace fs = std::filesystem;
-
-std::vector<std::string> framesIn(const std::string& dir) {
-  std::vector<std::string> frames;
-  for (const auto& entry : fs::directory_iterator(dir)) frames.push_back(entry.path().string());
-  std::sort(frames.begin(), frames.end());
-  return frames;
-}
-
-// Pixels of colour c in the map below the HUD and the legend (which shows a sample of each
-// mark), over every frame.
-long pixelsOf(const cv::Scalar& c, const std::string& frames_dir) {
-  long count = 0;
-  for (const std::string& path : framesIn(frames_dir)) {
-    const cv::Mat frame = cv::imread(path, cv::IMREAD_COLOR);
-    for (int y = frame.rows * 2 / 5; y < frame.rows; ++y)
-      for (int x = 0; x < frame.cols; ++x) {
-        const cv::Vec3b p = frame.at<cv::Vec3b>(y, x);
-        bool match = true;
-        for (int k = 0; k < 3; ++k) match = match && std::abs(p[k] - c[k]) <= 6;
-        count += match;
-      }
-  }
-  return count;
-}
 
 TEST(VideoTraffic, TheOtherVehiclesAndTheLightsAreRecordedAndDrawnLiveAndWhenRedrawn) {
   const std::string base = freshDir("video_traffic");
