@@ -38,6 +38,7 @@ wind:
   turbulence: none  # none | light | moderate | severe (Dryden, MIL-F-8785C)
   compensation: true  # the laws use each aircraft's wind estimate
   estimate_tau_s: 10  # averaging time of the wind estimate, s
+  phase_relief: true  # the NMPC's phase weight gives way when the wind eats the airspeed margin
 standoff:
   rd: 500  # desired standoff distance, m
   rc: 30  # collision radius, m

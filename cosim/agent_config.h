@@ -50,6 +50,7 @@ struct AgentConfig {
   bool wind_compensation = true;
   // Per control step, how much of a gust is still there (exp(-Ts v0 / L_u) at uav.altitude_m).
   double gust_decay = 0.0;
+  bool wind_phase_relief = true;  // wind.phase_relief
   double altitude_m = 150.0;  // the aircraft's altitude, for the line of sight to the car
 
   // The control period. It has no field of its own: agentConfig() sets every module's period

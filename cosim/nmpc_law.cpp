@@ -1,12 +1,17 @@
 #include "cosim/nmpc_law.h"
 
 #include <algorithm>
+
 #include <optional>
 #include <utility>
+#include "guidance/wind.h"
 
 namespace standoff::cosim {
 
-NmpcLaw::NmpcLaw(const AgentConfig& config) : controller_(config.nmpc) {
+NmpcLaw::NmpcLaw(const AgentConfig& config)
+    : controller_(config.nmpc),
+      speed_margin_mps_(config.limits.vmax),
+      phase_relief_(config.wind_phase_relief) {
   const int N = config.nmpc.horizon;
   plan_.resize(2, N);
   controller_.initialGuess(plan_);
@@ -42,6 +47,9 @@ LawOutput NmpcLaw::decide(const LawInput& in) {
   problem_.wind = in.wind.mean;
   problem_.gust = in.wind.gust;
   problem_.gust_decay = in.wind.gust_decay;
+  // The phase weight gives way as the wind eats the airspeed margin (guidance/wind.h).
+  problem_.phase_weight_scale =
+      phase_relief_ ? guidance::phaseReliefScale(in.wind.mean.norm(), speed_margin_mps_) : 1.0;
   int count = 0;
   for (const AgentMessage* m : in.partners) count += m != nullptr;
   usePartners(count);

@@ -24,6 +24,8 @@ class NmpcLaw : public GuidanceLaw {
   guidance::NmpcController controller_;
   guidance::ControlSequence plan_;
   guidance::NmpcProblem problem_;
+  double speed_margin_mps_;  // the aircraft's vmax: how far the airspeed may leave v0
+  bool phase_relief_;
   std::vector<guidance::PartnerPrediction> spare_;
 };
 

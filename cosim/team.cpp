@@ -32,6 +32,7 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
   c.wind_estimate_tau_s = s.wind.estimate_tau_s;
   c.wind_compensation = s.wind.compensation;
   c.altitude_m = s.uav.altitude_m;
+  c.wind_phase_relief = s.wind.phase_relief;
   // Dryden's scale length depends on the altitude only, so the aircraft knows how fast a gust
   // decorrelates whatever the turbulence's severity (Taylor's frozen field at v0).
   c.gust_decay =

@@ -172,6 +172,9 @@ struct WindSection {
   // fly as in still air (the paper), to measure what the compensation is worth.
   bool compensation = true;
   double estimate_tau_s = 10;  // averaging time of each aircraft's wind estimate, s
+  // The NMPC's phase weight gives way when the wind eats the airspeed margin (NmpcProblem::
+  // phase_weight_scale): the antipodal spacing then cannot be held without leaving the circle.
+  bool phase_relief = true;
 
   static const std::vector<options::Key<WindSection>>& keys() {
     using S = WindSection;
@@ -187,6 +190,9 @@ struct WindSection {
          "still air)"},
         {"estimate_tau_s", &S::estimate_tau_s, options::leftOpen(0, 3600),
          "averaging time of each aircraft's wind estimate (ground minus air velocity), s"},
+        {"phase_relief", &S::phase_relief,
+         "the NMPC's phase weight gives way as the wind estimate eats the airspeed margin "
+         "(false: fixed weights)"},
     };
     return k;
   }

@@ -73,7 +73,7 @@ double NmpcObjective::positionTerms(const NmpcProblem& problem, int k, Eigen::Ve
                                     Eigen::Matrix2d* curvature) const {
   const bool terminal = k == horizon_;
   const double w_r = terminal ? options_.pr : options_.qr;
-  const double w_d = terminal ? options_.pd : options_.qd;
+  const double w_d = (terminal ? options_.pd : options_.qd) * problem.phase_weight_scale;
   const double rd2 = options_.rd * options_.rd;
   PositionAccumulator acc{gradient, curvature};
 

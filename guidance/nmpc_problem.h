@@ -30,6 +30,8 @@ struct NmpcProblem {
   Eigen::Vector2d wind = Eigen::Vector2d::Zero();
   Eigen::Vector2d gust = Eigen::Vector2d::Zero();
   double gust_decay = 0.0;
+  // Multiplies the phase weights (pd, qd) of this solve: 1 is the options' weights.
+  double phase_weight_scale = 1.0;
 };
 
 }  // namespace standoff::guidance

@@ -29,4 +29,15 @@ inline Eigen::Vector2d steadyWind(double speed_mps, double from_deg) {
   return -speed_mps * Eigen::Vector2d(std::sin(from), std::cos(from));
 }
 
+// How much of the NMPC's phase weight stays in a wind of `wind_mps` (wind.phase_relief). Holding
+// the circle takes airspeeds up to |w| away from v0 on top of what the car's motion takes; once
+// the wind uses more than half of the margin `speed_margin_mps` (the aircraft's vmax), the
+// antipodal spacing can no longer be flown without leaving the circle, and the phase weight
+// gives way linearly, down to a fifth when the wind takes the whole margin. 1 in still air.
+inline double phaseReliefScale(double wind_mps, double speed_margin_mps) {
+  if (!(wind_mps > 0) || !(speed_margin_mps > 0)) return 1.0;
+  const double scale = 2.0 * (speed_margin_mps - wind_mps) / speed_margin_mps;
+  return scale > 1.0 ? 1.0 : scale < 0.2 ? 0.2 : scale;
+}
+
 }  // namespace standoff::guidance

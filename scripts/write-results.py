@@ -254,6 +254,24 @@ def wind_section(b, cmd):
         w("|" + "---|" * len(head))
         L.extend(rows)
         w("")
+    relief = []
+    for net in ("bundled", "spider"):
+        fixed_path = os.path.join(b, f"wind-{net}-no-relief", "report.json")
+        relieved_path = os.path.join(b, f"wind-{net}", "report.json")
+        if not (os.path.exists(fixed_path) and os.path.exists(relieved_path)):
+            continue
+        fixed, relieved = load(fixed_path), load(relieved_path)
+        relief.append(
+            f"{net}: standoff {fmt(mean_of(fixed, 'mean_standoff_error_m', 'nmpc'))} -> "
+            f"{fmt(mean_of(relieved, 'mean_standoff_error_m', 'nmpc'))} m, phase "
+            f"{fmt(mean_of(fixed, 'mean_phase_error_deg', 'nmpc'))} -> "
+            f"{fmt(mean_of(relieved, 'mean_phase_error_deg', 'nmpc'))} deg")
+    if relief:
+        w("`wind.phase_relief` (the default) lets the NMPC's phase weight give way when the wind "
+          "eats more than half the airspeed margin; against fixed weights "
+          "(`wind.phase_relief=false`) in 8 m/s with moderate turbulence: " + "; ".join(relief) +
+          ".")
+        w("")
     envelope = []
     for net in ("bundled", "spider"):
         calm_path = os.path.join(b, f"envelope-{net}-calm", "report.json")

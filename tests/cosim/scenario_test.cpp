@@ -104,6 +104,7 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"wind.turbulence", "moderate"},
       {"wind.compensation", "false"},
       {"wind.estimate_tau_s", "20"},
+      {"wind.phase_relief", "false"},
       {"standoff.rd", "450"},
       {"standoff.rc", "25"},
       {"nmpc.horizon", "8"},

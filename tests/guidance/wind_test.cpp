@@ -3,6 +3,7 @@
 #include "guidance/wind.h"
 
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include "guidance/prediction_model.h"
 #include "guidance/uav_model.h"
 #include "guidance/wind_estimator.h"
+#include "tests/guidance/random_problems.h"
 
 namespace standoff::guidance {
 namespace {
@@ -138,6 +140,32 @@ TEST(WindTest, RolloutFliesTheGustOfNowDecayingTowardsTheMean) {
   }
   EXPECT_NEAR((knowledge.ahead(0) - knowledge.now()).norm(), 0.0, 1e-15);
   EXPECT_NEAR((knowledge.ahead(200) - c.problem.wind).norm(), 0.0, 1e-8);
+}
+
+TEST(WindTest, PhaseReliefStartsAtHalfTheMarginAndStopsAtAFifth) {
+  EXPECT_EQ(phaseReliefScale(0.0, 10.0), 1.0);
+  EXPECT_EQ(phaseReliefScale(4.0, 10.0), 1.0);  // below half the margin: the options' weight
+  EXPECT_EQ(phaseReliefScale(5.0, 10.0), 1.0);
+  EXPECT_NEAR(phaseReliefScale(8.0, 10.0), 0.4, 1e-12);
+  EXPECT_NEAR(phaseReliefScale(9.0, 10.0), 0.2, 1e-12);
+  EXPECT_EQ(phaseReliefScale(12.0, 10.0), 0.2);
+}
+
+TEST(WindTest, PhaseWeightScaleMultipliesOnlyThePhaseTerms) {
+  // J(scale) = J(without phase) + scale x (J(1) - J(without phase)), on random problems.
+  NmpcOptions options;
+  std::mt19937 rng(5);
+  NmpcObjective objective(options);
+  for (int i = 0; i < 20; ++i) {
+    RandomProblem rp = makeRandomProblem(options, RandomProblemKind::PenaltiesActive, 3, rng);
+    const double full = objective.cost(rp.problem, rp.controls);
+    rp.problem.phase_weight_scale = 0.0;
+    const double none = objective.cost(rp.problem, rp.controls);
+    rp.problem.phase_weight_scale = 0.4;
+    const double part = objective.cost(rp.problem, rp.controls);
+    EXPECT_NEAR(part, none + 0.4 * (full - none), 1e-9 * std::max(1.0, std::abs(full)));
+    EXPECT_GT(full, none);
+  }
 }
 
 }  // namespace
