@@ -6,6 +6,7 @@ control:
 tracking:
   model: road  # singer: the paper's EKF on the Singer model; road: road-constrained IMM on the network's lanes (needs a network; singer without one)
   prediction: "road"  # the road tracker's prediction of the car (guidance, prediction metrics): road: along the lanes through junctions; singer: the Singer model from the road-constrained estimate
+  fold_back_m: 0  # a road hypothesis put this far before its lane's start goes back onto the lane it came from, m (0: never)
 target_model:
   alpha: 0.6  # Singer correlation, 1/s
   sigma_a: 0.66  # Singer acceleration sigma, m/s^2

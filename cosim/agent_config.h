@@ -34,6 +34,7 @@ struct AgentConfig {
   // Its fixed-time traffic lights (tracking.signals); null when none is known.
   std::shared_ptr<const tracking::RoadSignals> road_signals;
   bool predict_along_road = true;  // the road tracker's prediction (tracking.prediction)
+  double fold_back_m = 0;          // tracking.fold_back_m
   int id = 0;  // slot number; slots are numbered counter-clockwise round the circle
   int team_size = 2;
   int timeout_steps = 6;  // a partner silent for more control steps is taken as lost
@@ -51,7 +52,7 @@ struct AgentConfig {
   // Per control step, how much of a gust is still there (exp(-Ts v0 / L_u) at uav.altitude_m).
   double gust_decay = 0.0;
   bool wind_phase_relief = true;  // wind.phase_relief
-  double altitude_m = 150.0;  // the aircraft's altitude, for the line of sight to the car
+  double altitude_m = 150.0;      // the aircraft's altitude, for the line of sight to the car
 
   // The control period. It has no field of its own: agentConfig() sets every module's period
   // (the EKF's, the NMPC's) from the scenario's one control.Ts.

@@ -62,6 +62,12 @@ struct TrackingSection {
   // true: the road prediction knows the fixed-time traffic lights' programs as SUMO runs them
   // (tracking/road_signals.h): a car waits at red, a stopped one pulls away at green.
   bool signals = true;
+  // The road tracker moves a hypothesis the returns put this far before its lane's start back
+  // onto the lane it came from (0: never). Measured (15 m) in batches of 10 routes x 420 s on
+  // five networks: it fixes a track that stayed in a junction while the car turned away after
+  // an occluded wait (queue grid with occlusion: fused RMSE 7.25 -> 5.90 m, NEES 4.60 -> 2.26),
+  // neutral within +-0.1 m elsewhere; off by default until a synthetic light test agrees.
+  double fold_back_m = 0;
 
   static const std::vector<options::Key<TrackingSection>>& keys() {
     using S = TrackingSection;
@@ -76,6 +82,9 @@ struct TrackingSection {
         {"signals", &S::signals,
          "the road prediction knows the fixed-time traffic lights' programs (a car waits at red "
          "and pulls away at green); false: every junction is passed as if it had no light"},
+        {"fold_back_m", &S::fold_back_m, options::closed(0, 1000),
+         "a road hypothesis the returns put this far before its lane's start goes back onto the "
+         "lane it came from, m (0: never)"},
     };
     return k;
   }

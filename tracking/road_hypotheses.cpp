@@ -123,6 +123,22 @@ void RoadHypotheses::splitAtLaneEnds(const RoadMap& map, double merge_distance_m
   }
 }
 
+void RoadHypotheses::foldBackBeforeLaneStarts(const RoadMap& map, double margin_m,
+                                              double merge_distance_m) {
+  bool folded = false;
+  for (int i = 0; i < count_; ++i) {
+    RoadHypothesis& h = items_[i];
+    const RoadLane& lane = map.lane(h.lane);
+    if (lane.predecessors.size() != 1 || !(h.combined().x(0) < -margin_m)) continue;
+    const int back = lane.predecessors[0];
+    const double length = map.lane(back).length_m;
+    h.lane = back;
+    for (AlongEstimate& e : h.model) e.x(0) += length;
+    folded = true;
+  }
+  if (folded) mergeDuplicates(merge_distance_m);
+}
+
 void RoadHypotheses::mergeDuplicates(double merge_distance_m) {
   for (int i = 0; i < count_; ++i) {
     for (int j = i + 1; j < count_;) {

@@ -36,6 +36,13 @@ class RoadHypotheses {
   void splitAtLaneEnds(const RoadMap& map, double merge_distance_m,
                        double stop_line_probability = 0.0,
                        double turn_sigma_rad = kDefaultTurnSigmaRad);
+  // Moves every hypothesis that the returns have put more than margin_m before the start of
+  // its lane back onto that lane's only predecessor (s + the predecessor's length), then merges
+  // duplicates. A car predicted over a line it had not reached (a queue it waited in while no
+  // look saw it) otherwise stays on the one branch whose backward extension fits the road, and
+  // a turn it then takes has no hypothesis; back on the approach lane it splits again, into
+  // every branch, when it reaches the line.
+  void foldBackBeforeLaneStarts(const RoadMap& map, double margin_m, double merge_distance_m);
   // Keeps the max_count heaviest with weight >= min_weight (relative to the heaviest), and
   // renormalises. Weights must be finite and >= 0.
   void prune(int max_count, double min_weight);

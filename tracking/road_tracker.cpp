@@ -239,6 +239,9 @@ bool RoadTracker::step(const std::optional<Measurement>& z, const Eigen::Vector2
     const double total = logSumExp(joint_road, joint_off);
     road_probability_ = std::isfinite(total) ? std::exp(joint_road - total) : prior_road;
   }
+  if (options_.fold_back_margin_m > 0)
+    hypotheses_.foldBackBeforeLaneStarts(*map_, options_.fold_back_margin_m,
+                                         options_.merge_distance_m);
   hypotheses_.prune(options_.max_hypotheses, options_.min_relative_weight);
   changeLanes();
   if (hypotheses_.empty()) road_probability_ = 0.0;

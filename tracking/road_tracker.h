@@ -112,6 +112,10 @@ struct RoadTrackerOptions {
   // false: predictions are the Singer model's from the fused (road-constrained) estimate, never
   // along the lanes (the scenario's tracking.prediction).
   bool predict_along_road = true;
+  // Hypotheses the returns put more than this before the start of their lane go back onto the
+  // lane they came from (RoadHypotheses::foldBackBeforeLaneStarts); 0: never (the behaviour
+  // before the option existed, and the default until it is measured on more networks).
+  double fold_back_margin_m = 0.0;
 
   // Empty when valid, otherwise a message naming the offending field.
   std::string validate() const;

@@ -105,6 +105,7 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"wind.compensation", "false"},
       {"wind.estimate_tau_s", "20"},
       {"wind.phase_relief", "false"},
+      {"tracking.fold_back_m", "15"},
       {"standoff.rd", "450"},
       {"standoff.rc", "25"},
       {"nmpc.horizon", "8"},

@@ -155,5 +155,33 @@ TEST(RoadHypothesesSet, MergesTwinsAndPrunesTheWeakest) {
   EXPECT_NEAR(set[0].combined().x(0), 100.15, 1e-9);
 }
 
+TEST(RoadHypothesesSet, BranchesPutBeforeTheirStartFoldBackOntoTheApproachAndSplitAgain) {
+  // A car predicted over the line (while no look saw it) that the returns put back in the
+  // queue 30 m before it: its branch hypotheses return to the approach, as one, and split into
+  // every branch again at the line.
+  auto map = test::junctionMap();
+  RoadHypotheses set;
+  RoadHypothesis straight = movingOn(*map, ":j_s", -30, 0.5, 0.7);
+  RoadHypothesis left = movingOn(*map, ":j_l", -30, 0.5, 0.3);
+  set.add(straight);
+  set.add(left);
+  set.add(movingOn(*map, "east", 50, 10, 0.01));  // well on its lane: stays
+  set.foldBackBeforeLaneStarts(*map, 15.0, 1.0);
+  ASSERT_EQ(set.size(), 2);
+  const int in = map->findLane("in");
+  int on_approach = -1;
+  for (int i = 0; i < set.size(); ++i)
+    if (set[i].lane == in) on_approach = i;
+  ASSERT_GE(on_approach, 0);
+  EXPECT_NEAR(set[on_approach].combined().x(0), 600 - 30, 1e-9);
+  EXPECT_NEAR(set[on_approach].weight, 1.0, 1e-12);  // the twins merged, weights added
+  // A few metres before the start is the filter's noise: no fold.
+  RoadHypotheses near;
+  near.add(movingOn(*map, ":j_l", -5, 8, 1.0));
+  near.foldBackBeforeLaneStarts(*map, 15.0, 1.0);
+  ASSERT_EQ(near.size(), 1);
+  EXPECT_EQ(near[0].lane, map->findLane(":j_l"));
+}
+
 }  // namespace
 }  // namespace standoff::tracking
