@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -13,6 +14,7 @@
 #include "sumo_net/file_bytes.h"
 #include "sumo_net/osm_import.h"
 #include "sumo_net/shape_text.h"
+#include "tracking/road_index.h"
 
 namespace standoff::sumo_net {
 namespace {
@@ -137,17 +139,21 @@ std::string convertOsmBuildings(const std::string& osm_path, const std::string& 
 
 std::vector<tracking::Building> generateBlocks(const RoadNetwork& network, uint64_t seed,
                                                const BlockOptions& options) {
-  // Every lane's centre line, with the clearance it needs (half its width plus the margin).
-  struct Segment {
-    Eigen::Vector2d a, b;
-    double clearance;
-  };
-  std::vector<Segment> segments;
+  // Every lane's centre line, with the clearance it needs (half its width plus the margin), in
+  // tracking's segment grid: a candidate tests only the segments near it, so a city of 10,000+
+  // edges gets its blocks in well under a second instead of testing every pair.
+  std::vector<tracking::RoadIndex::Segment> segments;
+  std::vector<double> clearance;
+  double widest = 0;
   for (const Edge& e : network.edges)
     for (const Lane& lane : e.lanes)
-      for (size_t i = 1; i < lane.shape.size(); ++i)
-        segments.push_back(
-            {lane.shape[i - 1], lane.shape[i], 0.5 * lane.width_m + options.clearance_m});
+      for (size_t i = 1; i < lane.shape.size(); ++i) {
+        const auto index = static_cast<std::int32_t>(segments.size());
+        segments.push_back({lane.shape[i - 1], lane.shape[i], {index, 0}});
+        clearance.push_back(0.5 * lane.width_m + options.clearance_m);
+        widest = std::max(widest, clearance.back());
+      }
+  const tracking::RoadIndex index(segments, 0.0);
   std::vector<tracking::Building> blocks;
   std::mt19937_64 engine(seed);
   std::uniform_real_distribution<double> height(options.min_height_m, options.max_height_m);
@@ -158,11 +164,12 @@ std::vector<tracking::Building> generateBlocks(const RoadNetwork& network, uint6
     for (double x = box[0] + options.pitch_m / 2; x < box[2]; x += options.pitch_m) {
       const Eigen::Vector2d centre(x, y);
       bool clear = true;
-      for (const Segment& s : segments)
-        if (segmentDistance(centre, s.a, s.b) < s.clearance + reach) {
-          clear = false;
-          break;
-        }
+      // A segment closer than its clearance + reach has a point in this square, so its box
+      // touches one of the cells the query visits.
+      index.forEachNear(centre, widest + reach, [&](const tracking::SegmentRef& ref) {
+        const tracking::RoadIndex::Segment& s = segments[ref.lane];
+        if (clear && segmentDistance(centre, s.a, s.b) < clearance[ref.lane] + reach) clear = false;
+      });
       // The draw is made for every grid point, so one block's height does not depend on
       // whether its neighbours fit.
       const double h = height(engine);
