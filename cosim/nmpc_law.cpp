@@ -1,9 +1,9 @@
 #include "cosim/nmpc_law.h"
 
 #include <algorithm>
-
 #include <optional>
 #include <utility>
+
 #include "guidance/wind.h"
 
 namespace standoff::cosim {

@@ -37,8 +37,7 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
   // Dryden's scale length depends on the altitude only, so the aircraft knows how fast a gust
   // decorrelates whatever the turbulence's severity (Taylor's frozen field at v0).
   c.gust_decay =
-      std::exp(-s.control.Ts * s.uav.v0 /
-               guidance::drydenScales(guidance::Turbulence::Light, s.uav.altitude_m).length_u);
+      std::exp(-s.control.Ts * s.uav.v0 / guidance::drydenScaleLengthM(s.uav.altitude_m));
   const double Ts = s.control.Ts;
 
   c.ekf.Ts = Ts;

@@ -25,14 +25,26 @@ double windAt20ft(Turbulence level) {
   return 0.0;
 }
 
+// The altitude in ft, clamped into the low-altitude model, and its 0.177 + 0.000823 h.
+struct LowAltitude {
+  double h_ft, base;
+};
+LowAltitude lowAltitude(double altitude_m) {
+  const double h_ft = std::clamp(altitude_m, kDrydenMinAltitudeM, kDrydenMaxAltitudeM) / kFeet;
+  return {h_ft, 0.177 + 0.000823 * h_ft};
+}
+
 }  // namespace
 
+double drydenScaleLengthM(double altitude_m) {
+  const LowAltitude a = lowAltitude(altitude_m);
+  return a.h_ft / std::pow(a.base, 1.2) * kFeet;
+}
+
 DrydenScales drydenScales(Turbulence level, double altitude_m) {
-  const double h_m = std::clamp(altitude_m, kDrydenMinAltitudeM, kDrydenMaxAltitudeM);
-  const double h_ft = h_m / kFeet;
-  const double base = 0.177 + 0.000823 * h_ft;
+  const double base = lowAltitude(altitude_m).base;
   DrydenScales s;
-  s.length_u = s.length_v = h_ft / std::pow(base, 1.2) * kFeet;
+  s.length_u = s.length_v = drydenScaleLengthM(altitude_m);
   const double sigma_w = 0.1 * windAt20ft(level);
   s.sigma_u = s.sigma_v = sigma_w / std::pow(base, 0.4);
   return s;

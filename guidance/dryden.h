@@ -30,6 +30,9 @@ struct DrydenScales {
 // sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4, W20 = 15 / 30 / 45 kt. The altitude
 // is clamped into [kDrydenMinAltitudeM, kDrydenMaxAltitudeM]; Turbulence::None gives zero sigmas.
 DrydenScales drydenScales(Turbulence level, double altitude_m);
+// L_u = L_v at the altitude (clamped as above), m: the scale length depends on the altitude
+// alone, not on the severity.
+double drydenScaleLengthM(double altitude_m);
 
 // Dryden's one-sided power spectral densities, (m/s)^2 per rad/s, of the gusts met at airspeed
 // V (Taylor's frozen field: time frequency omega = V x spatial frequency); each integrates to
