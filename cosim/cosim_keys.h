@@ -68,6 +68,13 @@ struct TrackingSection {
   // an occluded wait (queue grid with occlusion: fused RMSE 7.25 -> 5.90 m, NEES 4.60 -> 2.26),
   // neutral within +-0.1 m elsewhere; off by default until a synthetic light test agrees.
   double fold_back_m = 0;
+  // The weight of the network's fastest routes in the road tracker's junction prior
+  // (tracking/route_turns.h); 0: the heading-change prior alone (the behaviour before the key).
+  // Measured in batches of 10 routes x 420 s on five networks (docs/contract.md), 0 / 0.5 /
+  // 0.8 / 0.95: the 8 s prediction falls with the weight on every network (bundled 31.3 / 29.6
+  // / 28.5 / 28.3 m); 0.95 is worse than 0.8 on the irregular town, and the heading share keeps
+  // the branches a car whose route ends may take.
+  double route_turns = 0.8;
 
   static const std::vector<options::Key<TrackingSection>>& keys() {
     using S = TrackingSection;
@@ -85,6 +92,9 @@ struct TrackingSection {
         {"fold_back_m", &S::fold_back_m, options::closed(0, 1000),
          "a road hypothesis the returns put this far before its lane's start goes back onto the "
          "lane it came from, m (0: never)"},
+        {"route_turns", &S::route_turns, options::closed(0, 1),
+         "the weight of the network's fastest routes in the road tracker's prior of which way "
+         "a car leaves a junction (0: by the heading change alone)"},
     };
     return k;
   }

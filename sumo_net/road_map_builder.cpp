@@ -39,8 +39,10 @@ tracking::RoadMap buildRoadMap(const RoadNetwork& net) {
 
   std::unordered_map<std::string, int> lane_index;
   std::vector<tracking::RoadLane> lanes;
+  int road_count = 0;
   for (const Edge& edge : net.edges) {
     if (!drivable(edge)) continue;
+    ++road_count;
     const std::string junction = edge.internal ? junctionOfInternal(edge.id) : edge.to_junction;
     const auto found = junction_index.find(junction);
     for (const Lane& lane : edge.lanes) {
@@ -54,6 +56,7 @@ tracking::RoadMap buildRoadMap(const RoadNetwork& net) {
       road.width_m = lane.width_m;
       road.internal = edge.internal;
       road.end_junction = found != junction_index.end() ? found->second : -1;
+      road.road = road_count - 1;
       lane_index.emplace(lane.id, static_cast<int>(lanes.size()));
       lanes.push_back(std::move(road));
     }

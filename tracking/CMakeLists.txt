@@ -13,6 +13,7 @@ add_library(tracking STATIC
   road_signals.cpp
   road_prediction.cpp
   turn_prior.cpp
+  route_turns.cpp
   road_tracker.cpp
   line_of_sight.cpp
 )

@@ -22,6 +22,13 @@ struct RoadLane {
   bool internal = false;        // a junction's internal lane
   int end_junction = -1;        // index into the junctions the lane ends at, or -1
   std::vector<int> successors;  // lane indices
+  // The road (a SUMO edge) the lane is one of: lanes of one road run side by side and a car
+  // changes between them; -1 when unknown (the lane is a road of its own).
+  int road = -1;
+  // The share of the cars at the lane's end that leave by each successor (same order, summing
+  // to 1), e.g. from the network's fastest routes (route_turns.h); empty when unknown, and the
+  // heading-change prior of turn_prior.h decides.
+  std::vector<double> turn_share;
 
   // Filled by RoadMap: arc[i] = distance along the lane to points[i]; length_m = arc.back();
   // the lanes whose successors include this one.

@@ -20,7 +20,13 @@ int likelySuccessor(const RoadMap& map, const RoadHypotheses& hypotheses, int la
     if (w > best_weight) best = next, best_weight = w;
   }
   if (best >= 0) return best;
-  return straightestSuccessor(map, lane, static_cast<int>(from.successors.size()));
+  // No hypothesis past the split yet: the prior's heaviest.
+  int next[kMaxTurnSuccessors];
+  double weight[kMaxTurnSuccessors];
+  const int n = turnPrior(map, lane, kDefaultTurnSigmaRad, kMaxTurnSuccessors, next, weight);
+  for (int i = 0; i < n; ++i)
+    if (i == 0 || weight[i] > best_weight) best = next[i], best_weight = weight[i];
+  return best;
 }
 
 int successorWeights(const RoadMap& map, const RoadHypotheses& hypotheses, int lane,

@@ -50,7 +50,8 @@ struct RoadPredictionOptions {
 };
 
 // The successor a car at the end of `lane` most likely takes: the one the hypotheses already
-// weigh most (after a split), otherwise the one with the least heading change. -1 at a dead end.
+// weigh most (after a split), otherwise the turn prior's heaviest (turn_prior.h). -1 at a dead
+// end.
 int likelySuccessor(const RoadMap& map, const RoadHypotheses& hypotheses, int lane);
 
 // The successors of `lane` (at most max) with their probabilities: the hypotheses' weights

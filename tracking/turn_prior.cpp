@@ -43,6 +43,22 @@ int straightestSuccessor(const RoadMap& map, int lane, int max) {
 int turnPrior(const RoadMap& map, int lane, double turn_sigma_rad, int max, int* next,
               double* weight) {
   const RoadLane& from = map.lane(lane);
+  if (from.turn_share.empty())
+    return headingTurnPrior(map, lane, turn_sigma_rad, max, next, weight);
+  const int n = std::min<int>(max, static_cast<int>(from.successors.size()));
+  double total = 0;
+  for (int i = 0; i < n; ++i) {
+    next[i] = from.successors[i];
+    weight[i] = from.turn_share[i];
+    total += weight[i];
+  }
+  for (int i = 0; i < n; ++i) weight[i] = total > 0 ? weight[i] / total : 1.0 / n;
+  return n;
+}
+
+int headingTurnPrior(const RoadMap& map, int lane, double turn_sigma_rad, int max, int* next,
+                     double* weight) {
+  const RoadLane& from = map.lane(lane);
   const int n = std::min<int>(max, static_cast<int>(from.successors.size()));
   double total = 0;
   for (int i = 0; i < n; ++i) {

@@ -28,12 +28,18 @@ inline constexpr int kMaxTurnSuccessors = 8;
 double turnAngle(const RoadMap& map, int from, int next);
 
 // Of the first min(max, successors) successors of `lane`, the one the least heading change
-// leads to (the prior's heaviest, whatever its width); -1 at a dead end.
+// leads to (the heading prior's heaviest, whatever its width); -1 at a dead end.
 int straightestSuccessor(const RoadMap& map, int lane, int max);
 
 // Writes the first min(max, successors) successors of `lane` and their prior probabilities
-// (summing to 1); returns the count (0 at a dead end). Allocates nothing.
+// (summing to 1): the lane's turn shares when the map has them (RoadLane::turn_share, e.g. from
+// the fastest routes of route_turns.h), otherwise the heading-change prior below. Returns the
+// count (0 at a dead end). Allocates nothing.
 int turnPrior(const RoadMap& map, int lane, double turn_sigma_rad, int max, int* next,
               double* weight);
+
+// The heading-change prior alone, whatever shares the map has.
+int headingTurnPrior(const RoadMap& map, int lane, double turn_sigma_rad, int max, int* next,
+                     double* weight);
 
 }  // namespace standoff::tracking

@@ -106,6 +106,7 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"wind.estimate_tau_s", "20"},
       {"wind.phase_relief", "false"},
       {"tracking.fold_back_m", "15"},
+      {"tracking.route_turns", "0.3"},
       {"standoff.rd", "450"},
       {"standoff.rc", "25"},
       {"nmpc.horizon", "8"},

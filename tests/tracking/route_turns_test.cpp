@@ -1,0 +1,212 @@
+// Turn shares from the fastest routes, on networks small enough to count every route by hand.
+#include "tracking/route_turns.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "tracking/road_hypotheses.h"
+#include "tracking/road_prediction.h"
+#include "tracking/road_scenarios.h"
+
+namespace standoff::tracking {
+namespace {
+
+using test::makeLane;
+
+// A corridor "a" -> "b" -> "c" along x, and at the end of "a" a right turn into the dead-end
+// spur "d". From a the fastest routes go to b, c (both through b) and d: 2 of 3 go straight on.
+std::shared_ptr<const RoadMap> corridorWithSpur() {
+  return test::buildMap({makeLane("a", {{0, 0}, {200, 0}}),              // 0
+                         makeLane(":a_s", {{200, 0}, {210, 0}}, true),   // 1
+                         makeLane(":a_r", {{200, 0}, {205, -5}}, true),  // 2
+                         makeLane("b", {{210, 0}, {410, 0}}),            // 3
+                         makeLane("d", {{205, -5}, {205, -205}}),        // 4
+                         makeLane(":b_s", {{410, 0}, {420, 0}}, true),   // 5
+                         makeLane("c", {{420, 0}, {620, 0}})},           // 6
+                        {{0, 1}, {0, 2}, {1, 3}, {2, 4}, {3, 5}, {5, 6}});
+}
+
+// From "s" two ways to "t": over "l" (left) or "r" (right), l_extra metres longer on the left.
+std::shared_ptr<const RoadMap> diamond(double l_extra) {
+  return test::buildMap({makeLane("s", {{0, 0}, {100, 0}}),                                 // 0
+                         makeLane(":s_l", {{100, 0}, {105, 5}}, true),                      // 1
+                         makeLane(":s_r", {{100, 0}, {105, -5}}, true),                     // 2
+                         makeLane("l", {{105, 5}, {205 + l_extra, 5}}),                     // 3
+                         makeLane("r", {{105, -5}, {205, -5}}),                             // 4
+                         makeLane(":l_t", {{205 + l_extra, 5}, {210 + l_extra, 0}}, true),  // 5
+                         makeLane(":r_t", {{205, -5}, {210 + l_extra, 0}}, true),           // 6
+                         makeLane("t", {{210 + l_extra, 0}, {400, 0}})},                    // 7
+                        {{0, 1}, {0, 2}, {1, 3}, {2, 4}, {3, 5}, {4, 6}, {5, 7}, {6, 7}});
+}
+
+TEST(RouteTurns, CountsTheFastestRoutesThroughEachBranchPerOrigin) {
+  auto map = corridorWithSpur();
+  const auto flows = routeFlows(*map, RouteTurnOptions{});
+  // Four roads, every one an origin: from a, 2 routes via b and 1 into d; nothing else reaches
+  // a's end. Per origin: 2 / 4 and 1 / 4.
+  ASSERT_EQ(flows[0].size(), 2u);
+  EXPECT_NEAR(flows[0][0], 0.5, 1e-12);
+  EXPECT_NEAR(flows[0][1], 0.25, 1e-12);
+  // b: the one route a -> c and the one b -> c: 2 / 4.
+  ASSERT_EQ(flows[3].size(), 1u);
+  EXPECT_NEAR(flows[3][0], 0.5, 1e-12);
+  EXPECT_TRUE(flows[1].empty());  // internal lanes carry no flow of their own
+  EXPECT_TRUE(flows[6].empty());  // a dead end has no successor
+}
+
+TEST(RouteTurns, EquallyFastRoutesShareTheirCount) {
+  auto tie = routeFlows(*diamond(0.0), RouteTurnOptions{});
+  // From s: l and r one route each, t by both halves; 1.5 each way, over 4 origins.
+  EXPECT_NEAR(tie[0][0], 1.5 / 4, 1e-12);
+  EXPECT_NEAR(tie[0][1], 1.5 / 4, 1e-12);
+  // One metre longer on the left: t goes right only.
+  auto longer = routeFlows(*diamond(1.0), RouteTurnOptions{});
+  EXPECT_NEAR(longer[0][0], 1.0 / 4, 1e-12);
+  EXPECT_NEAR(longer[0][1], 2.0 / 4, 1e-12);
+}
+
+TEST(RouteTurns, SharesBlendTheRoutesWithTheHeadingPriorByHowManyRoutesPass) {
+  auto map = corridorWithSpur();
+  RouteTurnOptions options;
+  options.route_weight = 0.8;
+  options.pseudo_flow = 1.0;
+  const RoadMap shared = withRouteTurnShares(*map, options);
+  int next[8];
+  double heading[8];
+  ASSERT_EQ(headingTurnPrior(*map, 0, options.heading_sigma_rad, 8, next, heading), 2);
+  // F = 0.75 routes per origin leave a: trust = 0.8 * 0.75 / 1.75.
+  const double trust = 0.8 * 0.75 / 1.75;
+  const std::vector<double>& share = shared.lane(0).turn_share;
+  ASSERT_EQ(share.size(), 2u);
+  EXPECT_NEAR(share[0], trust * 2.0 / 3.0 + (1 - trust) * heading[0], 1e-12);
+  EXPECT_NEAR(share[1], trust * 1.0 / 3.0 + (1 - trust) * heading[1], 1e-12);
+  EXPECT_NEAR(share[0] + share[1], 1.0, 1e-12);
+  // The turn prior now reads the shares, in the filter's split and in the prediction.
+  double weight[8];
+  ASSERT_EQ(turnPrior(shared, 0, options.heading_sigma_rad, 8, next, weight), 2);
+  EXPECT_NEAR(weight[0], share[0], 1e-12);
+  EXPECT_NEAR(weight[1], share[1], 1e-12);
+  // Nothing else about the map changes.
+  EXPECT_EQ(shared.laneCount(), map->laneCount());
+  EXPECT_DOUBLE_EQ(shared.lane(4).length_m, map->lane(4).length_m);
+  EXPECT_TRUE(shared.lane(1).turn_share.empty());
+}
+
+TEST(RouteTurns, AZeroWeightLeavesTheHeadingPriorAlone) {
+  auto map = corridorWithSpur();
+  RouteTurnOptions options;
+  options.route_weight = 0;
+  const RoadMap same = withRouteTurnShares(*map, options);
+  for (const RoadLane& lane : same.lanes()) EXPECT_TRUE(lane.turn_share.empty()) << lane.id;
+}
+
+TEST(RouteTurns, LanesOfOneRoadPoolTheirRoutes) {
+  // Two side-by-side lanes of road 7 into the junction of corridorWithSpur's a; the left one goes
+  // straight only, the right one straight or right. Straight-on routes count once for the road.
+  std::vector<RoadLane> lanes = {makeLane("a_0", {{0, 0}, {200, 0}}),             // 0
+                                 makeLane("a_1", {{0, 3.2}, {200, 3.2}}),         // 1
+                                 makeLane(":a_s", {{200, 3.2}, {210, 0}}, true),  // 2
+                                 makeLane(":a_r", {{200, 0}, {205, -5}}, true),   // 3
+                                 makeLane("b", {{210, 0}, {410, 0}}),             // 4
+                                 makeLane("d", {{205, -5}, {205, -205}})};        // 5
+  lanes[0].road = lanes[1].road = 7;
+  auto map = test::buildMap(std::move(lanes), {{0, 3}, {1, 2}, {2, 4}, {3, 5}});
+  const auto flows = routeFlows(*map, RouteTurnOptions{});
+  // Three roads (a, b, d): from a one route each to b and d.
+  EXPECT_NEAR(flows[0][0], 1.0 / 3, 1e-12);
+  EXPECT_NEAR(flows[1][0], 1.0 / 3, 1e-12);
+}
+
+TEST(RouteTurns, ABigNetworkCountsFromASampleOfOrigins) {
+  // A 30 x 30 grid of one-way roads east and north: 1800 roads, more than the budget allows.
+  std::vector<RoadLane> lanes;
+  const int n = 30;
+  const double step = 100;
+  auto id = [](const char* kind, int i, int j) {
+    return std::string(kind) + std::to_string(i) + "_" + std::to_string(j);
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      lanes.push_back(
+          makeLane(id("e", i, j), {{i * step + 5, j * step}, {(i + 1) * step - 5, j * step}}));
+      lanes.push_back(
+          makeLane(id("n", i, j), {{i * step, j * step + 5}, {i * step, (j + 1) * step - 5}}));
+    }
+  // The east road (i, j) ends at node (i+1, j): on to east (i+1, j) or north (i+1, j); the
+  // north road (i, j) ends at node (i, j+1): on to north (i, j+1) or east (i, j+1).
+  std::vector<std::pair<int, int>> links;
+  auto east = [&](int i, int j) { return 2 * (i * n + j); };
+  auto north = [&](int i, int j) { return 2 * (i * n + j) + 1; };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      if (i + 1 < n) {
+        const Eigen::Vector2d at((i + 1) * step, j * step);
+        lanes.push_back(makeLane(id(":es", i, j),
+                                 {at + Eigen::Vector2d(-5, 0), at + Eigen::Vector2d(5, 0)}, true));
+        links.push_back({east(i, j), static_cast<int>(lanes.size()) - 1});
+        links.push_back({static_cast<int>(lanes.size()) - 1, east(i + 1, j)});
+        lanes.push_back(makeLane(id(":en", i, j),
+                                 {at + Eigen::Vector2d(-5, 0), at + Eigen::Vector2d(0, 5)}, true));
+        links.push_back({east(i, j), static_cast<int>(lanes.size()) - 1});
+        links.push_back({static_cast<int>(lanes.size()) - 1, north(i + 1, j)});
+      }
+      if (j + 1 < n) {
+        const Eigen::Vector2d at(i * step, (j + 1) * step);
+        lanes.push_back(makeLane(id(":nn", i, j),
+                                 {at + Eigen::Vector2d(0, -5), at + Eigen::Vector2d(0, 5)}, true));
+        links.push_back({north(i, j), static_cast<int>(lanes.size()) - 1});
+        links.push_back({static_cast<int>(lanes.size()) - 1, north(i, j + 1)});
+        lanes.push_back(makeLane(id(":ne", i, j),
+                                 {at + Eigen::Vector2d(0, -5), at + Eigen::Vector2d(5, 0)}, true));
+        links.push_back({north(i, j), static_cast<int>(lanes.size()) - 1});
+        links.push_back({static_cast<int>(lanes.size()) - 1, east(i, j + 1)});
+      }
+    }
+  auto map = test::buildMap(std::move(lanes), links);
+  RouteTurnOptions options;
+  options.work_budget = 1e6;  // 1800 roads: 555 origins
+  const RoadMap shared = withRouteTurnShares(*map, options);
+  // Every east road with both branches has shares that sum to one, and near the grid's north
+  // edge (few roads above) the routes keep going east more than the symmetric heading prior says.
+  const RoadLane& high = shared.lane(east(5, n - 2));
+  ASSERT_EQ(high.turn_share.size(), 2u);
+  EXPECT_NEAR(high.turn_share[0] + high.turn_share[1], 1.0, 1e-12);
+  EXPECT_GT(high.turn_share[0], high.turn_share[1]);
+  // The sample's shares are near those from every origin on a road many routes use.
+  options.work_budget = 1e9;
+  const RoadMap exact = withRouteTurnShares(*map, options);
+  for (const auto& [i, j] : {std::pair{10, 10}, std::pair{5, 20}, std::pair{20, 5}}) {
+    const RoadLane& sampled = shared.lane(east(i, j));
+    const RoadLane& every = exact.lane(east(i, j));
+    ASSERT_EQ(every.turn_share.size(), 2u);
+    EXPECT_NEAR(sampled.turn_share[0], every.turn_share[0], 0.05) << i << ", " << j;
+  }
+}
+
+TEST(RouteTurns, InvalidOptionsAreRefusedByName) {
+  auto map = corridorWithSpur();
+  RouteTurnOptions bad;
+  bad.route_weight = 1.5;
+  EXPECT_THROW(withRouteTurnShares(*map, bad), std::invalid_argument);
+  bad = RouteTurnOptions{};
+  bad.pseudo_flow = 0;
+  EXPECT_NE(bad.validate().find("pseudo_flow"), std::string::npos);
+}
+
+TEST(RoadMapTurnShares, AreCheckedWhenTheMapIsBuilt) {
+  auto lanes = corridorWithSpur()->lanes();
+  auto with = [&](std::vector<double> share) {
+    auto copy = lanes;
+    copy[0].turn_share = std::move(share);
+    return RoadMap(std::move(copy), {});
+  };
+  EXPECT_NO_THROW(with({0.7, 0.3}));
+  EXPECT_THROW(with({1.0}), std::invalid_argument);        // one per successor
+  EXPECT_THROW(with({1.2, -0.2}), std::invalid_argument);  // >= 0
+  EXPECT_THROW(with({0.5, 0.4}), std::invalid_argument);   // sum 1
+}
+
+}  // namespace
+}  // namespace standoff::tracking

@@ -1,0 +1,223 @@
+#include "tracking/route_turns.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+namespace standoff::tracking {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Junction paths are a few internal lanes long; the bound guards against a malformed cycle.
+constexpr int kMaxInternalChain = 16;
+// Routes whose times differ by less than this [s] (a centimetre at city speeds) are equally
+// fast: a regular grid has many, and a router's choice among them is arbitrary.
+constexpr double kTieSeconds = 1e-3;
+
+double travelTime(const RoadLane& lane) { return lane.length_m / lane.speed_limit_mps; }
+
+// The roads as a graph: a node per road (the lanes sharing RoadLane::road, or a lane with
+// road -1 alone), an arc per road-to-road link through a junction.
+struct RoadGraph {
+  std::vector<int> node_of_lane;  // -1 for internal lanes
+  int nodes = 0;
+  struct Arc {
+    int to;
+    double seconds;  // the junction's path and the whole next road
+  };
+  std::vector<std::vector<Arc>> out;
+  // Per lane and successor: the node the successor's path reaches (-1: none).
+  std::vector<std::vector<int>> exit_node;
+
+  int arcTo(int from, int to) const {
+    for (std::size_t a = 0; a < out[from].size(); ++a)
+      if (out[from][a].to == to) return static_cast<int>(a);
+    return -1;
+  }
+};
+
+// The first normal lane the path through successor `next` reaches, and the time spent on the
+// internal lanes on the way; -1 when the path branches again or ends inside the junction.
+std::pair<int, double> exitOf(const RoadMap& map, int next) {
+  double seconds = 0;
+  int lane = next;
+  for (int k = 0; k < kMaxInternalChain; ++k) {
+    const RoadLane& l = map.lane(lane);
+    if (!l.internal) return {lane, seconds};
+    seconds += travelTime(l);
+    if (l.successors.size() != 1) break;
+    lane = l.successors.front();
+  }
+  return {-1, 0};
+}
+
+RoadGraph buildGraph(const RoadMap& map) {
+  RoadGraph g;
+  g.node_of_lane.assign(map.laneCount(), -1);
+  std::unordered_map<int, int> node_of_road;
+  std::vector<double> seconds;  // the fastest lane of each road
+  for (int i = 0; i < map.laneCount(); ++i) {
+    const RoadLane& lane = map.lane(i);
+    if (lane.internal) continue;
+    int node = -1;
+    if (lane.road >= 0) {
+      const auto found = node_of_road.find(lane.road);
+      if (found != node_of_road.end()) node = found->second;
+    }
+    if (node < 0) {
+      node = g.nodes++;
+      seconds.push_back(kInf);
+      if (lane.road >= 0) node_of_road.emplace(lane.road, node);
+    }
+    g.node_of_lane[i] = node;
+    seconds[node] = std::min(seconds[node], travelTime(lane));
+  }
+  g.out.resize(g.nodes);
+  g.exit_node.resize(map.laneCount());
+  for (int i = 0; i < map.laneCount(); ++i) {
+    const int from = g.node_of_lane[i];
+    if (from < 0) continue;
+    for (int next : map.lane(i).successors) {
+      const auto [exit, junction_s] = exitOf(map, next);
+      const int to = exit >= 0 ? g.node_of_lane[exit] : -1;
+      g.exit_node[i].push_back(to);
+      if (to < 0) continue;
+      const double cost = junction_s + seconds[to];
+      const int a = g.arcTo(from, to);
+      if (a < 0)
+        g.out[from].push_back({to, cost});
+      else
+        g.out[from][a].seconds = std::min(g.out[from][a].seconds, cost);
+    }
+  }
+  return g;
+}
+
+// Brandes' accumulation of the fastest routes from every origin to every other road; flow[u][a]
+// counts the routes through arc a of node u, summed over the origins. Returns the origin count.
+int accumulateFlows(const RoadGraph& g, double work_budget,
+                    std::vector<std::vector<double>>& flow) {
+  const int n = g.nodes;
+  flow.assign(n, {});
+  for (int u = 0; u < n; ++u) flow[u].assign(g.out[u].size(), 0.0);
+  if (n == 0) return 0;
+  const double affordable = work_budget / static_cast<double>(n);
+  const int origins = static_cast<int>(
+      std::min<double>(n, std::max<double>(kMinRouteOrigins, std::floor(affordable))));
+
+  std::vector<double> dist(n), paths(n), dependency(n);
+  std::vector<std::vector<std::pair<int, int>>> preds(n);  // (node, arc index) on fastest routes
+  std::vector<int> settled;
+  settled.reserve(n);
+  std::vector<char> done(n);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  for (int o = 0; o < origins; ++o) {
+    // An even sample of the roads, the same for a network every time.
+    const int origin = static_cast<int>(static_cast<long long>(o) * n / origins);
+    std::fill(dist.begin(), dist.end(), kInf);
+    std::fill(paths.begin(), paths.end(), 0.0);
+    std::fill(dependency.begin(), dependency.end(), 0.0);
+    std::fill(done.begin(), done.end(), 0);
+    for (auto& p : preds) p.clear();
+    settled.clear();
+    dist[origin] = 0;
+    paths[origin] = 1;
+    heap.push({0.0, origin});
+    while (!heap.empty()) {
+      const auto [d, u] = heap.top();
+      heap.pop();
+      if (done[u]) continue;
+      done[u] = 1;
+      settled.push_back(u);
+      for (std::size_t a = 0; a < g.out[u].size(); ++a) {
+        const int v = g.out[u][a].to;
+        if (done[v]) continue;
+        const double through = d + g.out[u][a].seconds;
+        if (through < dist[v] - kTieSeconds) {
+          dist[v] = through;
+          paths[v] = paths[u];
+          preds[v].assign(1, {u, static_cast<int>(a)});
+          heap.push({through, v});
+        } else if (through <= dist[v] + kTieSeconds) {
+          paths[v] += paths[u];
+          preds[v].push_back({u, static_cast<int>(a)});
+        }
+      }
+    }
+    // Every reached road but the origin is one route's destination.
+    for (auto it = settled.rbegin(); it != settled.rend(); ++it) {
+      const int w = *it;
+      for (const auto& [v, a] : preds[w]) {
+        const double share = paths[v] / paths[w] * (1.0 + dependency[w]);
+        flow[v][a] += share;
+        dependency[v] += share;
+      }
+    }
+  }
+  return origins;
+}
+
+}  // namespace
+
+std::string RouteTurnOptions::validate() const {
+  if (!(route_weight >= 0 && route_weight <= 1)) return "route_weight must be in [0, 1]";
+  if (!(pseudo_flow > 0 && std::isfinite(pseudo_flow))) return "pseudo_flow must be finite and > 0";
+  if (!(heading_sigma_rad > 0 && heading_sigma_rad <= 10))
+    return "heading_sigma_rad must be in (0, 10]";
+  if (!(work_budget >= 1 && std::isfinite(work_budget))) return "work_budget must be >= 1";
+  return "";
+}
+
+std::vector<std::vector<double>> routeFlows(const RoadMap& map, const RouteTurnOptions& options) {
+  const RoadGraph g = buildGraph(map);
+  std::vector<std::vector<double>> node_flow;
+  const int origins = accumulateFlows(g, options.work_budget, node_flow);
+  std::vector<std::vector<double>> lane_flow(map.laneCount());
+  for (int i = 0; i < map.laneCount(); ++i) {
+    const int from = g.node_of_lane[i];
+    if (from < 0) continue;
+    const std::vector<int>& exits = g.exit_node[i];
+    lane_flow[i].assign(exits.size(), 0.0);
+    for (std::size_t k = 0; k < exits.size(); ++k) {
+      if (exits[k] < 0) continue;
+      // The lane's successors that lead to the same road share its flow.
+      const double same = static_cast<double>(std::count(exits.begin(), exits.end(), exits[k]));
+      lane_flow[i][k] = node_flow[from][g.arcTo(from, exits[k])] / origins / same;
+    }
+  }
+  return lane_flow;
+}
+
+RoadMap withRouteTurnShares(const RoadMap& map, const RouteTurnOptions& options) {
+  if (const std::string bad = options.validate(); !bad.empty())
+    throw std::invalid_argument("RouteTurnOptions: " + bad);
+  std::vector<RoadLane> lanes = map.lanes();
+  if (options.route_weight > 0) {
+    const std::vector<std::vector<double>> flows = routeFlows(map, options);
+    for (int i = 0; i < map.laneCount(); ++i) {
+      const int n = static_cast<int>(lanes[i].successors.size());
+      if (lanes[i].internal || n == 0) continue;
+      std::vector<int> next(n);
+      std::vector<double> heading(n);
+      headingTurnPrior(map, i, options.heading_sigma_rad, n, next.data(), heading.data());
+      double routes = 0;
+      for (double f : flows[i]) routes += f;
+      const double trust =
+          routes > 0 ? options.route_weight * routes / (routes + options.pseudo_flow) : 0.0;
+      std::vector<double>& share = lanes[i].turn_share;
+      share.resize(n);
+      for (int k = 0; k < n; ++k)
+        share[k] = (routes > 0 ? trust * flows[i][k] / routes : 0.0) + (1.0 - trust) * heading[k];
+    }
+  }
+  return RoadMap(std::move(lanes), map.junctions(), map.index().cellSize());
+}
+
+}  // namespace standoff::tracking

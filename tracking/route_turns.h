@@ -1,0 +1,48 @@
+#pragma once
+// Turn shares from the network's fastest routes: which way cars leave a lane's end when they
+// drive the fastest route between two random roads (as standoff's random targets do, and as
+// drivers roughly do; Krumm, "Where will they turn: predicting turn proportions at
+// intersections", Pers. Ubiquit. Comput. 2010, predicts turns from the road network the same
+// way). For every origin road the fastest routes to every other road are counted through each
+// road-to-road link, equal-time routes sharing their count (Brandes' edge betweenness,
+// J. Math. Sociol. 2001); a big network counts from an even sample of origins.
+//
+// A lane's share of successor k is then
+//   w c route_k + (1 - w c) heading_k,   c = F / (F + pseudo_flow),
+// where route_k is the routes' share of the road k leads to (split among the lane's successors
+// that lead there), heading_k the heading-change prior (turn_prior.h), F the routes per origin
+// that leave the lane's road by the lane's successors (a road few routes use keeps its heading
+// prior), and w the weight of the routes. The heading part keeps every branch alive: a car
+// whose own route ends (and a new one starts) may take any of them.
+#include <vector>
+
+#include "tracking/road_map.h"
+#include "tracking/turn_prior.h"
+
+namespace standoff::tracking {
+
+struct RouteTurnOptions {
+  double route_weight = 0.8;  // w, in [0, 1]; 0 leaves the heading prior alone
+  double pseudo_flow = 1.0;   // routes per origin at which a road's count is trusted half
+  double heading_sigma_rad = kDefaultTurnSigmaRad;
+  // Origins are all roads when roads^2 stays below this many road visits, else an even sample
+  // of budget / roads of them (at least kMinOrigins): ~0.5 s on a 14,000-road city.
+  double work_budget = 3e6;
+
+  // Empty when valid, otherwise a message naming the offending field.
+  std::string validate() const;
+};
+
+inline constexpr int kMinRouteOrigins = 64;
+
+// The fastest routes' flow per origin from the road of each lane's end through each of the
+// lane's successors: flow[lane][k] for successor k (empty for internal lanes, whose successors
+// continue one path). A successor path that reaches no normal lane has flow 0.
+std::vector<std::vector<double>> routeFlows(const RoadMap& map, const RouteTurnOptions& options);
+
+// A copy of map whose normal lanes carry turn shares (RoadLane::turn_share) blending the
+// routes' shares with the heading prior as above; with route_weight 0, map's lanes unchanged.
+// Throws std::invalid_argument on invalid options.
+RoadMap withRouteTurnShares(const RoadMap& map, const RouteTurnOptions& options);
+
+}  // namespace standoff::tracking
