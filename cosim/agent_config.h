@@ -35,6 +35,7 @@ struct AgentConfig {
   std::shared_ptr<const tracking::RoadSignals> road_signals;
   bool predict_along_road = true;  // the road tracker's prediction (tracking.prediction)
   double fold_back_m = 0;          // tracking.fold_back_m
+  double exit_free_flow = 0;       // tracking.exit_free_flow
   int id = 0;  // slot number; slots are numbered counter-clockwise round the circle
   int team_size = 2;
   int timeout_steps = 6;  // a partner silent for more control steps is taken as lost

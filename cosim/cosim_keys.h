@@ -75,6 +75,13 @@ struct TrackingSection {
   // / 28.5 / 28.3 m); 0.95 is worse than 0.8 on the irregular town, and the heading share keeps
   // the branches a car whose route ends may take.
   double route_turns = 0.8;
+  // The route turn shares also by the road the car came from (tracking/route_turns.h).
+  bool route_history = true;
+  // A road hypothesis leaving a junction below its exit lane's limit takes at least this
+  // probability of the free-flow model (tracking/road_hypotheses.h). Measured 0 / 0.3 / 0.6
+  // (docs/contract.md): with 0.6 the fused RMSE and the NMPC's standoff error are lower on all
+  // five networks.
+  double exit_free_flow = 0.6;
 
   static const std::vector<options::Key<TrackingSection>>& keys() {
     using S = TrackingSection;
@@ -95,6 +102,12 @@ struct TrackingSection {
         {"route_turns", &S::route_turns, options::closed(0, 1),
          "the weight of the network's fastest routes in the road tracker's prior of which way "
          "a car leaves a junction (0: by the heading change alone)"},
+        {"route_history", &S::route_history,
+         "the fastest routes' turn shares also depend on the road the car came from (false: on "
+         "the road it is on only)"},
+        {"exit_free_flow", &S::exit_free_flow, options::closed(0, 1),
+         "the least probability of the road tracker's free-flow model (speeding up towards the "
+         "limit) for a car leaving a junction below its exit lane's limit"},
     };
     return k;
   }

@@ -17,6 +17,7 @@ std::shared_ptr<const tracking::RoadMap> runRoadMap(const Scenario& s, const Res
       return std::make_shared<const tracking::RoadMap>(std::move(map));
     tracking::RouteTurnOptions turns;
     turns.route_weight = s.tracker.route_turns;
+    turns.by_previous_road = s.tracker.route_history;
     return std::make_shared<const tracking::RoadMap>(tracking::withRouteTurnShares(map, turns));
   } catch (const std::invalid_argument& e) {
     throw InputError(in.net_path +

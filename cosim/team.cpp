@@ -25,6 +25,7 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
   }
   c.predict_along_road = s.tracker.prediction == TrackerPrediction::Road;
   c.fold_back_m = s.tracker.fold_back_m;
+  c.exit_free_flow = s.tracker.exit_free_flow;
   c.id = id;
   c.team_size = s.uav.count;
   c.timeout_steps = s.link.timeout_steps;

@@ -30,6 +30,7 @@ std::unique_ptr<tracking::TargetTracker> makeRoad(const AgentConfig& c) {
   options.off_road = c.ekf;
   options.predict_along_road = c.predict_along_road;
   options.fold_back_margin_m = c.fold_back_m;
+  options.exit_free_flow = c.exit_free_flow;
   return std::make_unique<tracking::RoadTracker>(c.road_map, options, c.team_size - 1,
                                                  c.road_signals);
 }

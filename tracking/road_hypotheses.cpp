@@ -62,6 +62,17 @@ RoadHypothesis heldAtLineEnd(const RoadHypothesis& h, const AlongEstimate& combi
   return held;
 }
 
+// Raises h's free-flow probability to at least p, the other models keeping their ratios.
+void favourFreeFlow(RoadHypothesis& h, double p) {
+  const double free = h.probability[kFreeFlow];
+  if (!(p > free)) return;
+  const double rest = 1.0 - free;
+  for (int m = 0; m < kRoadModels; ++m)
+    h.probability[m] = m == kFreeFlow ? p
+                       : rest > 0     ? h.probability[m] * (1.0 - p) / rest
+                                      : (1.0 - p) / (kRoadModels - 1);
+}
+
 }  // namespace
 
 bool RoadHypotheses::add(const RoadHypothesis& h) {
@@ -71,7 +82,8 @@ bool RoadHypotheses::add(const RoadHypothesis& h) {
 }
 
 void RoadHypotheses::splitAtLaneEnds(const RoadMap& map, double merge_distance_m,
-                                     double stop_line_probability, double turn_sigma_rad) {
+                                     double stop_line_probability, double turn_sigma_rad,
+                                     double exit_free_flow) {
   for (int pass = 0; pass < kMaxSplitPasses; ++pass) {
     int out = 0;
     bool split = false;
@@ -93,11 +105,16 @@ void RoadHypotheses::splitAtLaneEnds(const RoadMap& map, double merge_distance_m
       }
       int next[kMaxTurnSuccessors];
       double prior[kMaxTurnSuccessors];
-      const int n = turnPrior(map, h.lane, turn_sigma_rad, kMaxTurnSuccessors, next, prior);
+      const int n =
+          turnPrior(map, h.lane, turn_sigma_rad, kMaxTurnSuccessors, next, prior, h.from_road);
       for (int k = 0; k < n; ++k) {
         if (out >= static_cast<int>(scratch_.size())) break;
         RoadHypothesis child = h;
         child.lane = next[k];
+        if (!lane.internal) child.from_road = lane.road;
+        const RoadLane& into = map.lane(next[k]);
+        if (lane.internal && !into.internal && combined.x(1) < into.speed_limit_mps)
+          favourFreeFlow(child, exit_free_flow);
         child.weight = moving_weight * prior[k];
         for (AlongEstimate& e : child.model) e.x(0) -= lane.length_m;
         scratch_[out++] = child;
@@ -133,6 +150,7 @@ void RoadHypotheses::foldBackBeforeLaneStarts(const RoadMap& map, double margin_
     const int back = lane.predecessors[0];
     const double length = map.lane(back).length_m;
     h.lane = back;
+    if (!map.lane(back).internal) h.from_road = -1;  // the road before `back` is not known
     for (AlongEstimate& e : h.model) e.x(0) += length;
     folded = true;
   }
@@ -149,6 +167,7 @@ void RoadHypotheses::mergeDuplicates(double merge_distance_m) {
         continue;
       }
       const double w = a.weight + b.weight;
+      if (b.weight > a.weight) a.from_road = b.from_road;
       for (int m = 0; m < kRoadModels; ++m) {
         const double wa = a.weight * a.probability[m], wb = b.weight * b.probability[m];
         a.model[m] = mergeEstimates(wa, a.model[m], wb, b.model[m]);

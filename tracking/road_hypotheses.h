@@ -33,9 +33,12 @@ class RoadHypotheses {
   // predicts it over the line into the junction, where no hypothesis can come back: without
   // this child the track leaves the road until the off-road mode re-seeds it, tens of metres
   // off. A car that drives on takes the child's weight away within a few returns.
+  // exit_free_flow: a child that leaves a junction onto a normal lane below its limit takes at
+  // least this probability of the free-flow model (cars speed up out of a junction; a filter
+  // that waits for the returns to show it lags them by metres per second).
   void splitAtLaneEnds(const RoadMap& map, double merge_distance_m,
                        double stop_line_probability = 0.0,
-                       double turn_sigma_rad = kDefaultTurnSigmaRad);
+                       double turn_sigma_rad = kDefaultTurnSigmaRad, double exit_free_flow = 0.0);
   // Moves every hypothesis that the returns have put more than margin_m before the start of
   // its lane back onto that lane's only predecessor (s + the predecessor's length), then merges
   // duplicates. A car predicted over a line it had not reached (a queue it waited in while no

@@ -33,6 +33,9 @@ struct AlongEstimate {
 
 struct RoadHypothesis {
   int lane = -1;
+  // The road (RoadLane::road) of the normal lane the car left last through a junction: the road
+  // it came from (-1 when unknown). The turn prior at its lane's end may depend on it.
+  int from_road = -1;
   double weight = 0;                     // among the road hypotheses, normalised to 1
   AlongEstimate model[kRoadModels];      // per model, conditioned on that model
   double probability[kRoadModels] = {};  // model probabilities within the hypothesis, sum 1

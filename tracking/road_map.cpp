@@ -20,15 +20,20 @@ void prepare(RoadLane& lane, int lane_count, int junction_count) {
     fail(lane, "end junction index out of range");
   for (int next : lane.successors)
     if (next < 0 || next >= lane_count) fail(lane, "successor index out of range");
-  if (!lane.turn_share.empty()) {
-    if (lane.turn_share.size() != lane.successors.size())
+  auto checkShares = [&](const std::vector<double>& shares) {
+    if (shares.size() != lane.successors.size())
       fail(lane, "turn shares must be one per successor");
     double total = 0;
-    for (double share : lane.turn_share) {
+    for (double share : shares) {
       if (!std::isfinite(share) || share < 0) fail(lane, "turn shares must be finite and >= 0");
       total += share;
     }
     if (std::abs(total - 1.0) > 1e-6) fail(lane, "turn shares must sum to 1");
+  };
+  if (!lane.turn_share.empty()) checkShares(lane.turn_share);
+  for (const RoadLane::TurnShareFrom& from : lane.turn_share_from) {
+    if (from.from_road < 0) fail(lane, "turn shares from a road need the road (>= 0)");
+    checkShares(from.share);
   }
   std::vector<Eigen::Vector2d> points;
   points.reserve(lane.points.size());

@@ -29,6 +29,13 @@ struct RoadLane {
   // to 1), e.g. from the network's fastest routes (route_turns.h); empty when unknown, and the
   // heading-change prior of turn_prior.h decides.
   std::vector<double> turn_share;
+  // The same shares for a car that came from a given road (RoadLane::road of the normal lane
+  // before this lane's road); roads not listed use turn_share.
+  struct TurnShareFrom {
+    int from_road = -1;
+    std::vector<double> share;
+  };
+  std::vector<TurnShareFrom> turn_share_from;
 
   // Filled by RoadMap: arc[i] = distance along the lane to points[i]; length_m = arc.back();
   // the lanes whose successors include this one.

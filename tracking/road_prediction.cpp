@@ -30,7 +30,7 @@ int likelySuccessor(const RoadMap& map, const RoadHypotheses& hypotheses, int la
 }
 
 int successorWeights(const RoadMap& map, const RoadHypotheses& hypotheses, int lane,
-                     double turn_sigma_rad, int max, int* next, double* weight) {
+                     double turn_sigma_rad, int max, int* next, double* weight, int from_road) {
   const RoadLane& from = map.lane(lane);
   const int n = std::min<int>(max, static_cast<int>(from.successors.size()));
   double evidence = 0;
@@ -42,7 +42,7 @@ int successorWeights(const RoadMap& map, const RoadHypotheses& hypotheses, int l
     evidence += weight[i];
   }
   // No hypothesis past the split yet: the turn prior.
-  if (!(evidence > 0)) return turnPrior(map, lane, turn_sigma_rad, max, next, weight);
+  if (!(evidence > 0)) return turnPrior(map, lane, turn_sigma_rad, max, next, weight, from_road);
   double total = 0;
   for (int i = 0; i < n; ++i) total += weight[i];
   for (int i = 0; i < n; ++i) weight[i] = total > 0 ? weight[i] / total : 1.0 / n;
@@ -57,6 +57,7 @@ constexpr double kNever = std::numeric_limits<double>::infinity();
 struct Branch {
   int lane;
   double s, v, a, weight;
+  int from_road = -1;  // RoadHypothesis::from_road
   // Waiting (at a line, or stopped in a queue) until chase time go_at_s; then, when
   // hold_next >= 0, the car enters that successor from the line. Not waiting: go_at_s = -inf.
   double go_at_s = -kNever;
@@ -82,7 +83,7 @@ bool mustWait(const RoadSignals* signals, const RoadPredictionOptions& options, 
 
 // A branch standing at the end of `lane` until go_at, then entering `next`.
 Branch waitingAtLine(const RoadMap& map, int lane, double weight, double go_at, int next) {
-  return {lane, map.lane(lane).length_m, 0, 0, weight, go_at, next};
+  return {lane, map.lane(lane).length_m, 0, 0, weight, -1, go_at, next};
 }
 
 // A car stopped at chase time t before the light `ahead`: when it may pull away (after green
@@ -114,7 +115,11 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays
     br.go_at_s = -kNever;
     br.launching = true;
     br.a = 0;
-    if (br.hold_next >= 0) br.s -= map.lane(br.lane).length_m, br.lane = br.hold_next;
+    if (br.hold_next >= 0) {
+      const RoadLane& at = map.lane(br.lane);
+      if (!at.internal) br.from_road = at.road;
+      br.s -= at.length_m, br.lane = br.hold_next;
+    }
     br.hold_next = -1;
   }
   const double limit = map.lane(br.lane).speed_limit_mps;
@@ -145,8 +150,12 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
                       Eigen::Ref<Eigen::Matrix2Xd> positions) {
   Branch branches[kMaxBranches];
   int count = 1;
-  branches[0] = {start.lane, start.s, start.stopped ? 0.0 : std::max(0.0, start.v),
-                 start.stopped ? 0.0 : start.a, 1.0};
+  branches[0] = {start.lane,
+                 start.s,
+                 start.stopped ? 0.0 : std::max(0.0, start.v),
+                 start.stopped ? 0.0 : start.a,
+                 1.0,
+                 start.from_road};
   // A car stopped, or so slow that it is in a queue (the filter sees a pull-away seconds late),
   // in front of a known light waits for green and for the queue ahead of it (at the line, when
   // its hypothesis has crossed into the junction ahead of it: lightAhead).
@@ -156,6 +165,7 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
     if (go_at < kNever) {
       Branch& br = branches[0];
       br.go_at_s = go_at, br.a = 0, br.v = 0;
+      if (ahead.lane != br.lane) br.from_road = -1;  // not known for the lane of the line
       br.lane = ahead.lane, br.s = map.lane(ahead.lane).length_m - ahead.to_line_m;
     }
   }
@@ -176,9 +186,11 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
           int next[kMaxTurnSuccessors];
           double weight[kMaxTurnSuccessors];
           const int n = successorWeights(map, hypotheses, br.lane, options.turn_sigma_rad,
-                                         kMaxTurnSuccessors, next, weight);
+                                         kMaxTurnSuccessors, next, weight, br.from_road);
           if (n == 0) break;  // dead end: pointAt extends the last segment
-          const double length = map.lane(br.lane).length_m;
+          const RoadLane& ending = map.lane(br.lane);
+          const double length = ending.length_m;
+          const int from_road = ending.internal ? br.from_road : ending.road;
           int best = 0;
           for (int i = 1; i < n; ++i)
             if (weight[i] > weight[best]) best = i;
@@ -188,22 +200,27 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
           double spawned = 0;
           for (int i = 0; i < n && options.branch_mixture; ++i) {
             if (i == best || count >= kMaxBranches) continue;
-            Branch spawn{next[i], br.s - length, br.v, br.a, br.weight * weight[i]};
+            Branch spawn{next[i], br.s - length, br.v, br.a, br.weight * weight[i], from_road};
             spawn.launching = br.launching;
             double go_at = 0;
-            if (mustWait(signals, options, br.lane, next[i], t, br.v, &go_at))
+            if (mustWait(signals, options, br.lane, next[i], t, br.v, &go_at)) {
               spawn = waitingAtLine(map, br.lane, spawn.weight, go_at, next[i]);
+              spawn.from_road = br.from_road;  // still on the lane it waits at
+            }
             branches[count++] = spawn;
             spawned += weight[i];
           }
           br.weight *= 1.0 - spawned;
           double go_at = 0;
           if (mustWait(signals, options, br.lane, next[best], t, br.v, &go_at)) {
+            const int waiting_from = br.from_road;
             br = waitingAtLine(map, br.lane, br.weight, go_at, next[best]);
+            br.from_road = waiting_from;
             break;
           }
           br.s -= length;
           br.lane = next[best];
+          br.from_road = from_road;
         }
       }
     }

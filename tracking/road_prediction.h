@@ -14,6 +14,7 @@ namespace standoff::tracking {
 
 struct RoadPredictionStart {
   int lane = -1;
+  int from_road = -1;            // the road the car came from (RoadHypothesis::from_road)
   double s = 0, v = 0, a = 0;    // along the lane
   Eigen::Vector2d offset{0, 0};  // estimate minus its lane point, fades out
   bool stopped = false;
@@ -57,7 +58,7 @@ int likelySuccessor(const RoadMap& map, const RoadHypotheses& hypotheses, int la
 // The successors of `lane` (at most max) with their probabilities: the hypotheses' weights
 // past a split when they have any, otherwise the heading-change prior. Returns the count.
 int successorWeights(const RoadMap& map, const RoadHypotheses& hypotheses, int lane,
-                     double turn_sigma_rad, int max, int* next, double* weight);
+                     double turn_sigma_rad, int max, int* next, double* weight, int from_road = -1);
 
 // Column k of positions = the position k periods ahead (k = 0 is the start itself). signals may
 // be null (no light known: every line is passed).

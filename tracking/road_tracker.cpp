@@ -109,6 +109,7 @@ std::string RoadTrackerOptions::validate() const {
   if (!(p_lane_change >= 0 && p_lane_change <= 0.25)) return "p_lane_change must be in [0, 0.25]";
   if (!(p_stop_at_line >= 0 && p_stop_at_line < 1)) return "p_stop_at_line must be in [0, 1)";
   if (!(turn_sigma_rad > 0 && turn_sigma_rad <= 10)) return "turn_sigma_rad must be in (0, 10]";
+  if (!(exit_free_flow >= 0 && exit_free_flow <= 1)) return "exit_free_flow must be in [0, 1]";
   if (!(std::isfinite(pull_away_mean_mps2) && std::abs(pull_away_mean_mps2) <= 10))
     return "pull_away_mean_mps2 must be in [-10, 10]";
   if (!(pull_away_sigma_mps2 >= 0 && pull_away_sigma_mps2 <= 10))
@@ -216,7 +217,7 @@ bool RoadTracker::step(const std::optional<Measurement>& z, const Eigen::Vector2
     predictHypothesis(along_, hypotheses_[i], map_->lane(hypotheses_[i].lane).speed_limit_mps,
                       stopToMoveProbability(hypotheses_[i]));
   hypotheses_.splitAtLaneEnds(*map_, options_.merge_distance_m, options_.p_stop_at_line,
-                              options_.turn_sigma_rad);
+                              options_.turn_sigma_rad, options_.exit_free_flow);
 
   bool used = false;
   if (!valid) {
@@ -504,6 +505,7 @@ void RoadTracker::predictPositions(const TargetVector& x,
   const LanePose pose = map_->pointAt(h.lane, best_match.s);
   RoadPredictionStart start;
   start.lane = h.lane;
+  start.from_road = h.from_road;
   start.s = best_match.s;
   start.v = velocityOf(x).dot(pose.tangent);
   start.a = Eigen::Vector2d(x(kPosX + 2), x(kPosY + 2)).dot(pose.tangent);

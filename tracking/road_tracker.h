@@ -72,8 +72,11 @@ struct RoadTrackerOptions {
   double p_move_to_stop = 0.03;
   double p_stop_to_move = 0.05;
   // A stopped car can only start forwards: the manoeuvre model takes the stopped model over
-  // with this acceleration and spread [m/s^2] (road_hypothesis.h).
-  double pull_away_mean_mps2 = 1.5;
+  // with this acceleration and spread [m/s^2] (road_hypothesis.h). SUMO's cars leave a queue at
+  // ~2.2 m/s^2 (0 to 11 m/s in 5 s; accel 2.6 at most). Measured with 2.2 instead of 1.5 (and
+  // p_stop_to_move_at_green 0.5 instead of 0.3), 10 routes x 420 s on five networks: fused RMSE
+  // and the NMPC's standoff error lower on all five (bundled 3.81 -> 3.76 m, 3.59 -> 3.53 m).
+  double pull_away_mean_mps2 = 2.2;
   double pull_away_sigma_mps2 = 1.0;
   // The free-flow model (road_hypothesis.h), in the filter and in the prediction.
   FreeFlowOptions free_flow;
@@ -104,7 +107,7 @@ struct RoadTrackerOptions {
   // start_wave_mps). Without them the filter lags every pull-away by seconds: the stopped model
   // explains the returns until the car is metres away.
   double p_stop_to_move_at_red = 0.002;
-  double p_stop_to_move_at_green = 0.3;
+  double p_stop_to_move_at_green = 0.5;
   double start_wave_mps = 5.0;
   double reseed_road_probability = 0.2;
   // The mode probability at which predictions follow the road instead of the Singer model.
@@ -116,6 +119,9 @@ struct RoadTrackerOptions {
   // lane they came from (RoadHypotheses::foldBackBeforeLaneStarts); 0: never (the behaviour
   // before the option existed, and the default until it is measured on more networks).
   double fold_back_margin_m = 0.0;
+  // A hypothesis leaving a junction onto a lane below its limit takes at least this probability
+  // of the free-flow model (RoadHypotheses::splitAtLaneEnds).
+  double exit_free_flow = 0.0;
 
   // Empty when valid, otherwise a message naming the offending field.
   std::string validate() const;

@@ -34,6 +34,12 @@ struct RoadGraph {
   std::vector<std::vector<Arc>> out;
   // Per lane and successor: the node the successor's path reaches (-1: none).
   std::vector<std::vector<int>> exit_node;
+  std::vector<int> road_of_node;  // RoadLane::road, -1 for a lane that is a road of its own
+  // Arcs numbered globally: arc k of node u is arc_offset[u] + k; in_arcs[v] lists those into v
+  // and in_position[g] is arc g's place in its head's list.
+  std::vector<int> arc_offset, in_position;
+  std::vector<std::vector<int>> in_arcs;
+  int arcs = 0;
 
   int arcTo(int from, int to) const {
     for (std::size_t a = 0; a < out[from].size(); ++a)
@@ -73,6 +79,7 @@ RoadGraph buildGraph(const RoadMap& map) {
     if (node < 0) {
       node = g.nodes++;
       seconds.push_back(kInf);
+      g.road_of_node.push_back(lane.road);
       if (lane.road >= 0) node_of_road.emplace(lane.road, node);
     }
     g.node_of_lane[i] = node;
@@ -96,17 +103,39 @@ RoadGraph buildGraph(const RoadMap& map) {
         g.out[from][a].seconds = std::min(g.out[from][a].seconds, cost);
     }
   }
+  g.arc_offset.resize(g.nodes);
+  g.in_arcs.resize(g.nodes);
+  for (int u = 0; u < g.nodes; ++u) {
+    g.arc_offset[u] = g.arcs;
+    g.arcs += static_cast<int>(g.out[u].size());
+  }
+  g.in_position.resize(g.arcs);
+  for (int u = 0; u < g.nodes; ++u)
+    for (std::size_t k = 0; k < g.out[u].size(); ++k) {
+      std::vector<int>& in = g.in_arcs[g.out[u][k].to];
+      g.in_position[g.arc_offset[u] + k] = static_cast<int>(in.size());
+      in.push_back(g.arc_offset[u] + static_cast<int>(k));
+    }
   return g;
 }
 
+// The routes through each pair of consecutive arcs (into node u, then out of it): pairs[u] is
+// in_arcs[u].size() x out[u].size(), row-major.
+using PairFlows = std::vector<std::vector<double>>;
+
 // Brandes' accumulation of the fastest routes from every origin to every other road; flow[u][a]
 // counts the routes through arc a of node u, summed over the origins. Returns the origin count.
-int accumulateFlows(const RoadGraph& g, double work_budget,
-                    std::vector<std::vector<double>>& flow) {
+int accumulateFlows(const RoadGraph& g, double work_budget, std::vector<std::vector<double>>& flow,
+                    PairFlows& pairs) {
   const int n = g.nodes;
   flow.assign(n, {});
-  for (int u = 0; u < n; ++u) flow[u].assign(g.out[u].size(), 0.0);
+  pairs.assign(n, {});
+  for (int u = 0; u < n; ++u) {
+    flow[u].assign(g.out[u].size(), 0.0);
+    pairs[u].assign(g.in_arcs[u].size() * g.out[u].size(), 0.0);
+  }
   if (n == 0) return 0;
+  std::vector<double> origin_flow(g.arcs);  // this origin's routes through each arc
   const double affordable = work_budget / static_cast<double>(n);
   const int origins = static_cast<int>(
       std::min<double>(n, std::max<double>(kMinRouteOrigins, std::floor(affordable))));
@@ -126,6 +155,7 @@ int accumulateFlows(const RoadGraph& g, double work_budget,
     std::fill(dependency.begin(), dependency.end(), 0.0);
     std::fill(done.begin(), done.end(), 0);
     for (auto& p : preds) p.clear();
+    std::fill(origin_flow.begin(), origin_flow.end(), 0.0);
     settled.clear();
     dist[origin] = 0;
     paths[origin] = 1;
@@ -157,7 +187,21 @@ int accumulateFlows(const RoadGraph& g, double work_budget,
       for (const auto& [v, a] : preds[w]) {
         const double share = paths[v] / paths[w] * (1.0 + dependency[w]);
         flow[v][a] += share;
+        origin_flow[g.arc_offset[v] + a] += share;
         dependency[v] += share;
+      }
+    }
+    // The routes leaving u by arc k arrived by each of u's fastest predecessors in proportion
+    // to the fastest paths to them (none arrive at the origin: they start there).
+    for (const int u : settled) {
+      const int out_degree = static_cast<int>(g.out[u].size());
+      for (int k = 0; k < out_degree; ++k) {
+        const double leaving = origin_flow[g.arc_offset[u] + k];
+        if (!(leaving > 0)) continue;
+        for (const auto& [p, a] : preds[u]) {
+          const int row = g.in_position[g.arc_offset[p] + a];
+          pairs[u][row * out_degree + k] += leaving * paths[p] / paths[u];
+        }
       }
     }
   }
@@ -175,46 +219,81 @@ std::string RouteTurnOptions::validate() const {
   return "";
 }
 
-std::vector<std::vector<double>> routeFlows(const RoadMap& map, const RouteTurnOptions& options) {
+RouteFlows routeFlows(const RoadMap& map, const RouteTurnOptions& options) {
   const RoadGraph g = buildGraph(map);
   std::vector<std::vector<double>> node_flow;
-  const int origins = accumulateFlows(g, options.work_budget, node_flow);
-  std::vector<std::vector<double>> lane_flow(map.laneCount());
+  PairFlows pairs;
+  const int origins = accumulateFlows(g, options.work_budget, node_flow, pairs);
+  RouteFlows flows;
+  flows.lane.resize(map.laneCount());
+  flows.lane_from.resize(map.laneCount());
   for (int i = 0; i < map.laneCount(); ++i) {
     const int from = g.node_of_lane[i];
     if (from < 0) continue;
     const std::vector<int>& exits = g.exit_node[i];
-    lane_flow[i].assign(exits.size(), 0.0);
-    for (std::size_t k = 0; k < exits.size(); ++k) {
-      if (exits[k] < 0) continue;
-      // The lane's successors that lead to the same road share its flow.
-      const double same = static_cast<double>(std::count(exits.begin(), exits.end(), exits[k]));
-      lane_flow[i][k] = node_flow[from][g.arcTo(from, exits[k])] / origins / same;
+    const int out_degree = static_cast<int>(g.out[from].size());
+    // The lane's successors that lead to the same road share its flow.
+    auto perSuccessor = [&](auto&& arcFlow) {
+      std::vector<double> f(exits.size(), 0.0);
+      for (std::size_t k = 0; k < exits.size(); ++k) {
+        if (exits[k] < 0) continue;
+        const double same = static_cast<double>(std::count(exits.begin(), exits.end(), exits[k]));
+        f[k] = arcFlow(g.arcTo(from, exits[k])) / origins / same;
+      }
+      return f;
+    };
+    flows.lane[i] = perSuccessor([&](int a) { return node_flow[from][a]; });
+    for (std::size_t row = 0; row < g.in_arcs[from].size(); ++row) {
+      const int tail =
+          std::upper_bound(g.arc_offset.begin(), g.arc_offset.end(), g.in_arcs[from][row]) -
+          g.arc_offset.begin() - 1;
+      const int road = g.road_of_node[tail];
+      if (road < 0) continue;
+      std::vector<double> f =
+          perSuccessor([&](int a) { return pairs[from][row * out_degree + a]; });
+      double total = 0;
+      for (double x : f) total += x;
+      if (total > 0) flows.lane_from[i].push_back({road, std::move(f)});
     }
   }
-  return lane_flow;
+  return flows;
 }
+
+namespace {
+
+// The blend of the routes' flows through a lane's successors with its heading prior.
+std::vector<double> blendedShares(const std::vector<double>& flow,
+                                  const std::vector<double>& heading,
+                                  const RouteTurnOptions& options) {
+  double routes = 0;
+  for (double f : flow) routes += f;
+  const double trust =
+      routes > 0 ? options.route_weight * routes / (routes + options.pseudo_flow) : 0.0;
+  std::vector<double> share(heading.size());
+  for (std::size_t k = 0; k < share.size(); ++k)
+    share[k] = (routes > 0 ? trust * flow[k] / routes : 0.0) + (1.0 - trust) * heading[k];
+  return share;
+}
+
+}  // namespace
 
 RoadMap withRouteTurnShares(const RoadMap& map, const RouteTurnOptions& options) {
   if (const std::string bad = options.validate(); !bad.empty())
     throw std::invalid_argument("RouteTurnOptions: " + bad);
   std::vector<RoadLane> lanes = map.lanes();
   if (options.route_weight > 0) {
-    const std::vector<std::vector<double>> flows = routeFlows(map, options);
+    const RouteFlows flows = routeFlows(map, options);
     for (int i = 0; i < map.laneCount(); ++i) {
       const int n = static_cast<int>(lanes[i].successors.size());
       if (lanes[i].internal || n == 0) continue;
       std::vector<int> next(n);
       std::vector<double> heading(n);
       headingTurnPrior(map, i, options.heading_sigma_rad, n, next.data(), heading.data());
-      double routes = 0;
-      for (double f : flows[i]) routes += f;
-      const double trust =
-          routes > 0 ? options.route_weight * routes / (routes + options.pseudo_flow) : 0.0;
-      std::vector<double>& share = lanes[i].turn_share;
-      share.resize(n);
-      for (int k = 0; k < n; ++k)
-        share[k] = (routes > 0 ? trust * flows[i][k] / routes : 0.0) + (1.0 - trust) * heading[k];
+      lanes[i].turn_share = blendedShares(flows.lane[i], heading, options);
+      if (!options.by_previous_road) continue;
+      for (const RouteFlows::From& from : flows.lane_from[i])
+        lanes[i].turn_share_from.push_back(
+            {from.road, blendedShares(from.flow, lanes[i].turn_share, options)});
     }
   }
   return RoadMap(std::move(lanes), map.junctions(), map.index().cellSize());

@@ -13,7 +13,12 @@
 // that lead there), heading_k the heading-change prior (turn_prior.h), F the routes per origin
 // that leave the lane's road by the lane's successors (a road few routes use keeps its heading
 // prior), and w the weight of the routes. The heading part keeps every branch alive: a car
-// whose own route ends (and a new one starts) may take any of them.
+// whose own route ends (and a new one starts) may take any of them. With by_previous_road the
+// lane also gets the shares of the routes that came from each road p into its road,
+//   w c_p route_k|p + (1 - w c_p) share_k,
+// backing off to the lane's share above where few routes came that way (as an n-gram model
+// backs off to a shorter context). Measured: backing off to the heading prior instead made the
+// 8 s prediction worse on three of five networks; this way it is better on all five.
 #include <vector>
 
 #include "tracking/road_map.h"
@@ -28,6 +33,10 @@ struct RouteTurnOptions {
   // Origins are all roads when roads^2 stays below this many road visits, else an even sample
   // of budget / roads of them (at least kMinOrigins): ~0.5 s on a 14,000-road city.
   double work_budget = 3e6;
+  // Also the shares for a car that came from each road into the lane's road
+  // (RoadLane::turn_share_from): a fastest route rarely turns back towards where it came from,
+  // and a car that just turned is on its way somewhere else than one that drove straight on.
+  bool by_previous_road = true;
 
   // Empty when valid, otherwise a message naming the offending field.
   std::string validate() const;
@@ -36,12 +45,24 @@ struct RouteTurnOptions {
 inline constexpr int kMinRouteOrigins = 64;
 
 // The fastest routes' flow per origin from the road of each lane's end through each of the
-// lane's successors: flow[lane][k] for successor k (empty for internal lanes, whose successors
-// continue one path). A successor path that reaches no normal lane has flow 0.
-std::vector<std::vector<double>> routeFlows(const RoadMap& map, const RouteTurnOptions& options);
+// lane's successors: lane[i][k] for successor k (empty for internal lanes, whose successors
+// continue one path; a successor path that reaches no normal lane has flow 0), and the same
+// counted only over the routes that came from each road into lane i's road (lane_from[i], for
+// the roads some route came from; a lane that is a road of its own, RoadLane::road -1, is not
+// listed as one).
+struct RouteFlows {
+  std::vector<std::vector<double>> lane;
+  struct From {
+    int road;
+    std::vector<double> flow;
+  };
+  std::vector<std::vector<From>> lane_from;
+};
+RouteFlows routeFlows(const RoadMap& map, const RouteTurnOptions& options);
 
-// A copy of map whose normal lanes carry turn shares (RoadLane::turn_share) blending the
-// routes' shares with the heading prior as above; with route_weight 0, map's lanes unchanged.
+// A copy of map whose normal lanes carry turn shares (RoadLane::turn_share, and with
+// by_previous_road RoadLane::turn_share_from) blending the routes' shares with the heading prior
+// as above; with route_weight 0, map's lanes unchanged.
 // Throws std::invalid_argument on invalid options.
 RoadMap withRouteTurnShares(const RoadMap& map, const RouteTurnOptions& options);
 

@@ -41,15 +41,18 @@ int straightestSuccessor(const RoadMap& map, int lane, int max) {
 }
 
 int turnPrior(const RoadMap& map, int lane, double turn_sigma_rad, int max, int* next,
-              double* weight) {
+              double* weight, int from_road) {
   const RoadLane& from = map.lane(lane);
-  if (from.turn_share.empty())
-    return headingTurnPrior(map, lane, turn_sigma_rad, max, next, weight);
+  const std::vector<double>* shares = from.turn_share.empty() ? nullptr : &from.turn_share;
+  if (from_road >= 0)
+    for (const RoadLane::TurnShareFrom& f : from.turn_share_from)
+      if (f.from_road == from_road) shares = &f.share;
+  if (!shares) return headingTurnPrior(map, lane, turn_sigma_rad, max, next, weight);
   const int n = std::min<int>(max, static_cast<int>(from.successors.size()));
   double total = 0;
   for (int i = 0; i < n; ++i) {
     next[i] = from.successors[i];
-    weight[i] = from.turn_share[i];
+    weight[i] = (*shares)[i];
     total += weight[i];
   }
   for (int i = 0; i < n; ++i) weight[i] = total > 0 ? weight[i] / total : 1.0 / n;

@@ -35,8 +35,10 @@ int straightestSuccessor(const RoadMap& map, int lane, int max);
 // (summing to 1): the lane's turn shares when the map has them (RoadLane::turn_share, e.g. from
 // the fastest routes of route_turns.h), otherwise the heading-change prior below. Returns the
 // count (0 at a dead end). Allocates nothing.
+// from_road (RoadHypothesis::from_road; -1 unknown) picks the lane's shares for a car that came
+// from that road (RoadLane::turn_share_from) when the map has them.
 int turnPrior(const RoadMap& map, int lane, double turn_sigma_rad, int max, int* next,
-              double* weight);
+              double* weight, int from_road = -1);
 
 // The heading-change prior alone, whatever shares the map has.
 int headingTurnPrior(const RoadMap& map, int lane, double turn_sigma_rad, int max, int* next,

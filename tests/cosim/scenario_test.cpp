@@ -107,6 +107,8 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"wind.phase_relief", "false"},
       {"tracking.fold_back_m", "15"},
       {"tracking.route_turns", "0.3"},
+      {"tracking.route_history", "false"},
+      {"tracking.exit_free_flow", "0.2"},
       {"standoff.rd", "450"},
       {"standoff.rc", "25"},
       {"nmpc.horizon", "8"},

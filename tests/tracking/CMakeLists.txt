@@ -19,6 +19,7 @@ standoff_test(tracking_tests
     road_prediction_signals_test.cpp
     turn_prior_test.cpp
     route_turns_test.cpp
+    road_hypotheses_test.cpp
     road_tracker_failure_modes_test.cpp
   LIBS tracking)
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "tracking/road_hypotheses.h"
+#include "tracking/road_hypothesis.h"
 #include "tracking/road_prediction.h"
 #include "tracking/road_scenarios.h"
 
@@ -46,25 +47,25 @@ TEST(RouteTurns, CountsTheFastestRoutesThroughEachBranchPerOrigin) {
   const auto flows = routeFlows(*map, RouteTurnOptions{});
   // Four roads, every one an origin: from a, 2 routes via b and 1 into d; nothing else reaches
   // a's end. Per origin: 2 / 4 and 1 / 4.
-  ASSERT_EQ(flows[0].size(), 2u);
-  EXPECT_NEAR(flows[0][0], 0.5, 1e-12);
-  EXPECT_NEAR(flows[0][1], 0.25, 1e-12);
+  ASSERT_EQ(flows.lane[0].size(), 2u);
+  EXPECT_NEAR(flows.lane[0][0], 0.5, 1e-12);
+  EXPECT_NEAR(flows.lane[0][1], 0.25, 1e-12);
   // b: the one route a -> c and the one b -> c: 2 / 4.
-  ASSERT_EQ(flows[3].size(), 1u);
-  EXPECT_NEAR(flows[3][0], 0.5, 1e-12);
-  EXPECT_TRUE(flows[1].empty());  // internal lanes carry no flow of their own
-  EXPECT_TRUE(flows[6].empty());  // a dead end has no successor
+  ASSERT_EQ(flows.lane[3].size(), 1u);
+  EXPECT_NEAR(flows.lane[3][0], 0.5, 1e-12);
+  EXPECT_TRUE(flows.lane[1].empty());  // internal lanes carry no flow of their own
+  EXPECT_TRUE(flows.lane[6].empty());  // a dead end has no successor
 }
 
 TEST(RouteTurns, EquallyFastRoutesShareTheirCount) {
   auto tie = routeFlows(*diamond(0.0), RouteTurnOptions{});
   // From s: l and r one route each, t by both halves; 1.5 each way, over 4 origins.
-  EXPECT_NEAR(tie[0][0], 1.5 / 4, 1e-12);
-  EXPECT_NEAR(tie[0][1], 1.5 / 4, 1e-12);
+  EXPECT_NEAR(tie.lane[0][0], 1.5 / 4, 1e-12);
+  EXPECT_NEAR(tie.lane[0][1], 1.5 / 4, 1e-12);
   // One metre longer on the left: t goes right only.
   auto longer = routeFlows(*diamond(1.0), RouteTurnOptions{});
-  EXPECT_NEAR(longer[0][0], 1.0 / 4, 1e-12);
-  EXPECT_NEAR(longer[0][1], 2.0 / 4, 1e-12);
+  EXPECT_NEAR(longer.lane[0][0], 1.0 / 4, 1e-12);
+  EXPECT_NEAR(longer.lane[0][1], 2.0 / 4, 1e-12);
 }
 
 TEST(RouteTurns, SharesBlendTheRoutesWithTheHeadingPriorByHowManyRoutesPass) {
@@ -115,8 +116,8 @@ TEST(RouteTurns, LanesOfOneRoadPoolTheirRoutes) {
   auto map = test::buildMap(std::move(lanes), {{0, 3}, {1, 2}, {2, 4}, {3, 5}});
   const auto flows = routeFlows(*map, RouteTurnOptions{});
   // Three roads (a, b, d): from a one route each to b and d.
-  EXPECT_NEAR(flows[0][0], 1.0 / 3, 1e-12);
-  EXPECT_NEAR(flows[1][0], 1.0 / 3, 1e-12);
+  EXPECT_NEAR(flows.lane[0][0], 1.0 / 3, 1e-12);
+  EXPECT_NEAR(flows.lane[1][0], 1.0 / 3, 1e-12);
 }
 
 TEST(RouteTurns, ABigNetworkCountsFromASampleOfOrigins) {
@@ -183,6 +184,120 @@ TEST(RouteTurns, ABigNetworkCountsFromASampleOfOrigins) {
     ASSERT_EQ(every.turn_share.size(), 2u);
     EXPECT_NEAR(sampled.turn_share[0], every.turn_share[0], 0.05) << i << ", " << j;
   }
+}
+
+// Road m is entered from w and from s and leaves by e (straight on) or n (left). From s a
+// shortcut x reaches n faster than through m, so of the routes that came from s none turns left
+// at m's end; of those from w half do.
+std::shared_ptr<const RoadMap> twoWaysIn() {
+  std::vector<RoadLane> lanes = {makeLane("w", {{-200, 0}, {0, 0}}),             // 0
+                                 makeLane(":w_m", {{0, 0}, {10, 0}}, true),      // 1
+                                 makeLane("m", {{10, 0}, {200, 0}}),             // 2
+                                 makeLane("s", {{5, -200}, {5, -5}}),            // 3
+                                 makeLane(":s_m", {{5, -5}, {10, 0}}, true),     // 4
+                                 makeLane(":m_e", {{200, 0}, {210, 0}}, true),   // 5
+                                 makeLane("e", {{210, 0}, {400, 0}}),            // 6
+                                 makeLane(":m_n", {{200, 0}, {205, 5}}, true),   // 7
+                                 makeLane("n", {{205, 5}, {205, 400}}),          // 8
+                                 makeLane(":s_x", {{5, -5}, {6, -5}}, true),     // 9
+                                 makeLane("x", {{6, -5}, {204, 4}}),             // 10
+                                 makeLane(":x_n", {{204, 4}, {205, 5}}, true)};  // 11
+  const int roads[] = {0, -1, 1, 2, -1, -1, 3, -1, 4, -1, 5, -1};
+  for (std::size_t i = 0; i < lanes.size(); ++i) lanes[i].road = roads[i];
+  return test::buildMap(std::move(lanes), {{0, 1},
+                                           {1, 2},
+                                           {3, 4},
+                                           {4, 2},
+                                           {2, 5},
+                                           {5, 6},
+                                           {2, 7},
+                                           {7, 8},
+                                           {3, 9},
+                                           {9, 10},
+                                           {10, 11},
+                                           {11, 8}});
+}
+
+TEST(RouteTurns, CountsTheRoutesByTheRoadTheyCameFrom) {
+  const RouteFlows flows = routeFlows(*twoWaysIn(), RouteTurnOptions{});
+  // Six origins. Leaving m: from w one route each way, from s only the one to e, and from m
+  // itself one each way (those came from nowhere).
+  ASSERT_EQ(flows.lane[2].size(), 2u);
+  EXPECT_NEAR(flows.lane[2][0], 3.0 / 6, 1e-12);
+  EXPECT_NEAR(flows.lane[2][1], 2.0 / 6, 1e-12);
+  ASSERT_EQ(flows.lane_from[2].size(), 2u);
+  for (const RouteFlows::From& from : flows.lane_from[2]) {
+    ASSERT_EQ(from.flow.size(), 2u);
+    EXPECT_NEAR(from.flow[0], 1.0 / 6, 1e-12) << from.road;
+    EXPECT_NEAR(from.flow[1], from.road == 0 ? 1.0 / 6 : 0.0, 1e-12) << from.road;
+  }
+}
+
+TEST(RouteTurns, AHypothesisTurnsByTheRoadItCameFrom) {
+  auto plain = twoWaysIn();
+  RouteTurnOptions options;
+  const RoadMap map = withRouteTurnShares(*plain, options);
+  ASSERT_EQ(map.lane(2).turn_share_from.size(), 2u);
+  // A car 2 m into m (12 m past w's end) remembers that it came from w.
+  RoadHypotheses set;
+  RoadHypothesis h;
+  h.lane = 0;
+  h.weight = 1.0;
+  for (AlongEstimate& e : h.model) {
+    e.x = AlongVector(212, 10, 0);
+    e.P = AlongVector(1, 0.1, 0.01).asDiagonal();
+  }
+  h.probability[kCruise] = 1.0;
+  set.add(h);
+  set.splitAtLaneEnds(map, 1.0);
+  ASSERT_EQ(set.size(), 1);
+  EXPECT_EQ(set[0].lane, 2);
+  EXPECT_EQ(set[0].from_road, 0);
+  // At m's end it splits by the shares of the cars from w; one from s would go straight on more.
+  auto leftShare = [&](int from_road) {
+    RoadHypotheses at_end;
+    RoadHypothesis c = set[0];
+    c.from_road = from_road;
+    for (AlongEstimate& e : c.model) e.x(0) = map.lane(2).length_m + 1;
+    at_end.add(c);
+    at_end.splitAtLaneEnds(map, 1.0);
+    double left = 0;
+    for (int i = 0; i < at_end.size(); ++i)
+      if (at_end[i].lane == 7) left += at_end[i].weight;
+    return left;
+  };
+  int next[8];
+  double from_w[8], from_s[8], any[8];
+  turnPrior(map, 2, options.heading_sigma_rad, 8, next, from_w, 0);
+  turnPrior(map, 2, options.heading_sigma_rad, 8, next, from_s, 2);
+  turnPrior(map, 2, options.heading_sigma_rad, 8, next, any, 77);  // a road no route came from
+  EXPECT_NEAR(leftShare(0), from_w[1], 1e-12);
+  EXPECT_NEAR(leftShare(2), from_s[1], 1e-12);
+  EXPECT_LT(from_s[1], from_w[1]);
+  EXPECT_NEAR(any[1], map.lane(2).turn_share[1], 1e-12);
+  // Without the history the lanes carry the shares of all routes only.
+  options.by_previous_road = false;
+  EXPECT_TRUE(withRouteTurnShares(*plain, options).lane(2).turn_share_from.empty());
+}
+
+TEST(RouteTurns, ThePredictionBranchesByTheRoadTheCarCameFrom) {
+  const RoadMap map = withRouteTurnShares(*twoWaysIn(), RouteTurnOptions{});
+  // 10 s before m's end at 10 m/s; 20 s ahead the branches are well past the junction.
+  RoadPredictionStart start;
+  start.lane = 2;
+  start.s = map.lane(2).length_m - 100;
+  start.v = 10;
+  Eigen::Matrix2Xd from_w(2, 41), from_s(2, 41);
+  const RoadHypotheses none;
+  start.from_road = 0;
+  predictAlongRoad(map, none, nullptr, start, RoadPredictionOptions{}, from_w);
+  start.from_road = 2;
+  predictAlongRoad(map, none, nullptr, start, RoadPredictionOptions{}, from_s);
+  // The north branch weighs less for a car from s: the mean lies further east and less north.
+  EXPECT_GT(from_s(0, 40), from_w(0, 40) + 1);
+  EXPECT_LT(from_s(1, 40), from_w(1, 40) - 1);
+  // Before the junction both are the same.
+  EXPECT_NEAR((from_s.col(10) - from_w.col(10)).norm(), 0.0, 1e-9);
 }
 
 TEST(RouteTurns, InvalidOptionsAreRefusedByName) {
