@@ -598,7 +598,11 @@ def main():
       "fusion; `road` (the default) a variable-structure IMM on the network's lanes: per-lane "
       "hypotheses (cruise, manoeuvre, stopped) through junctions and lane changes, an off-road "
       "Singer mode, fusion of the mixtures' moments, and a prediction along the lanes through "
-      "junctions (a mixture over the successor lanes; `tracking.prediction`, below). Both laws "
+      "junctions (a mixture over the successor lanes; `tracking.prediction`, below). Which way "
+      "a car leaves a junction is weighed, before the returns show it, by the network's fastest "
+      "routes between every pair of roads through each junction link, by the road the car came "
+      "from, blended with a heading-change prior (`tracking.route_turns`, "
+      "`tracking.route_history`; docs/contract.md measures each). Both laws "
       "take their prediction of the car from the same tracker. Tracking columns are the NMPC's UAVs' fused track (LVFG's "
       "agree within the intervals); the last row of each network is the relative change of the "
       "mean.")
