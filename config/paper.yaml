@@ -20,3 +20,5 @@ nmpc:
   max_iterations: 100
   initial_step: 0.3
   step_shrink: 0.8
+lvfg:
+  heading_for_speed: false  # eq. 64 solved for vd, as printed

@@ -147,6 +147,10 @@ struct LvfgSection {
   double kv = 0.12;
   double kw = 2.0;
   bool exact_heading_rate = false;  // false: eq. 62 as printed
+  // true: eq. 64 solved for the airspeed the phase loop commands (guidance/lvfg.h); the paper
+  // solves it for vd (config/paper.yaml). Measured on five networks, still air and 8 m/s of
+  // wind (docs/contract.md): LVFG's standoff error falls by 22-50 %.
+  bool heading_for_speed = true;
 
   static const std::vector<options::Key<LvfgSection>>& keys() {
     using S = LvfgSection;
@@ -155,6 +159,9 @@ struct LvfgSection {
         {"kw", &S::kw, options::atLeast(0), "heading gain, 1/s"},
         {"exact_heading_rate", &S::exact_heading_rate,
          "false: eq. 62 as printed; true: the exact rate of the desired heading"},
+        {"heading_for_speed", &S::heading_for_speed,
+         "true: the field's heading is solved for the airspeed the phase loop commands; false: "
+         "for vd (the paper)"},
     };
     return k;
   }

@@ -50,9 +50,13 @@ LvfgCommand lvfgCommand(const UavState& uav, const Eigen::Vector2d& target_posit
   const double rd = options.rd;
   const Eigen::Vector2d field = lvfgField(delta, options.vd, rd);
 
+  // Eq. 65: the phase loop's airspeed.
+  const double phase_speed = options.vd + options.kv * (ccw_gap_rad - desired_gap_rad) * rd;
+  const double flown_speed =
+      options.heading_for_speed ? limits.applied(Control(phase_speed, 0.0))(0) : options.vd;
   Eigen::Vector2d desired_velocity = field;
   if (options.compensate_target_velocity) {
-    const double alpha = lvfgSpeedScale(field, target_velocity, options.vd);
+    const double alpha = lvfgSpeedScale(field, target_velocity, flown_speed);
     if (alpha > 0.0) {
       desired_velocity = target_velocity + alpha * field;
     } else {
@@ -79,7 +83,7 @@ LvfgCommand lvfgCommand(const UavState& uav, const Eigen::Vector2d& target_posit
   if (command.target_faster_than_uav) {
     command.commanded(0) = limits.v0 + limits.vmax;
   } else {
-    command.commanded(0) = options.vd + options.kv * (ccw_gap_rad - desired_gap_rad) * rd;
+    command.commanded(0) = phase_speed;
   }
   command.u = limits.applied(command.commanded);
   return command;

@@ -19,6 +19,12 @@ struct LvfgOptions {
   // true: the exact rate of the desired heading along the relative motion (equations.md).
   bool exact_heading_rate = false;
   bool compensate_target_velocity = true;  // eqs. 63-64
+  // true: eq. 64 is solved for the airspeed the phase loop commands (eq. 65; saturated when the
+  // limits are hard) instead of vd, so that the heading holds the field at the speed actually
+  // flown. Solved for vd, a UAV speeding up or slowing down to keep the phase flies off the
+  // field: measured, LVFG's mean standoff error 9.26 -> 6.33 m (bundled network, still air) and
+  // 14.93 -> 7.77 m in 8 m/s of wind (docs/contract.md).
+  bool heading_for_speed = false;
   std::string validate() const;
 };
 

@@ -46,6 +46,7 @@ LvfgOptions lvfgOptions(const LvfgSection& lvfg, const UavSection& uav,
   o.kv = lvfg.kv;
   o.kw = lvfg.kw;
   o.exact_heading_rate = lvfg.exact_heading_rate;
+  o.heading_for_speed = lvfg.heading_for_speed;
   return o;
 }
 

@@ -134,6 +134,7 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"lvfg.kv", "0.1"},
       {"lvfg.kw", "1.5"},
       {"lvfg.exact_heading_rate", "true"},
+      {"lvfg.heading_for_speed", "false"},
       {"link.delay_steps", "1"},
       {"link.loss_probability", "0.1"},
       {"link.burst_length", "2"},
@@ -386,6 +387,7 @@ TEST(Scenario, ShippedScenarioFilesLoadAndValidate) {
   const Scenario paper = loadScenario(std::string(STANDOFF_SOURCE_DIR) + "/config/paper.yaml");
   EXPECT_EQ(paper.nmpc.horizon, 4);
   EXPECT_FALSE(paper.uav.hard_limits);
+  EXPECT_FALSE(paper.lvfg.heading_for_speed);  // eq. 64 as printed
   EXPECT_EQ(paper.nmpc.solver, guidance::NmpcSolver::Paper);
   EXPECT_DOUBLE_EQ(paper.nmpc.pr, 2e5);                     // Table 1
   EXPECT_DOUBLE_EQ(paper.nmpc.stageStandoffWeight(), 5e4);  // pr / N, Table 1

@@ -106,6 +106,41 @@ TEST(LvfgTest, PhaseKeepingMatchesVectorForBothUavs) {
               pk.at("upv").get<double>(), kTol);
 }
 
+// With heading_for_speed the heading is solved for the airspeed the phase loop commands: that
+// airspeed along the heading, less the target's velocity, runs along the field (the relative
+// motion follows it). Solved for vd, as the paper does, it does not once the loop speeds up.
+TEST(LvfgTest, HeadingForTheCommandedSpeedKeepsTheRelativeMotionOnTheField) {
+  AircraftLimits hard;
+  const Eigen::Vector2d target_velocity(12.0, -5.0);
+  UavState uav;
+  uav << 300.0, -450.0, 0.3, 40.0, 0.0;
+  // The neighbour is 0.4 rad further than the desired pi: the loop asks for 40 + 0.12 * 0.4 *
+  // 500 = 64 m/s, flown at the limit, 50 m/s.
+  const double gap = kPi + 0.4;
+  auto crossWithField = [&](bool for_speed, double flown_speed) {
+    LvfgOptions options;
+    options.heading_for_speed = for_speed;
+    const LvfgCommand c =
+        lvfgCommand(uav, Eigen::Vector2d::Zero(), target_velocity, gap, kPi, options, hard);
+    EXPECT_DOUBLE_EQ(c.u(0), 50.0);
+    const Eigen::Vector2d field = lvfgField(uav.head<2>(), options.vd, options.rd).normalized();
+    const Eigen::Vector2d relative =
+        flown_speed * Eigen::Vector2d(std::cos(c.desired_heading), std::sin(c.desired_heading)) -
+        target_velocity;
+    EXPECT_GT(relative.dot(field), 0.0);
+    return field.x() * relative.y() - field.y() * relative.x();
+  };
+  EXPECT_NEAR(crossWithField(true, 50.0), 0.0, 1e-9);
+  EXPECT_GT(std::abs(crossWithField(false, 50.0)), 1.0);
+  // Without a phase correction both solve for vd: the same heading.
+  LvfgOptions paper, for_speed;
+  for_speed.heading_for_speed = true;
+  const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
+  EXPECT_NEAR(lvfgCommand(uav, zero, target_velocity, kPi, kPi, paper, hard).desired_heading,
+              lvfgCommand(uav, zero, target_velocity, kPi, kPi, for_speed, hard).desired_heading,
+              1e-12);
+}
+
 TEST(LvfgTest, HardLimitsSaturateTheCommandButReportTheLawsOwn) {
   LvfgOptions options;
   AircraftLimits hard;
