@@ -214,7 +214,8 @@ def wind_section(b, cmd):
       "L 287 m). Every UAV knows the wind from its own ground and air velocities: the mean (a 10 s "
       "average) and the wind now; the NMPC predicts its drift with the mean plus the gust of "
       "now decaying as Dryden's gusts decorrelate, LVFG flies its field in the air mass's frame "
-      "(Summers, Akella and Mears). `limit_violation_frac` is how often a law asked for more than the limits; the "
+      "(Summers, Akella and Mears) with its heading solved for the airspeed its phase loop "
+      "commands (`lvfg.heading_for_speed`). `limit_violation_frac` is how often a law asked for more than the limits; the "
       "aircraft fly saturated commands (hard limits), so every flown command is inside them.")
     w("")
     L.extend(sweep_table(load(speed_path), WIND_KEYS, ["nmpc", "lvfg"]))
@@ -289,9 +290,8 @@ def wind_section(b, cmd):
           "moderate turbulence against still air, mean standoff error: " + "; ".join(envelope) +
           ". For the NMPC most of the loss at +-10 m/s is the margin: to hold the circle around a "
           "car driving at v_t the aircraft needs airspeeds within about v0 +- |v_t - w|, and the "
-          "wind with the car's speed on long fast roads exceeds 10 m/s. LVFG flies its constant "
-          "airspeed vd along its field (its speed command only corrects the phase), so it does "
-          "not use the wider envelope.")
+          "wind with the car's speed on long fast roads exceeds 10 m/s. LVFG's airspeed is vd "
+          "plus its phase loop's correction: the wider envelope only widens that loop's range.")
         w("")
     naive_path = os.path.join(b, "wind-uncompensated", "report.json")
     if os.path.exists(naive_path):
@@ -512,7 +512,9 @@ def main():
     w("- **LVFG here is better than the paper's** (its 25.73 m). We have no way to re-fly the "
       "paper's LVFG, so these are candidate reasons, not measured ones: our LVFG follows the "
       "corrected equations (the signed phase gap in the speed law, the wrapped heading error, "
-      "eq. 64's positive root), and the paper flew one S-Paramics drive in Devizes sampled at "
+      "eq. 64's positive root; in the default scenario also eq. 64 solved for the airspeed the "
+      "phase loop commands, `lvfg.heading_for_speed`, where the `paper` column solves it for vd "
+      "as printed), and the paper flew one S-Paramics drive in Devizes sampled at "
       "2 Hz where we fly SUMO random routes with stops at lights and queues "
       f"(on average {fmt(statistics.mean(stops) if stops else 0)} stops and "
       f"{fmt(statistics.mean(route) / 1000 if route else 0)} km per route).")
