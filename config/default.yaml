@@ -6,7 +6,7 @@ control:
 tracking:
   model: road  # singer: the paper's EKF on the Singer model; road: road-constrained IMM on the network's lanes (needs a network; singer without one)
   prediction: "road"  # the road tracker's prediction of the car (guidance, prediction metrics): road: along the lanes through junctions; singer: the Singer model from the road-constrained estimate
-  fold_back_m: 0  # a road hypothesis put this far before its lane's start goes back onto the lane it came from, m (0: never)
+  fold_back_m: 15  # a road hypothesis put this far before its lane's start goes back onto the lane it came from, m (0: never)
   route_turns: 0.8  # the weight of the network's fastest routes in the prior of which way a car leaves a junction (0: by the heading change alone)
   route_history: true  # the fastest routes' turn shares also depend on the road the car came from
   exit_free_flow: 0.6  # the least free-flow (speeding up) probability of a car leaving a junction below its exit lane's limit

@@ -66,8 +66,9 @@ struct TrackingSection {
   // onto the lane it came from (0: never). Measured (15 m) in batches of 10 routes x 420 s on
   // five networks: it fixes a track that stayed in a junction while the car turned away after
   // an occluded wait (queue grid with occlusion: fused RMSE 7.25 -> 5.90 m, NEES 4.60 -> 2.26),
-  // neutral within +-0.1 m elsewhere; off by default until a synthetic light test agrees.
-  double fold_back_m = 0;
+  // neutral within +-0.1 m elsewhere. 15 m by default since the road tracker's pull-away
+  // measured better (the synthetic light test that had it 3 % worse now agrees).
+  double fold_back_m = 15;
   // The weight of the network's fastest routes in the road tracker's junction prior
   // (tracking/route_turns.h); 0: the heading-change prior alone (the behaviour before the key).
   // Measured in batches of 10 routes x 420 s on five networks (docs/contract.md), 0 / 0.5 /

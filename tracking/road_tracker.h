@@ -117,8 +117,9 @@ struct RoadTrackerOptions {
   bool predict_along_road = true;
   // Hypotheses the returns put more than this before the start of their lane go back onto the
   // lane they came from (RoadHypotheses::foldBackBeforeLaneStarts); 0: never (the behaviour
-  // before the option existed, and the default until it is measured on more networks).
-  double fold_back_margin_m = 0.0;
+  // before the option existed). 15 m measured neutral in still air and fixes a track left in a
+  // junction after an occluded wait (docs/contract.md, tracking.fold_back_m).
+  double fold_back_margin_m = 15.0;
   // A hypothesis leaving a junction onto a lane below its limit takes at least this probability
   // of the free-flow model (RoadHypotheses::splitAtLaneEnds).
   double exit_free_flow = 0.0;

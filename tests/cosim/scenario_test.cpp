@@ -105,7 +105,7 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"wind.compensation", "false"},
       {"wind.estimate_tau_s", "20"},
       {"wind.phase_relief", "false"},
-      {"tracking.fold_back_m", "15"},
+      {"tracking.fold_back_m", "25"},
       {"tracking.route_turns", "0.3"},
       {"tracking.route_history", "false"},
       {"tracking.exit_free_flow", "0.2"},

@@ -157,8 +157,8 @@ TEST(RoadTracker, KnowingTheLightTheTrackAndItsPredictionFollowThePullAway) {
               lit.road.fused.rmse(), lit.road.predicted.rmse(), dark.road.fused.rmse(),
               dark.road.predicted.rmse());
   // The stopped model hands over at green instead of seconds later, and the prediction holds
-  // the car at the line until green and pulls it away then (measured 3.10 / 25.2 m against
-  // 3.47 / 27.2 m; the unknown turn is most of what is left of the prediction's error).
+  // the car at the line until green and pulls it away then (measured 3.01 / 26.4 m against
+  // 3.28 / 29.1 m; the unknown turn is most of what is left of the prediction's error).
   EXPECT_LT(lit.road.fused.rmse(), 0.95 * dark.road.fused.rmse());
   EXPECT_LT(lit.road.predicted.rmse(), 0.95 * dark.road.predicted.rmse());
 }
