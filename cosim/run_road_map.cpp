@@ -18,7 +18,8 @@ std::shared_ptr<const tracking::RoadMap> runRoadMap(const Scenario& s, const Res
     tracking::RouteTurnOptions turns;
     turns.route_weight = s.tracker.route_turns;
     turns.by_previous_road = s.tracker.route_history;
-    return std::make_shared<const tracking::RoadMap>(tracking::withRouteTurnShares(map, turns));
+    tracking::addRouteTurnShares(map, turns);
+    return std::make_shared<const tracking::RoadMap>(std::move(map));
   } catch (const std::invalid_argument& e) {
     throw InputError(in.net_path +
                      ": cannot make the road tracker's map (tracking.model = road): " + e.what());

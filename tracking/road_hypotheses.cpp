@@ -111,7 +111,7 @@ void RoadHypotheses::splitAtLaneEnds(const RoadMap& map, double merge_distance_m
         if (out >= static_cast<int>(scratch_.size())) break;
         RoadHypothesis child = h;
         child.lane = next[k];
-        if (!lane.internal) child.from_road = lane.road;
+        child.from_road = fromRoadAfter(lane, h.from_road);
         const RoadLane& into = map.lane(next[k]);
         if (lane.internal && !into.internal && combined.x(1) < into.speed_limit_mps)
           favourFreeFlow(child, exit_free_flow);

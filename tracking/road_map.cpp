@@ -12,6 +12,28 @@ void fail(const RoadLane& lane, const std::string& problem) {
   throw std::invalid_argument("road map lane '" + lane.id + "': " + problem);
 }
 
+void checkShares(const RoadLane& lane, const std::vector<double>& shares) {
+  if (shares.size() != lane.successors.size()) fail(lane, "turn shares must be one per successor");
+  double total = 0;
+  for (double share : shares) {
+    if (!std::isfinite(share) || share < 0) fail(lane, "turn shares must be finite and >= 0");
+    total += share;
+  }
+  if (std::abs(total - 1.0) > 1e-6) fail(lane, "turn shares must sum to 1");
+}
+
+void checkTurnShares(const RoadLane& lane) {
+  if (!lane.turn_share.empty()) checkShares(lane, lane.turn_share);
+  for (const RoadLane::TurnShareFrom& from : lane.turn_share_from) {
+    if (from.from_road < 0) fail(lane, "turn shares from a road need the road (>= 0)");
+    checkShares(lane, from.share);
+  }
+}
+
+// Junction paths are a few internal lanes long; the bound only guards against a cycle of
+// internal lanes in a malformed map.
+constexpr int kMaxInternalChain = 16;
+
 void prepare(RoadLane& lane, int lane_count, int junction_count) {
   if (!std::isfinite(lane.speed_limit_mps) || lane.speed_limit_mps <= 0)
     fail(lane, "speed limit must be finite and > 0");
@@ -20,21 +42,7 @@ void prepare(RoadLane& lane, int lane_count, int junction_count) {
     fail(lane, "end junction index out of range");
   for (int next : lane.successors)
     if (next < 0 || next >= lane_count) fail(lane, "successor index out of range");
-  auto checkShares = [&](const std::vector<double>& shares) {
-    if (shares.size() != lane.successors.size())
-      fail(lane, "turn shares must be one per successor");
-    double total = 0;
-    for (double share : shares) {
-      if (!std::isfinite(share) || share < 0) fail(lane, "turn shares must be finite and >= 0");
-      total += share;
-    }
-    if (std::abs(total - 1.0) > 1e-6) fail(lane, "turn shares must sum to 1");
-  };
-  if (!lane.turn_share.empty()) checkShares(lane.turn_share);
-  for (const RoadLane::TurnShareFrom& from : lane.turn_share_from) {
-    if (from.from_road < 0) fail(lane, "turn shares from a road need the road (>= 0)");
-    checkShares(from.share);
-  }
+  checkTurnShares(lane);
   std::vector<Eigen::Vector2d> points;
   points.reserve(lane.points.size());
   for (const Eigen::Vector2d& p : lane.points) {
@@ -69,6 +77,33 @@ RoadMap::RoadMap(std::vector<RoadLane> lanes, std::vector<RoadJunction> junction
   for (int i = 0; i < laneCount(); ++i)
     for (int next : lanes_[i].successors) lanes_[next].predecessors.push_back(i);
   index_ = RoadIndex(segmentsOf(lanes_), cell_size_m);
+}
+
+void RoadMap::setTurnShares(int lane, std::vector<double> share,
+                            std::vector<RoadLane::TurnShareFrom> share_from) {
+  RoadLane checked = lanes_[lane];
+  checked.turn_share = std::move(share);
+  checked.turn_share_from = std::move(share_from);
+  checkTurnShares(checked);
+  lanes_[lane].turn_share = std::move(checked.turn_share);
+  lanes_[lane].turn_share_from = std::move(checked.turn_share_from);
+}
+
+JunctionPath junctionPath(const RoadMap& map, int next) {
+  JunctionPath path;
+  int lane = next;
+  for (int k = 0; k < kMaxInternalChain; ++k) {
+    const RoadLane& l = map.lane(lane);
+    if (!l.internal) {
+      path.exit = path.last = lane;
+      return path;
+    }
+    path.internal_s += l.length_m / l.speed_limit_mps;
+    if (l.successors.size() != 1) break;
+    lane = l.successors.front();
+  }
+  path.last = lane;
+  return path;
 }
 
 int RoadMap::findLane(const std::string& id) const {

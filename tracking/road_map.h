@@ -63,6 +63,25 @@ struct LaneMatch {
   double distance = 0;
 };
 
+// The road (RoadLane::road) a car came from once it has left `leaving` by its end, when it came
+// from from_road before: a junction's internal lane changes nothing, a normal lane is the road.
+inline int fromRoadAfter(const RoadLane& leaving, int from_road) {
+  return leaving.internal ? from_road : leaving.road;
+}
+
+class RoadMap;
+
+// Where a successor leads through a junction: along internal lanes with one successor each to
+// the first normal lane (exit; -1 when the path branches again or ends inside the junction),
+// the last lane reached (the exit, or where the path branched or ended) and the time spent on
+// the internal lanes at their speed limits.
+struct JunctionPath {
+  int exit = -1;
+  int last = -1;
+  double internal_s = 0;
+};
+JunctionPath junctionPath(const RoadMap& map, int next);
+
 class RoadMap {
  public:
   // Validates every lane (>= 2 finite points, positive length, speed limit and width, successor
@@ -74,6 +93,11 @@ class RoadMap {
   const RoadLane& lane(int index) const { return lanes_[index]; }
   const std::vector<RoadLane>& lanes() const { return lanes_; }
   const std::vector<RoadJunction>& junctions() const { return junctions_; }
+  // Gives a lane its turn shares (RoadLane::turn_share, turn_share_from), checked as the
+  // constructor checks them (std::invalid_argument naming the lane); for setting up a map before
+  // it is shared, without copying it.
+  void setTurnShares(int lane, std::vector<double> share,
+                     std::vector<RoadLane::TurnShareFrom> share_from);
   // Index of the lane with this id, or -1 (linear: for set-up and tests, not the hot path).
   int findLane(const std::string& id) const;
 

@@ -81,9 +81,10 @@ bool mustWait(const RoadSignals* signals, const RoadPredictionOptions& options, 
   return true;
 }
 
-// A branch standing at the end of `lane` until go_at, then entering `next`.
-Branch waitingAtLine(const RoadMap& map, int lane, double weight, double go_at, int next) {
-  return {lane, map.lane(lane).length_m, 0, 0, weight, -1, go_at, next};
+// A branch standing at the end of `lane` (come from from_road) until go_at, then entering `next`.
+Branch waitingAtLine(const RoadMap& map, int lane, int from_road, double weight, double go_at,
+                     int next) {
+  return {lane, map.lane(lane).length_m, 0, 0, weight, from_road, go_at, next};
 }
 
 // A car stopped at chase time t before the light `ahead`: when it may pull away (after green
@@ -117,7 +118,7 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays
     br.a = 0;
     if (br.hold_next >= 0) {
       const RoadLane& at = map.lane(br.lane);
-      if (!at.internal) br.from_road = at.road;
+      br.from_road = fromRoadAfter(at, br.from_road);
       br.s -= at.length_m, br.lane = br.hold_next;
     }
     br.hold_next = -1;
@@ -190,7 +191,7 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
           if (n == 0) break;  // dead end: pointAt extends the last segment
           const RoadLane& ending = map.lane(br.lane);
           const double length = ending.length_m;
-          const int from_road = ending.internal ? br.from_road : ending.road;
+          const int from_road = fromRoadAfter(ending, br.from_road);
           int best = 0;
           for (int i = 1; i < n; ++i)
             if (weight[i] > weight[best]) best = i;
@@ -203,19 +204,15 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
             Branch spawn{next[i], br.s - length, br.v, br.a, br.weight * weight[i], from_road};
             spawn.launching = br.launching;
             double go_at = 0;
-            if (mustWait(signals, options, br.lane, next[i], t, br.v, &go_at)) {
-              spawn = waitingAtLine(map, br.lane, spawn.weight, go_at, next[i]);
-              spawn.from_road = br.from_road;  // still on the lane it waits at
-            }
+            if (mustWait(signals, options, br.lane, next[i], t, br.v, &go_at))
+              spawn = waitingAtLine(map, br.lane, br.from_road, spawn.weight, go_at, next[i]);
             branches[count++] = spawn;
             spawned += weight[i];
           }
           br.weight *= 1.0 - spawned;
           double go_at = 0;
           if (mustWait(signals, options, br.lane, next[best], t, br.v, &go_at)) {
-            const int waiting_from = br.from_road;
-            br = waitingAtLine(map, br.lane, br.weight, go_at, next[best]);
-            br.from_road = waiting_from;
+            br = waitingAtLine(map, br.lane, br.from_road, br.weight, go_at, next[best]);
             break;
           }
           br.s -= length;

@@ -14,8 +14,6 @@ namespace standoff::tracking {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Junction paths are a few internal lanes long; the bound guards against a malformed cycle.
-constexpr int kMaxInternalChain = 16;
 // Routes whose times differ by less than this [s] (a centimetre at city speeds) are equally
 // fast: a regular grid has many, and a router's choice among them is arbitrary.
 constexpr double kTieSeconds = 1e-3;
@@ -35,9 +33,9 @@ struct RoadGraph {
   // Per lane and successor: the node the successor's path reaches (-1: none).
   std::vector<std::vector<int>> exit_node;
   std::vector<int> road_of_node;  // RoadLane::road, -1 for a lane that is a road of its own
-  // Arcs numbered globally: arc k of node u is arc_offset[u] + k; in_arcs[v] lists those into v
-  // and in_position[g] is arc g's place in its head's list.
-  std::vector<int> arc_offset, in_position;
+  // Arcs numbered globally: arc k of node u is arc_offset[u] + k, arc_tail[g] is arc g's node;
+  // in_arcs[v] lists those into v and in_position[g] is arc g's place in its head's list.
+  std::vector<int> arc_offset, arc_tail, in_position;
   std::vector<std::vector<int>> in_arcs;
   int arcs = 0;
 
@@ -47,21 +45,6 @@ struct RoadGraph {
     return -1;
   }
 };
-
-// The first normal lane the path through successor `next` reaches, and the time spent on the
-// internal lanes on the way; -1 when the path branches again or ends inside the junction.
-std::pair<int, double> exitOf(const RoadMap& map, int next) {
-  double seconds = 0;
-  int lane = next;
-  for (int k = 0; k < kMaxInternalChain; ++k) {
-    const RoadLane& l = map.lane(lane);
-    if (!l.internal) return {lane, seconds};
-    seconds += travelTime(l);
-    if (l.successors.size() != 1) break;
-    lane = l.successors.front();
-  }
-  return {-1, 0};
-}
 
 RoadGraph buildGraph(const RoadMap& map) {
   RoadGraph g;
@@ -91,11 +74,11 @@ RoadGraph buildGraph(const RoadMap& map) {
     const int from = g.node_of_lane[i];
     if (from < 0) continue;
     for (int next : map.lane(i).successors) {
-      const auto [exit, junction_s] = exitOf(map, next);
-      const int to = exit >= 0 ? g.node_of_lane[exit] : -1;
+      const JunctionPath path = junctionPath(map, next);
+      const int to = path.exit >= 0 ? g.node_of_lane[path.exit] : -1;
       g.exit_node[i].push_back(to);
       if (to < 0) continue;
-      const double cost = junction_s + seconds[to];
+      const double cost = path.internal_s + seconds[to];
       const int a = g.arcTo(from, to);
       if (a < 0)
         g.out[from].push_back({to, cost});
@@ -110,8 +93,10 @@ RoadGraph buildGraph(const RoadMap& map) {
     g.arcs += static_cast<int>(g.out[u].size());
   }
   g.in_position.resize(g.arcs);
+  g.arc_tail.resize(g.arcs);
   for (int u = 0; u < g.nodes; ++u)
     for (std::size_t k = 0; k < g.out[u].size(); ++k) {
+      g.arc_tail[g.arc_offset[u] + k] = u;
       std::vector<int>& in = g.in_arcs[g.out[u][k].to];
       g.in_position[g.arc_offset[u] + k] = static_cast<int>(in.size());
       in.push_back(g.arc_offset[u] + static_cast<int>(k));
@@ -123,17 +108,16 @@ RoadGraph buildGraph(const RoadMap& map) {
 // in_arcs[u].size() x out[u].size(), row-major.
 using PairFlows = std::vector<std::vector<double>>;
 
-// Brandes' accumulation of the fastest routes from every origin to every other road; flow[u][a]
-// counts the routes through arc a of node u, summed over the origins. Returns the origin count.
-int accumulateFlows(const RoadGraph& g, double work_budget, std::vector<std::vector<double>>& flow,
-                    PairFlows& pairs) {
+// Brandes' accumulation of the fastest routes from every origin to every other road; flow[g]
+// counts the routes through arc g, summed over the origins, and with_pairs also the pairs.
+// Returns the origin count.
+int accumulateFlows(const RoadGraph& g, double work_budget, bool with_pairs,
+                    std::vector<double>& flow, PairFlows& pairs) {
   const int n = g.nodes;
-  flow.assign(n, {});
+  flow.assign(g.arcs, 0.0);
   pairs.assign(n, {});
-  for (int u = 0; u < n; ++u) {
-    flow[u].assign(g.out[u].size(), 0.0);
-    pairs[u].assign(g.in_arcs[u].size() * g.out[u].size(), 0.0);
-  }
+  if (with_pairs)
+    for (int u = 0; u < n; ++u) pairs[u].assign(g.in_arcs[u].size() * g.out[u].size(), 0.0);
   if (n == 0) return 0;
   std::vector<double> origin_flow(g.arcs);  // this origin's routes through each arc
   const double affordable = work_budget / static_cast<double>(n);
@@ -186,11 +170,12 @@ int accumulateFlows(const RoadGraph& g, double work_budget, std::vector<std::vec
       const int w = *it;
       for (const auto& [v, a] : preds[w]) {
         const double share = paths[v] / paths[w] * (1.0 + dependency[w]);
-        flow[v][a] += share;
+        flow[g.arc_offset[v] + a] += share;
         origin_flow[g.arc_offset[v] + a] += share;
         dependency[v] += share;
       }
     }
+    if (!with_pairs) continue;
     // The routes leaving u by arc k arrived by each of u's fastest predecessors in proportion
     // to the fastest paths to them (none arrive at the origin: they start there).
     for (const int u : settled) {
@@ -221,9 +206,10 @@ std::string RouteTurnOptions::validate() const {
 
 RouteFlows routeFlows(const RoadMap& map, const RouteTurnOptions& options) {
   const RoadGraph g = buildGraph(map);
-  std::vector<std::vector<double>> node_flow;
+  std::vector<double> arc_flow;
   PairFlows pairs;
-  const int origins = accumulateFlows(g, options.work_budget, node_flow, pairs);
+  const int origins =
+      accumulateFlows(g, options.work_budget, options.by_previous_road, arc_flow, pairs);
   RouteFlows flows;
   flows.lane.resize(map.laneCount());
   flows.lane_from.resize(map.laneCount());
@@ -242,12 +228,10 @@ RouteFlows routeFlows(const RoadMap& map, const RouteTurnOptions& options) {
       }
       return f;
     };
-    flows.lane[i] = perSuccessor([&](int a) { return node_flow[from][a]; });
+    flows.lane[i] = perSuccessor([&](int a) { return arc_flow[g.arc_offset[from] + a]; });
+    if (!options.by_previous_road) continue;
     for (std::size_t row = 0; row < g.in_arcs[from].size(); ++row) {
-      const int tail =
-          std::upper_bound(g.arc_offset.begin(), g.arc_offset.end(), g.in_arcs[from][row]) -
-          g.arc_offset.begin() - 1;
-      const int road = g.road_of_node[tail];
+      const int road = g.road_of_node[g.arc_tail[g.in_arcs[from][row]]];
       if (road < 0) continue;
       std::vector<double> f =
           perSuccessor([&](int a) { return pairs[from][row * out_degree + a]; });
@@ -277,26 +261,24 @@ std::vector<double> blendedShares(const std::vector<double>& flow,
 
 }  // namespace
 
-RoadMap withRouteTurnShares(const RoadMap& map, const RouteTurnOptions& options) {
+void addRouteTurnShares(RoadMap& map, const RouteTurnOptions& options) {
   if (const std::string bad = options.validate(); !bad.empty())
     throw std::invalid_argument("RouteTurnOptions: " + bad);
-  std::vector<RoadLane> lanes = map.lanes();
-  if (options.route_weight > 0) {
-    const RouteFlows flows = routeFlows(map, options);
-    for (int i = 0; i < map.laneCount(); ++i) {
-      const int n = static_cast<int>(lanes[i].successors.size());
-      if (lanes[i].internal || n == 0) continue;
-      std::vector<int> next(n);
-      std::vector<double> heading(n);
-      headingTurnPrior(map, i, options.heading_sigma_rad, n, next.data(), heading.data());
-      lanes[i].turn_share = blendedShares(flows.lane[i], heading, options);
-      if (!options.by_previous_road) continue;
-      for (const RouteFlows::From& from : flows.lane_from[i])
-        lanes[i].turn_share_from.push_back(
-            {from.road, blendedShares(from.flow, lanes[i].turn_share, options)});
-    }
+  if (!(options.route_weight > 0)) return;
+  const RouteFlows flows = routeFlows(map, options);
+  for (int i = 0; i < map.laneCount(); ++i) {
+    const RoadLane& lane = map.lane(i);
+    const int n = static_cast<int>(lane.successors.size());
+    if (lane.internal || n == 0) continue;
+    std::vector<int> next(n);
+    std::vector<double> heading(n);
+    headingTurnPrior(map, i, options.heading_sigma_rad, n, next.data(), heading.data());
+    std::vector<double> share = blendedShares(flows.lane[i], heading, options);
+    std::vector<RoadLane::TurnShareFrom> share_from;
+    for (const RouteFlows::From& from : flows.lane_from[i])
+      share_from.push_back({from.road, blendedShares(from.flow, share, options)});
+    map.setTurnShares(i, std::move(share), std::move(share_from));
   }
-  return RoadMap(std::move(lanes), map.junctions(), map.index().cellSize());
 }
 
 }  // namespace standoff::tracking

@@ -48,8 +48,8 @@ inline constexpr int kMinRouteOrigins = 64;
 // lane's successors: lane[i][k] for successor k (empty for internal lanes, whose successors
 // continue one path; a successor path that reaches no normal lane has flow 0), and the same
 // counted only over the routes that came from each road into lane i's road (lane_from[i], for
-// the roads some route came from; a lane that is a road of its own, RoadLane::road -1, is not
-// listed as one).
+// the roads some route came from, with by_previous_road only; a lane that is a road of its own,
+// RoadLane::road -1, is not listed as one).
 struct RouteFlows {
   std::vector<std::vector<double>> lane;
   struct From {
@@ -60,10 +60,11 @@ struct RouteFlows {
 };
 RouteFlows routeFlows(const RoadMap& map, const RouteTurnOptions& options);
 
-// A copy of map whose normal lanes carry turn shares (RoadLane::turn_share, and with
-// by_previous_road RoadLane::turn_share_from) blending the routes' shares with the heading prior
-// as above; with route_weight 0, map's lanes unchanged.
-// Throws std::invalid_argument on invalid options.
-RoadMap withRouteTurnShares(const RoadMap& map, const RouteTurnOptions& options);
+// Gives map's normal lanes turn shares (RoadLane::turn_share, and with by_previous_road
+// RoadLane::turn_share_from) blending the routes' shares with the heading prior as above; with
+// route_weight 0 the lanes stay as they are. In place: the map is set up once, before it is
+// shared, and a copy would build its lane index again. Throws std::invalid_argument on invalid
+// options.
+void addRouteTurnShares(RoadMap& map, const RouteTurnOptions& options);
 
 }  // namespace standoff::tracking

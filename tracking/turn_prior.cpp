@@ -10,22 +10,14 @@ namespace {
 
 double headingOf(const Eigen::Vector2d& t) { return std::atan2(t.y(), t.x()); }
 
-// Junction paths are a few internal lanes long; the bound only guards against a cycle of
-// internal lanes in a malformed map.
-constexpr int kMaxInternalChain = 16;
-
 }  // namespace
 
 double turnAngle(const RoadMap& map, int from, int next) {
   const double heading = headingOf(map.pointAt(from, map.lane(from).length_m).tangent);
-  int lane = next;
-  for (int k = 0; k < kMaxInternalChain; ++k) {
-    const RoadLane& l = map.lane(lane);
-    if (!l.internal) return wrapAngle(headingOf(map.pointAt(lane, 0).tangent) - heading);
-    if (l.successors.size() != 1) break;
-    lane = l.successors.front();
-  }
-  return wrapAngle(headingOf(map.pointAt(lane, map.lane(lane).length_m).tangent) - heading);
+  const JunctionPath path = junctionPath(map, next);
+  if (path.exit >= 0) return wrapAngle(headingOf(map.pointAt(path.exit, 0).tangent) - heading);
+  const int last = path.last;
+  return wrapAngle(headingOf(map.pointAt(last, map.lane(last).length_m).tangent) - heading);
 }
 
 int straightestSuccessor(const RoadMap& map, int lane, int max) {

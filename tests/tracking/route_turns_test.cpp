@@ -16,6 +16,13 @@ namespace {
 
 using test::makeLane;
 
+// A copy of map with the route turn shares added (the tests keep the plain map to compare).
+RoadMap withShares(const RoadMap& map, const RouteTurnOptions& options) {
+  RoadMap copy = map;
+  addRouteTurnShares(copy, options);
+  return copy;
+}
+
 // A corridor "a" -> "b" -> "c" along x, and at the end of "a" a right turn into the dead-end
 // spur "d". From a the fastest routes go to b, c (both through b) and d: 2 of 3 go straight on.
 std::shared_ptr<const RoadMap> corridorWithSpur() {
@@ -73,7 +80,7 @@ TEST(RouteTurns, SharesBlendTheRoutesWithTheHeadingPriorByHowManyRoutesPass) {
   RouteTurnOptions options;
   options.route_weight = 0.8;
   options.pseudo_flow = 1.0;
-  const RoadMap shared = withRouteTurnShares(*map, options);
+  const RoadMap shared = withShares(*map, options);
   int next[8];
   double heading[8];
   ASSERT_EQ(headingTurnPrior(*map, 0, options.heading_sigma_rad, 8, next, heading), 2);
@@ -99,7 +106,7 @@ TEST(RouteTurns, AZeroWeightLeavesTheHeadingPriorAlone) {
   auto map = corridorWithSpur();
   RouteTurnOptions options;
   options.route_weight = 0;
-  const RoadMap same = withRouteTurnShares(*map, options);
+  const RoadMap same = withShares(*map, options);
   for (const RoadLane& lane : same.lanes()) EXPECT_TRUE(lane.turn_share.empty()) << lane.id;
 }
 
@@ -168,7 +175,7 @@ TEST(RouteTurns, ABigNetworkCountsFromASampleOfOrigins) {
   auto map = test::buildMap(std::move(lanes), links);
   RouteTurnOptions options;
   options.work_budget = 1e6;  // 1800 roads: 555 origins
-  const RoadMap shared = withRouteTurnShares(*map, options);
+  const RoadMap shared = withShares(*map, options);
   // Every east road with both branches has shares that sum to one, and near the grid's north
   // edge (few roads above) the routes keep going east more than the symmetric heading prior says.
   const RoadLane& high = shared.lane(east(5, n - 2));
@@ -177,7 +184,7 @@ TEST(RouteTurns, ABigNetworkCountsFromASampleOfOrigins) {
   EXPECT_GT(high.turn_share[0], high.turn_share[1]);
   // The sample's shares are near those from every origin on a road many routes use.
   options.work_budget = 1e9;
-  const RoadMap exact = withRouteTurnShares(*map, options);
+  const RoadMap exact = withShares(*map, options);
   for (const auto& [i, j] : {std::pair{10, 10}, std::pair{5, 20}, std::pair{20, 5}}) {
     const RoadLane& sampled = shared.lane(east(i, j));
     const RoadLane& every = exact.lane(east(i, j));
@@ -236,7 +243,7 @@ TEST(RouteTurns, CountsTheRoutesByTheRoadTheyCameFrom) {
 TEST(RouteTurns, AHypothesisTurnsByTheRoadItCameFrom) {
   auto plain = twoWaysIn();
   RouteTurnOptions options;
-  const RoadMap map = withRouteTurnShares(*plain, options);
+  const RoadMap map = withShares(*plain, options);
   ASSERT_EQ(map.lane(2).turn_share_from.size(), 2u);
   // A car 2 m into m (12 m past w's end) remembers that it came from w.
   RoadHypotheses set;
@@ -277,11 +284,11 @@ TEST(RouteTurns, AHypothesisTurnsByTheRoadItCameFrom) {
   EXPECT_NEAR(any[1], map.lane(2).turn_share[1], 1e-12);
   // Without the history the lanes carry the shares of all routes only.
   options.by_previous_road = false;
-  EXPECT_TRUE(withRouteTurnShares(*plain, options).lane(2).turn_share_from.empty());
+  EXPECT_TRUE(withShares(*plain, options).lane(2).turn_share_from.empty());
 }
 
 TEST(RouteTurns, ThePredictionBranchesByTheRoadTheCarCameFrom) {
-  const RoadMap map = withRouteTurnShares(*twoWaysIn(), RouteTurnOptions{});
+  const RoadMap map = withShares(*twoWaysIn(), RouteTurnOptions{});
   // 10 s before m's end at 10 m/s; 20 s ahead the branches are well past the junction.
   RoadPredictionStart start;
   start.lane = 2;
@@ -304,7 +311,7 @@ TEST(RouteTurns, InvalidOptionsAreRefusedByName) {
   auto map = corridorWithSpur();
   RouteTurnOptions bad;
   bad.route_weight = 1.5;
-  EXPECT_THROW(withRouteTurnShares(*map, bad), std::invalid_argument);
+  EXPECT_THROW(withShares(*map, bad), std::invalid_argument);
   bad = RouteTurnOptions{};
   bad.pseudo_flow = 0;
   EXPECT_NE(bad.validate().find("pseudo_flow"), std::string::npos);
@@ -321,6 +328,13 @@ TEST(RoadMapTurnShares, AreCheckedWhenTheMapIsBuilt) {
   EXPECT_THROW(with({1.0}), std::invalid_argument);        // one per successor
   EXPECT_THROW(with({1.2, -0.2}), std::invalid_argument);  // >= 0
   EXPECT_THROW(with({0.5, 0.4}), std::invalid_argument);   // sum 1
+  // Set on a built map, the shares are checked the same way.
+  RoadMap map(lanes, {});
+  EXPECT_NO_THROW(map.setTurnShares(0, {0.7, 0.3}, {{4, {0.5, 0.5}}}));
+  EXPECT_THROW(map.setTurnShares(0, {1.0}, {}), std::invalid_argument);
+  EXPECT_THROW(map.setTurnShares(0, {0.7, 0.3}, {{-1, {0.5, 0.5}}}), std::invalid_argument);
+  EXPECT_THROW(map.setTurnShares(0, {0.7, 0.3}, {{4, {0.5, 0.4}}}), std::invalid_argument);
+  EXPECT_EQ(map.lane(0).turn_share_from.size(), 1u);  // a refused set changes nothing
 }
 
 }  // namespace
