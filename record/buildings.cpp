@@ -37,35 +37,25 @@ void writeBuildings(std::ostream& out, const std::vector<BuildingRecord>& buildi
 
 std::vector<BuildingRecord> readBuildings(std::istream& in, const std::string& source) {
   std::vector<BuildingRecord> buildings;
-  std::string line;
-  std::size_t number = 1;
-  if (!std::getline(in, line)) csv::fail(source, 1, "empty file (no header line)");
-  csv::stripCarriageReturn(line);
-  if (line != buildingsHeader()) csv::fail(source, 1, "header is not '" + buildingsHeader() + "'");
   const auto close = [&](std::size_t at) {
     if (!buildings.empty() && buildings.back().footprint.size() < 3)
       csv::fail(source, at,
                 "building " + std::to_string(buildings.size() - 1) + " has fewer than 3 vertices");
   };
-  while (std::getline(in, line)) {
-    ++number;
-    csv::stripCarriageReturn(line);
-    if (line.empty()) continue;
-    const std::vector<std::string_view> f = csv::splitFields(line);
-    if (f.size() != 4) csv::fail(source, number, "expected 4 fields");
-    const double index = realField(f[0], source, number);
-    if (index == static_cast<double>(buildings.size())) {
-      close(number);
-      buildings.emplace_back();
-      buildings.back().height_m = realField(f[1], source, number);
-    } else if (buildings.empty() || index != static_cast<double>(buildings.size() - 1)) {
-      csv::fail(source, number, "building " + std::string(f[0]) + " out of order");
-    }
-    buildings.back().footprint.emplace_back(realField(f[2], source, number),
-                                            realField(f[3], source, number));
-  }
-  if (in.bad()) csv::fail(source, number, "read error");
-  close(number);
+  const std::size_t last = csv::readRows<4>(
+      in, source, buildingsHeader(), [&](const std::string_view* f, std::size_t number) {
+        const double index = realField(f[0], source, number);
+        if (index == static_cast<double>(buildings.size())) {
+          close(number);
+          buildings.emplace_back();
+          buildings.back().height_m = realField(f[1], source, number);
+        } else if (buildings.empty() || index != static_cast<double>(buildings.size() - 1)) {
+          csv::fail(source, number, "building " + std::string(f[0]) + " out of order");
+        }
+        buildings.back().footprint.emplace_back(realField(f[2], source, number),
+                                                realField(f[3], source, number));
+      });
+  close(last);
   return buildings;
 }
 

@@ -22,27 +22,6 @@ std::string oneField(const std::string& text) {
   return field;
 }
 
-// Reads a file of `header` and rows of exactly n comma-separated fields, calling row(fields,
-// line) for each; throws "source:line: what" on a wrong header or field count.
-template <int n, class Row>
-void readRows(std::istream& in, const std::string& source, const std::string& header, Row row) {
-  std::string line;
-  std::size_t number = 1;
-  if (!std::getline(in, line)) csv::fail(source, 1, "empty file (no header line)");
-  csv::stripCarriageReturn(line);
-  if (line != header) csv::fail(source, 1, "header is not '" + header + "'");
-  while (std::getline(in, line)) {
-    ++number;
-    csv::stripCarriageReturn(line);
-    if (line.empty()) continue;
-    const std::vector<std::string_view> fields = csv::splitFields(line);
-    if (fields.size() != static_cast<std::size_t>(n))
-      csv::fail(source, number, "expected " + std::to_string(n) + " fields");
-    row(fields.data(), number);
-  }
-  if (in.bad()) csv::fail(source, number, "read error");
-}
-
 double realField(std::string_view text, const std::string& source, std::size_t line) {
   double value = 0;
   if (!csv::parseNumber(text, value))
@@ -67,16 +46,17 @@ void writeTrafficRow(std::ostream& out, const TrafficRow& row) {
 
 std::vector<TrafficRow> readTraffic(std::istream& in, const std::string& source_name) {
   std::vector<TrafficRow> rows;
-  readRows<6>(in, source_name, trafficHeader(), [&](const std::string_view* f, std::size_t line) {
-    TrafficRow row;
-    row.t = realField(f[0], source_name, line);
-    row.id = std::string(f[1]);
-    row.x = realField(f[2], source_name, line);
-    row.y = realField(f[3], source_name, line);
-    row.heading = realField(f[4], source_name, line);
-    row.length_m = realField(f[5], source_name, line);
-    rows.push_back(std::move(row));
-  });
+  csv::readRows<6>(in, source_name, trafficHeader(),
+                   [&](const std::string_view* f, std::size_t line) {
+                     TrafficRow row;
+                     row.t = realField(f[0], source_name, line);
+                     row.id = std::string(f[1]);
+                     row.x = realField(f[2], source_name, line);
+                     row.y = realField(f[3], source_name, line);
+                     row.heading = realField(f[4], source_name, line);
+                     row.length_m = realField(f[5], source_name, line);
+                     rows.push_back(std::move(row));
+                   });
   return rows;
 }
 
@@ -99,9 +79,10 @@ void writeSignalRow(std::ostream& out, const SignalRow& row) {
 
 std::vector<SignalRow> readSignals(std::istream& in, const std::string& source_name) {
   std::vector<SignalRow> rows;
-  readRows<3>(in, source_name, signalsHeader(), [&](const std::string_view* f, std::size_t line) {
-    rows.push_back({realField(f[0], source_name, line), std::string(f[1]), std::string(f[2])});
-  });
+  csv::readRows<3>(
+      in, source_name, signalsHeader(), [&](const std::string_view* f, std::size_t line) {
+        rows.push_back({realField(f[0], source_name, line), std::string(f[1]), std::string(f[2])});
+      });
   return rows;
 }
 
