@@ -320,37 +320,48 @@ DETECTION_COLUMNS = [
 ]
 
 
-def detection_section(b, cmd):
-    """Missed detections: lines for RESULTS.md, or [] when those batches were not run."""
-    head = ["network", "detections"] + [c[2] for c in DETECTION_COLUMNS]
+def network_pair_section(b, cmd, title, intro, columns, variant, kind, labels,
+                         ratio_metric=None):
+    """Per network, its road-tracker batch against the batch `variant`-NET: one row each, in
+    the column `kind` labelled by `labels` (baseline, variant), and with ratio_metric a row of
+    the NMPC's variant / baseline mean; under a heading and intro, the variant batches'
+    commands after. [] when none was run."""
+    head = ["network", kind] + [c[2] for c in columns]
     rows = []
     for net, _ in TRACKING_NETWORKS:
-        _, full = tracking_batch(b, net, "road")
-        path = os.path.join(b, f"detect-{net}", "report.json")
-        if full is None or not os.path.exists(path):
+        _, base = tracking_batch(b, net, "road")
+        path = os.path.join(b, f"{variant}-{net}", "report.json")
+        if base is None or not os.path.exists(path):
             continue
-        lossy = load(path)
-        for label, report in (("every look", full), ("60 %", lossy)):
-            row = [net, label] + [cell(metric(report, k, law)) for k, law, _ in DETECTION_COLUMNS]
+        other = load(path)
+        for label, report in zip(labels, (base, other)):
+            row = [net, label] + [cell(metric(report, k, law)) for k, law, _ in columns]
             rows.append("| " + " | ".join(row) + " |")
-        f_, l_ = mean_of(full, "target_rmse_m", "nmpc"), mean_of(lossy, "target_rmse_m", "nmpc")
-        ratio = [net, "ratio", "", f"{l_ / f_:.2f}x" if f_ and l_ is not None else ""]
-        rows.append("| " + " | ".join(ratio + [""] * (len(head) - len(ratio))) + " |")
+        if ratio_metric:
+            f_, l_ = mean_of(base, ratio_metric, "nmpc"), mean_of(other, ratio_metric, "nmpc")
+            ratio = [net, "ratio", "", f"{l_ / f_:.2f}x" if f_ and l_ is not None else ""]
+            rows.append("| " + " | ".join(ratio + [""] * (len(head) - len(ratio))) + " |")
     if not rows:
         return []
-    L = ["## Missed detections", "",
-         "`radar.detection_probability` = 0.6: each look returns the car with probability 0.6; "
-         "the trackers coast on their prediction through the misses and fusion uses the tracks "
-         "as they are. `measured_frac` is the share of the looks that returned the car; the "
-         "tracking columns are the NMPC's UAVs' fused track.", "",
-         "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    L = [f"## {title}", "", intro, "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     L.extend(rows)
     L.append("")
     for name, c in cmd.items():
-        if name.startswith("detect-"):
+        if name.startswith(f"{variant}-"):
             L.append(f"- `{c}`")
     L.append("")
     return L
+
+
+def detection_section(b, cmd):
+    """Missed detections: lines for RESULTS.md, or [] when those batches were not run."""
+    return network_pair_section(
+        b, cmd, "Missed detections",
+        "`radar.detection_probability` = 0.6: each look returns the car with probability 0.6; "
+        "the trackers coast on their prediction through the misses and fusion uses the tracks "
+        "as they are. `measured_frac` is the share of the looks that returned the car; the "
+        "tracking columns are the NMPC's UAVs' fused track.",
+        DETECTION_COLUMNS, "detect", "detections", ("every look", "60 %"), "target_rmse_m")
 
 
 OCCLUSION_COLUMNS = [
@@ -365,34 +376,16 @@ OCCLUSION_COLUMNS = [
 
 def occlusion_section(b, cmd):
     """Buildings that hide the car: lines for RESULTS.md, or [] without those batches."""
-    head = ["network", "sky"] + [c[2] for c in OCCLUSION_COLUMNS]
-    rows = []
-    for net, _ in TRACKING_NETWORKS:
-        _, open_sky = tracking_batch(b, net, "road")
-        path = os.path.join(b, f"occlusion-{net}", "report.json")
-        if open_sky is None or not os.path.exists(path):
-            continue
-        for label, report in (("open", open_sky), ("buildings", load(path))):
-            row = [net, label] + [cell(metric(report, k, law)) for k, law, _ in OCCLUSION_COLUMNS]
-            rows.append("| " + " | ".join(row) + " |")
-    if not rows:
-        return []
-    L = ["## Buildings that hide the car", "",
-         "`radar.occlusion=true` at the default `uav.altitude_m` = 150 m: a look is blocked when "
-         "the line from the UAV to the car passes through a building below its roof. These "
-         "networks come without buildings, so each gets blocks generated between its roads (a "
-         "25 m square on a 45 m grid wherever it keeps 8 m from every lane, 8-30 m high); a "
-         "blocked look is a missed detection. The tracking columns are the NMPC's UAVs' fused "
-         "track; the NEES is the mean over routes, which one route's lapse can dominate (the "
-         "per-route values are in each batch's runs.jsonl).", "",
-         "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    L.extend(rows)
-    L.append("")
-    for name, c in cmd.items():
-        if name.startswith("occlusion-"):
-            L.append(f"- `{c}`")
-    L.append("")
-    return L
+    return network_pair_section(
+        b, cmd, "Buildings that hide the car",
+        "`radar.occlusion=true` at the default `uav.altitude_m` = 150 m: a look is blocked when "
+        "the line from the UAV to the car passes through a building below its roof. These "
+        "networks come without buildings, so each gets blocks generated between its roads (a "
+        "25 m square on a 45 m grid wherever it keeps 8 m from every lane, 8-30 m high); a "
+        "blocked look is a missed detection. The tracking columns are the NMPC's UAVs' fused "
+        "track; the NEES is the mean over routes, which one route's lapse can dominate (the "
+        "per-route values are in each batch's runs.jsonl).",
+        OCCLUSION_COLUMNS, "occlusion", "sky", ("open", "buildings"))
 
 
 def main():
