@@ -23,6 +23,14 @@ cv::Point fixed(const cv::Point2d& p) {
   return {static_cast<int>(std::lround(p.x * kOne)), static_cast<int>(std::lround(p.y * kOne))};
 }
 
+// An x of half-width `half` px at `centre`: the mark of a look a building hid.
+void drawBlockedMark(cv::Mat& img, const cv::Point2d& centre, double half) {
+  cv::line(img, fixed(centre + cv::Point2d(-half, -half)), fixed(centre + cv::Point2d(half, half)),
+           style::kBlockedLook, 1, cv::LINE_AA, kShift);
+  cv::line(img, fixed(centre + cv::Point2d(-half, half)), fixed(centre + cv::Point2d(half, -half)),
+           style::kBlockedLook, 1, cv::LINE_AA, kShift);
+}
+
 cv::Scalar mix(const cv::Scalar& a, const cv::Scalar& b, double w) {  // w = weight of b
   return a * (1 - w) + b * w;
 }
@@ -240,12 +248,7 @@ void ChaseRenderer::drawScene(const PanelScene& scene, cv::Mat& img) {
       // A look a building hid: short dashes in the blocked colour, crossed at the UAV's end.
       const cv::Point2d from = view_.toPixel(uav.position);
       dashedLine(img, from, target, style::kBlockedLook, 2.5 * k);
-      const cv::Point2d mid = from + 0.2 * (target - from);
-      const double s = 5 * k;
-      cv::line(img, fixed(mid + cv::Point2d(-s, -s)), fixed(mid + cv::Point2d(s, s)),
-               style::kBlockedLook, 1, cv::LINE_AA, kShift);
-      cv::line(img, fixed(mid + cv::Point2d(-s, s)), fixed(mid + cv::Point2d(s, -s)),
-               style::kBlockedLook, 1, cv::LINE_AA, kShift);
+      drawBlockedMark(img, from + 0.2 * (target - from), 5 * k);
     }
   }
 
@@ -436,12 +439,7 @@ void ChaseRenderer::drawLegend(cv::Mat& img) {
       case 5:
         cv::line(img, fixed(mark + cv::Point2d(-7 * k, 0)), fixed(mark + cv::Point2d(7 * k, 0)),
                  style::kBlockedLook, 1, cv::LINE_AA, kShift);
-        cv::line(img, fixed(mark + cv::Point2d(-3 * k, -3 * k)),
-                 fixed(mark + cv::Point2d(3 * k, 3 * k)), style::kBlockedLook, 1, cv::LINE_AA,
-                 kShift);
-        cv::line(img, fixed(mark + cv::Point2d(-3 * k, 3 * k)),
-                 fixed(mark + cv::Point2d(3 * k, -3 * k)), style::kBlockedLook, 1, cv::LINE_AA,
-                 kShift);
+        drawBlockedMark(img, mark, 3 * k);
         break;
       default:
         break;
