@@ -11,6 +11,7 @@
 #include "tracking/radar.h"
 #include "tracking/road_map.h"
 #include "tracking/road_signals.h"
+#include "tracking/road_tracker.h"
 
 namespace standoff::cosim {
 
@@ -33,9 +34,9 @@ struct AgentConfig {
   std::shared_ptr<const tracking::RoadMap> road_map;
   // Its fixed-time traffic lights (tracking.signals); null when none is known.
   std::shared_ptr<const tracking::RoadSignals> road_signals;
-  bool predict_along_road = true;  // the road tracker's prediction (tracking.prediction)
-  double fold_back_m = 0;          // tracking.fold_back_m
-  double exit_free_flow = 0;       // tracking.exit_free_flow
+  // The road tracker's options from the scenario's tracking section (its off-road mode is
+  // `ekf` below, set by the registry).
+  tracking::RoadTrackerOptions road_tracker;
   int id = 0;  // slot number; slots are numbered counter-clockwise round the circle
   int team_size = 2;
   int timeout_steps = 6;  // a partner silent for more control steps is taken as lost

@@ -23,9 +23,9 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
     c.road_map = std::move(road_map);
     c.road_signals = std::move(signals);
   }
-  c.predict_along_road = s.tracker.prediction == TrackerPrediction::Road;
-  c.fold_back_m = s.tracker.fold_back_m;
-  c.exit_free_flow = s.tracker.exit_free_flow;
+  c.road_tracker.predict_along_road = s.tracker.prediction == TrackerPrediction::Road;
+  c.road_tracker.fold_back_margin_m = s.tracker.fold_back_m;
+  c.road_tracker.exit_free_flow = s.tracker.exit_free_flow;
   c.id = id;
   c.team_size = s.uav.count;
   c.timeout_steps = s.link.timeout_steps;

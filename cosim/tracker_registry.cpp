@@ -24,13 +24,10 @@ std::unique_ptr<tracking::TargetTracker> makeSinger(const AgentConfig& c) {
 
 std::unique_ptr<tracking::TargetTracker> makeRoad(const AgentConfig& c) {
   if (!c.road_map) throw std::invalid_argument("the road tracker needs a road map");
-  tracking::RoadTrackerOptions options;
+  tracking::RoadTrackerOptions options = c.road_tracker;
   // The off-road mode is the Singer EKF exactly as the scenario configures it (and its period
   // is the road models' too).
   options.off_road = c.ekf;
-  options.predict_along_road = c.predict_along_road;
-  options.fold_back_margin_m = c.fold_back_m;
-  options.exit_free_flow = c.exit_free_flow;
   return std::make_unique<tracking::RoadTracker>(c.road_map, options, c.team_size - 1,
                                                  c.road_signals);
 }
