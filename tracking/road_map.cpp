@@ -22,9 +22,11 @@ void checkShares(const RoadLane& lane, const std::vector<double>& shares) {
   if (std::abs(total - 1.0) > 1e-6) fail(lane, "turn shares must sum to 1");
 }
 
-void checkTurnShares(const RoadLane& lane) {
-  if (!lane.turn_share.empty()) checkShares(lane, lane.turn_share);
-  for (const RoadLane::TurnShareFrom& from : lane.turn_share_from) {
+// The shares `lane` is to carry (RoadLane::turn_share, turn_share_from).
+void checkTurnShares(const RoadLane& lane, const std::vector<double>& share,
+                     const std::vector<RoadLane::TurnShareFrom>& share_from) {
+  if (!share.empty()) checkShares(lane, share);
+  for (const RoadLane::TurnShareFrom& from : share_from) {
     if (from.from_road < 0) fail(lane, "turn shares from a road need the road (>= 0)");
     checkShares(lane, from.share);
   }
@@ -42,7 +44,7 @@ void prepare(RoadLane& lane, int lane_count, int junction_count) {
     fail(lane, "end junction index out of range");
   for (int next : lane.successors)
     if (next < 0 || next >= lane_count) fail(lane, "successor index out of range");
-  checkTurnShares(lane);
+  checkTurnShares(lane, lane.turn_share, lane.turn_share_from);
   std::vector<Eigen::Vector2d> points;
   points.reserve(lane.points.size());
   for (const Eigen::Vector2d& p : lane.points) {
@@ -81,12 +83,9 @@ RoadMap::RoadMap(std::vector<RoadLane> lanes, std::vector<RoadJunction> junction
 
 void RoadMap::setTurnShares(int lane, std::vector<double> share,
                             std::vector<RoadLane::TurnShareFrom> share_from) {
-  RoadLane checked = lanes_[lane];
-  checked.turn_share = std::move(share);
-  checked.turn_share_from = std::move(share_from);
-  checkTurnShares(checked);
-  lanes_[lane].turn_share = std::move(checked.turn_share);
-  lanes_[lane].turn_share_from = std::move(checked.turn_share_from);
+  checkTurnShares(lanes_[lane], share, share_from);
+  lanes_[lane].turn_share = std::move(share);
+  lanes_[lane].turn_share_from = std::move(share_from);
 }
 
 JunctionPath junctionPath(const RoadMap& map, int next) {
