@@ -83,6 +83,11 @@ struct TrackingSection {
   // (docs/contract.md): with 0.6 the fused RMSE and the NMPC's standoff error are lower on all
   // five networks.
   double exit_free_flow = 0.6;
+  // The road prediction starts on this many of the road tracker's hypothesis lanes at most, as a
+  // mixture (tracking/road_tracker.h); 1: the likeliest lane only. Measured 1 / 4 in batches of
+  // 10 routes x 420 s on five networks (docs/contract.md): the 8 s prediction is 3-8 % lower on
+  // every network with 4 (queue grid 31.9 -> 29.8 m).
+  int prediction_lanes = 4;
 
   static const std::vector<options::Key<TrackingSection>>& keys() {
     using S = TrackingSection;
@@ -109,6 +114,9 @@ struct TrackingSection {
         {"exit_free_flow", &S::exit_free_flow, options::closed(0, 1),
          "the least probability of the road tracker's free-flow model (speeding up towards the "
          "limit) for a car leaving a junction below its exit lane's limit"},
+        {"prediction_lanes", &S::prediction_lanes, options::closed(1, 4),
+         "the road prediction is a mixture over at most this many of the lanes the road tracker "
+         "holds the car may be on (1: the likeliest lane only)"},
     };
     return k;
   }

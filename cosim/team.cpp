@@ -26,6 +26,7 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
   c.road_tracker.predict_along_road = s.tracker.prediction == TrackerPrediction::Road;
   c.road_tracker.fold_back_margin_m = s.tracker.fold_back_m;
   c.road_tracker.exit_free_flow = s.tracker.exit_free_flow;
+  c.road_tracker.prediction_lanes = s.tracker.prediction_lanes;
   c.id = id;
   c.team_size = s.uav.count;
   c.timeout_steps = s.link.timeout_steps;

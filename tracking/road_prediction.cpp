@@ -51,7 +51,7 @@ int successorWeights(const RoadMap& map, const RoadHypotheses& hypotheses, int l
 
 namespace {
 
-constexpr int kMaxBranches = 12;
+constexpr int kMaxBranches = 24;
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
 struct Branch {
@@ -63,6 +63,8 @@ struct Branch {
   double go_at_s = -kNever;
   int hold_next = -1;
   bool launching = false;  // pulling away: constant acceleration up to the lane's limit
+  // The probability that the car drives freely (RoadPredictionStart::free_flow).
+  double free_flow = 0;
 };
 
 // Whether a car reaching the end of `lane` towards `next` at chase time t, at speed v, must
@@ -81,10 +83,11 @@ bool mustWait(const RoadSignals* signals, const RoadPredictionOptions& options, 
   return true;
 }
 
-// A branch standing at the end of `lane` (come from from_road) until go_at, then entering `next`.
-Branch waitingAtLine(const RoadMap& map, int lane, int from_road, double weight, double go_at,
-                     int next) {
-  return {lane, map.lane(lane).length_m, 0, 0, weight, from_road, go_at, next};
+// Branch `at`, with `weight`, standing at the end of its lane until go_at, then entering `next`.
+Branch waitingAtLine(const RoadMap& map, const Branch& at, double weight, double go_at, int next) {
+  Branch waiting{at.lane, map.lane(at.lane).length_m, 0, 0, weight, at.from_road, go_at, next};
+  waiting.free_flow = at.free_flow;
+  return waiting;
 }
 
 // A car stopped at chase time t before the light `ahead`: when it may pull away (after green
@@ -104,9 +107,9 @@ double stoppedGoAt(const RoadSignals* signals, const RoadPredictionOptions& opti
   }
 }
 
-// The per-period decay of the acceleration of both kinds of driver, and the free share.
+// The per-period decay of the acceleration of both kinds of driver.
 struct Decays {
-  double singer, free, free_flow;
+  double singer, free;
 };
 
 void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays& decay, double t,
@@ -138,9 +141,34 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays
   // filter's free-flow model has it), the others' on 0.
   const double a_max = options.free_flow.accel_mps2;
   const double free_target = std::max(-a_max, freeRoadAcceleration(a_max, br.v, limit));
-  br.a = decay.free_flow * (free_target + (br.a - free_target) * decay.free) +
-         (1.0 - decay.free_flow) * br.a * decay.singer;
+  br.a = br.free_flow * (free_target + (br.a - free_target) * decay.free) +
+         (1.0 - br.free_flow) * br.a * decay.singer;
   br.s += br.v * options.Ts;
+}
+
+// The branch a start begins as. A car stopped, or so slow that it is in a queue (the filter sees
+// a pull-away seconds late), in front of a known light waits for green and for the queue ahead
+// of it (at the line, when its hypothesis has crossed into the junction ahead of it: lightAhead).
+Branch startBranch(const RoadMap& map, const RoadSignals* signals,
+                   const RoadPredictionOptions& options, const RoadPredictionStart& start,
+                   double weight) {
+  Branch br{start.lane,
+            start.s,
+            start.stopped ? 0.0 : std::max(0.0, start.v),
+            start.stopped ? 0.0 : start.a,
+            weight,
+            start.from_road};
+  br.free_flow = std::clamp(start.free_flow, 0.0, 1.0);
+  if (signals && (start.stopped || start.v < options.queue_speed_mps)) {
+    const LightAhead ahead = lightAhead(map, *signals, start.lane, start.s);
+    const double go_at = stoppedGoAt(signals, options, ahead, start.t_s);
+    if (go_at < kNever) {
+      br.go_at_s = go_at, br.a = 0, br.v = 0;
+      if (ahead.lane != br.lane) br.from_road = -1;  // not known for the lane of the line
+      br.lane = ahead.lane, br.s = map.lane(ahead.lane).length_m - ahead.to_line_m;
+    }
+  }
+  return br;
 }
 
 }  // namespace
@@ -149,34 +177,33 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
                       const RoadSignals* signals, const RoadPredictionStart& start,
                       const RoadPredictionOptions& options,
                       Eigen::Ref<Eigen::Matrix2Xd> positions) {
+  predictAlongRoad(map, hypotheses, signals, &start, 1, options, positions);
+}
+
+void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
+                      const RoadSignals* signals, const RoadPredictionStart* starts, int count_in,
+                      const RoadPredictionOptions& options,
+                      Eigen::Ref<Eigen::Matrix2Xd> positions) {
+  const int n_starts = std::clamp(count_in, 1, kMaxPredictionStarts);
   Branch branches[kMaxBranches];
-  int count = 1;
-  branches[0] = {start.lane,
-                 start.s,
-                 start.stopped ? 0.0 : std::max(0.0, start.v),
-                 start.stopped ? 0.0 : start.a,
-                 1.0,
-                 start.from_road};
-  // A car stopped, or so slow that it is in a queue (the filter sees a pull-away seconds late),
-  // in front of a known light waits for green and for the queue ahead of it (at the line, when
-  // its hypothesis has crossed into the junction ahead of it: lightAhead).
-  if (signals && (start.stopped || start.v < options.queue_speed_mps)) {
-    const LightAhead ahead = lightAhead(map, *signals, start.lane, start.s);
-    const double go_at = stoppedGoAt(signals, options, ahead, start.t_s);
-    if (go_at < kNever) {
-      Branch& br = branches[0];
-      br.go_at_s = go_at, br.a = 0, br.v = 0;
-      if (ahead.lane != br.lane) br.from_road = -1;  // not known for the lane of the line
-      br.lane = ahead.lane, br.s = map.lane(ahead.lane).length_m - ahead.to_line_m;
-    }
+  double start_total = 0;
+  for (int i = 0; i < n_starts; ++i) start_total += std::max(0.0, starts[i].weight);
+  int count = 0;
+  // The starts' lateral offsets by their weights (fading out).
+  Eigen::Vector2d offset(0, 0);
+  for (int i = 0; i < n_starts; ++i) {
+    const double w =
+        start_total > 0 ? std::max(0.0, starts[i].weight) / start_total : 1.0 / n_starts;
+    if (!(w > 0)) continue;
+    branches[count++] = startBranch(map, signals, options, starts[i], w);
+    offset += w * starts[i].offset;
   }
+  const double t0 = starts[0].t_s;
   const Decays decay{std::exp(-options.alpha * options.Ts),
-                     std::exp(-options.free_flow.alpha * options.Ts),
-                     std::clamp(start.free_flow, 0.0, 1.0)};
+                     std::exp(-options.free_flow.alpha * options.Ts)};
   const double offset_decay = std::exp(-options.Ts / options.offset_decay_s);
-  Eigen::Vector2d offset = start.offset;
   for (Eigen::Index k = 0; k < positions.cols(); ++k) {
-    const double t = start.t_s + static_cast<double>(k) * options.Ts;
+    const double t = t0 + static_cast<double>(k) * options.Ts;
     if (k > 0) {
       offset *= offset_decay;
       for (int b = 0; b < count; ++b) move(map, options, decay, t, branches[b]);
@@ -203,16 +230,17 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
             if (i == best || count >= kMaxBranches) continue;
             Branch spawn{next[i], br.s - length, br.v, br.a, br.weight * weight[i], from_road};
             spawn.launching = br.launching;
+            spawn.free_flow = br.free_flow;
             double go_at = 0;
             if (mustWait(signals, options, br.lane, next[i], t, br.v, &go_at))
-              spawn = waitingAtLine(map, br.lane, br.from_road, spawn.weight, go_at, next[i]);
+              spawn = waitingAtLine(map, br, spawn.weight, go_at, next[i]);
             branches[count++] = spawn;
             spawned += weight[i];
           }
           br.weight *= 1.0 - spawned;
           double go_at = 0;
           if (mustWait(signals, options, br.lane, next[best], t, br.v, &go_at)) {
-            br = waitingAtLine(map, br.lane, br.from_road, br.weight, go_at, next[best]);
+            br = waitingAtLine(map, br, br.weight, go_at, next[best]);
             break;
           }
           br.s -= length;

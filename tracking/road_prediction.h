@@ -23,7 +23,12 @@ struct RoadPredictionStart {
   // limit, the rest to 0 (the Singer models).
   double free_flow = 0;
   double t_s = 0;  // chase time of the start (what the traffic lights show then)
+  // The probability of this start among several (predictAlongRoad's mixture over lanes).
+  double weight = 1;
 };
+
+// At most this many starts (lanes the car may be on now) in one prediction.
+inline constexpr int kMaxPredictionStarts = 4;
 
 struct RoadPredictionOptions {
   double Ts = 0.5;
@@ -64,6 +69,14 @@ int successorWeights(const RoadMap& map, const RoadHypotheses& hypotheses, int l
 // be null (no light known: every line is passed).
 void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
                       const RoadSignals* signals, const RoadPredictionStart& start,
+                      const RoadPredictionOptions& options, Eigen::Ref<Eigen::Matrix2Xd> positions);
+
+// The same from several starts at once (the lanes the car may be on, at most
+// kMaxPredictionStarts, weights > 0 not necessarily normalised): column k is the mixture of
+// their predictions, each branch weighted by its start's weight times its own. All starts must
+// share t_s.
+void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
+                      const RoadSignals* signals, const RoadPredictionStart* starts, int count,
                       const RoadPredictionOptions& options, Eigen::Ref<Eigen::Matrix2Xd> positions);
 
 }  // namespace standoff::tracking

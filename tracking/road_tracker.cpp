@@ -118,6 +118,8 @@ std::string RoadTrackerOptions::validate() const {
   if (!probability(p_stop_to_move_at_green)) return "p_stop_to_move_at_green must be in [0, 1]";
   if (!(start_wave_mps > 0 && start_wave_mps <= 100)) return "start_wave_mps must be in (0, 100]";
   if (!probability(reseed_road_probability)) return "reseed_road_probability must be in [0, 1]";
+  if (prediction_lanes < 1 || prediction_lanes > kMaxPredictionStarts)
+    return "prediction_lanes must be in [1, " + std::to_string(kMaxPredictionStarts) + "]";
   if (!probability(predict_on_road_probability))
     return "predict_on_road_probability must be in [0, 1]";
   return {};
@@ -481,39 +483,69 @@ void RoadTracker::predictPositions(const TargetVector& x,
     predictTargetPositions(x, off_road_.transition(), positions);
     return;
   }
-  // The fused estimate on the road: the hypothesis lane that is likely and near it.
+  // The fused estimate on the road: on the likeliest hypothesis lanes (prediction_lanes of them),
+  // weighted by the hypotheses and by
+  // how well the lane explains the estimate. Committing to the likeliest lane alone predicted
+  // the wrong branch whenever the car was in a junction whose way out the filter had not yet
+  // settled (docs/contract.md, tracking.prediction_lanes).
   const Eigen::Vector2d p = positionOf(x);
-  int best = -1;
-  double best_score = kNegInf;
-  LaneMatch best_match;
+  const Eigen::Vector2d v = velocityOf(x);
+  const Eigen::Vector2d a(x(kPosX + 2), x(kPosY + 2));
+  // Per lane: the log of its summed score, and its best-scoring hypothesis (whose road history
+  // and models the start takes) with the estimate's projection onto the lane.
+  struct LaneScore {
+    int lane, hypothesis;
+    double log_sum, best;
+    LaneMatch match;
+  };
+  std::array<LaneScore, RoadHypotheses::kCapacity> lanes;
+  int n_lanes = 0;
   for (int i = 0; i < hypotheses_.size(); ++i) {
     const RoadHypothesis& h = hypotheses_[i];
     const LaneMatch m = map_->project(h.lane, p);
     const double across = lateralVariance(h.lane) + 25.0;
     const double score =
         std::log(std::max(h.weight, 1e-300)) - 0.5 * m.distance * m.distance / across;
-    if (score > best_score) best = i, best_score = score, best_match = m;
+    int at = 0;
+    while (at < n_lanes && lanes[at].lane != h.lane) ++at;
+    if (at == n_lanes) {
+      lanes[n_lanes++] = {h.lane, i, score, score, m};
+      continue;
+    }
+    LaneScore& l = lanes[at];
+    l.log_sum = logSumExp(l.log_sum, score);
+    if (score > l.best) l.best = score, l.hypothesis = i, l.match = m;
   }
-  const RoadHypothesis& h = hypotheses_[best];
-  // The projection stops at the lane's ends; an estimate beyond them (past a dead end, or not
-  // yet split) lies on the straight extension that pointAt() and the hypotheses use.
-  const RoadLane& lane = map_->lane(h.lane);
-  if (best_match.s >= lane.length_m)
-    best_match.s += (p - lane.points.back()).dot(map_->pointAt(h.lane, lane.length_m).tangent);
-  else if (best_match.s <= 0)
-    best_match.s += (p - lane.points.front()).dot(map_->pointAt(h.lane, 0).tangent);
-  const LanePose pose = map_->pointAt(h.lane, best_match.s);
-  RoadPredictionStart start;
-  start.lane = h.lane;
-  start.from_road = h.from_road;
-  start.s = best_match.s;
-  start.v = velocityOf(x).dot(pose.tangent);
-  start.a = Eigen::Vector2d(x(kPosX + 2), x(kPosY + 2)).dot(pose.tangent);
-  start.offset = p - pose.position;
-  start.stopped = h.probability[kStopped] > 0.5;
-  start.free_flow = h.probability[kFreeFlow];
-  start.t_s = chaseTime();
-  predictAlongRoad(*map_, hypotheses_, signals_.get(), start, prediction_, positions);
+  const int count =
+      std::min({n_lanes, std::max(1, options_.prediction_lanes), kMaxPredictionStarts});
+  std::partial_sort(lanes.begin(), lanes.begin() + count, lanes.begin() + n_lanes,
+                    [](const LaneScore& l, const LaneScore& r) { return l.log_sum > r.log_sum; });
+  std::array<RoadPredictionStart, kMaxPredictionStarts> starts;
+  for (int k = 0; k < count; ++k) {
+    const RoadHypothesis& h = hypotheses_[lanes[k].hypothesis];
+    LaneMatch m = lanes[k].match;
+    // The projection stops at the lane's ends; an estimate beyond them (past a dead end, or not
+    // yet split) lies on the straight extension that pointAt() and the hypotheses use.
+    const RoadLane& lane = map_->lane(h.lane);
+    if (m.s >= lane.length_m)
+      m.s += (p - lane.points.back()).dot(map_->pointAt(h.lane, lane.length_m).tangent);
+    else if (m.s <= 0)
+      m.s += (p - lane.points.front()).dot(map_->pointAt(h.lane, 0).tangent);
+    const LanePose pose = map_->pointAt(h.lane, m.s);
+    RoadPredictionStart& start = starts[k];
+    start.lane = h.lane;
+    start.from_road = h.from_road;
+    start.s = m.s;
+    start.v = v.dot(pose.tangent);
+    start.a = a.dot(pose.tangent);
+    start.offset = p - pose.position;
+    start.stopped = h.probability[kStopped] > 0.5;
+    start.free_flow = h.probability[kFreeFlow];
+    start.t_s = chaseTime();
+    start.weight = std::exp(lanes[k].log_sum - lanes[0].log_sum);
+  }
+  predictAlongRoad(*map_, hypotheses_, signals_.get(), starts.data(), count, prediction_,
+                   positions);
 }
 
 }  // namespace standoff::tracking

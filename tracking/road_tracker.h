@@ -29,15 +29,15 @@
 // Lateral offset: not state; uniform over the lane, variance width^2 / 12 + map_sigma_m^2, added
 // to the measurement noise and to the Cartesian track's covariance across the lane.
 // Prediction (road_prediction.h): the fused estimate projected onto the likeliest hypothesis
-// lane near it, carried along the lanes as a mixture over the branches at the junctions ahead,
-// speeds capped by the lane limits, a stopped car staying; where the lights' programs are known
-// (road_signals.h) a car waits at red and a stopped one pulls away at green; the Singer
-// prediction off the road.
-// Output: localTrack() is the mixture's moments as the 6-state Cartesian Track, so the existing
-// two-track fusion and covariance intersection fuse it. The lateral error is common to all UAVs
-// watching the same car, so fuse() takes it out of the tracks before fusing and adds it back once.
-// A partner track that disagrees with ours beyond a 99.99 % chi-square gate (another lane or
-// branch) is not fused: the result is the mixture of the fused track and the disagreeing ones.
+// lanes near it (a mixture weighted by the hypotheses), carried along the lanes as a mixture over
+// the branches at the junctions ahead, speeds capped by the lane limits, a stopped car staying;
+// where the lights' programs are known (road_signals.h) a car waits at red and a stopped one pulls
+// away at green; the Singer prediction off the road. Output: localTrack() is the mixture's moments
+// as the 6-state Cartesian Track, so the existing two-track fusion and covariance intersection fuse
+// it. The lateral error is common to all UAVs watching the same car, so fuse() takes it out of the
+// tracks before fusing and adds it back once. A partner track that disagrees with ours beyond
+// a 99.99 % chi-square gate (another lane or branch) is not fused: the result is the mixture of the
+// fused track and the disagreeing ones.
 //
 // step(), fuse() and predictPositions() allocate nothing.
 #include <algorithm>
@@ -115,6 +115,12 @@ struct RoadTrackerOptions {
   // false: predictions are the Singer model's from the fused (road-constrained) estimate, never
   // along the lanes (the scenario's tracking.prediction).
   bool predict_along_road = true;
+  // The prediction starts from the fused estimate on this many hypothesis lanes at most (1 to
+  // kMaxPredictionStarts), weighted by the hypotheses and by their distance from the estimate;
+  // 1: the likeliest lane only. Measured 1 -> 4 (docs/contract.md, tracking.prediction_lanes),
+  // 10 routes x 420 s on five networks: the 8 s prediction 3-8 % lower on every one; committing
+  // to one lane predicted the wrong way out of a junction whose branch the filter had not settled.
+  int prediction_lanes = 4;
   // Hypotheses the returns put more than this before the start of their lane go back onto the
   // lane they came from (RoadHypotheses::foldBackBeforeLaneStarts); 0: never (the behaviour
   // before the option existed). 15 m measured neutral in still air and fixes a track left in a

@@ -109,6 +109,7 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"tracking.route_turns", "0.3"},
       {"tracking.route_history", "false"},
       {"tracking.exit_free_flow", "0.2"},
+      {"tracking.prediction_lanes", "2"},
       {"standoff.rd", "450"},
       {"standoff.rc", "25"},
       {"nmpc.horizon", "8"},

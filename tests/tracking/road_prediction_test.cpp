@@ -113,6 +113,29 @@ TEST(RoadPrediction, BranchMixtureAveragesTheUnknownTurn) {
   EXPECT_TRUE(mixed.col(2).isApprox(single.col(2), 1e-12));
 }
 
+TEST(RoadPrediction, StartsOnSeveralLanesMixByTheirWeights) {
+  // The car is on the left turn or straight on (3 : 1): the prediction is the weighted mean of
+  // the predictions from each lane, whose branches are carried on independently.
+  auto map = test::junctionMap();
+  RoadHypotheses hypotheses;
+  hypotheses.add(movingOn(*map, ":j_l", 2, 6, 0.75));
+  hypotheses.add(movingOn(*map, ":j_s", 2, 6, 0.25));
+  RoadPredictionStart starts[2];
+  starts[0].lane = map->findLane(":j_l");
+  starts[1].lane = map->findLane(":j_s");
+  for (RoadPredictionStart& start : starts) start.s = 2, start.v = 6;
+  starts[0].weight = 3;
+  starts[1].weight = 1;
+  starts[1].free_flow = 1.0;  // each start keeps its own models
+  Eigen::Matrix2Xd left(2, 17), straight(2, 17), mixed(2, 17);
+  const RoadPredictionOptions options;
+  predictAlongRoad(*map, hypotheses, nullptr, starts[0], options, left);
+  predictAlongRoad(*map, hypotheses, nullptr, starts[1], options, straight);
+  predictAlongRoad(*map, hypotheses, nullptr, starts, 2, options, mixed);
+  EXPECT_TRUE(mixed.isApprox(0.75 * left + 0.25 * straight, 1e-12));
+  EXPECT_GT((left.col(16) - straight.col(16)).norm(), 30.0);  // the two ways really part
+}
+
 TEST(RoadPrediction, StoppedCarStays) {
   auto map = test::straightMap();
   RoadHypotheses hypotheses;

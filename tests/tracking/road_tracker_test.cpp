@@ -91,6 +91,23 @@ TEST(RoadTracker, PredictionEightSecondsAheadThroughATurnBeatsSinger) {
   EXPECT_LT(c.road.predicted.rmse(), 0.9 * c.singer.predicted.rmse());
 }
 
+TEST(RoadTracker, PredictingFromEveryLikelyLaneBeatsTheLikeliestLaneThroughATurn) {
+  // In the junction the filter holds the car on the turn and on straight on for a few returns:
+  // a prediction from the likeliest of them alone goes the wrong way whenever that one is wrong.
+  auto map = test::junctionMap();
+  PathDrive drive({{test::lanePoints(*map, {"in", ":j_l", "north"})}}, turnSpeed);
+  RoadTrackerOptions one, several;
+  one.prediction_lanes = 1;
+  several.prediction_lanes = 4;
+  const DriveComparison by_one = compareOnDrive(map, drive, 200, kRuns, 1.0, one);
+  const DriveComparison by_several = compareOnDrive(map, drive, 200, kRuns, 1.0, several);
+  std::printf("    8 s prediction: %.2f m from the likeliest lane, %.2f m from four\n",
+              by_one.road.predicted.rmse(), by_several.road.predicted.rmse());
+  EXPECT_LT(by_several.road.predicted.rmse(), by_one.road.predicted.rmse());
+  // The estimate itself is the same: only the prediction changed.
+  EXPECT_DOUBLE_EQ(by_several.road.fused.rmse(), by_one.road.fused.rmse());
+}
+
 TEST(RoadTracker, UTurnErrorIsClearlyBelowSinger) {
   auto map = test::uTurnMap();
   PathDrive drive({{test::lanePoints(*map, {"out", ":u", "back"})}}, [](double, double d) {
@@ -151,16 +168,26 @@ TEST(RoadTracker, KnowingTheLightTheTrackAndItsPredictionFollowThePullAway) {
   const int in = map->findLane("in");
   for (int i = 0; i < 3; ++i) signals->control(*map, in, map->lane(in).successors[i], program, i);
   PathDrive drive({{test::lanePoints(*map, {"in", ":j_l", "north"})}}, stopAtTheLineSpeed);
-  const DriveComparison lit = compareOnDrive(map, drive, 240, kRuns, 1.0, {}, signals);
-  const DriveComparison dark = compareOnDrive(map, drive, 240, kRuns);
-  std::printf("    with the light: fused %.2f m, 8 s prediction %.2f m; without: %.2f / %.2f m\n",
-              lit.road.fused.rmse(), lit.road.predicted.rmse(), dark.road.fused.rmse(),
-              dark.road.predicted.rmse());
+  // From the likeliest lane alone, which isolates what the light adds to the prediction; the
+  // mixture over lanes (the default) takes part of the same error away without the light.
+  RoadTrackerOptions one_lane;
+  one_lane.prediction_lanes = 1;
+  const DriveComparison lit = compareOnDrive(map, drive, 240, kRuns, 1.0, one_lane, signals);
+  const DriveComparison dark = compareOnDrive(map, drive, 240, kRuns, 1.0, one_lane);
+  const DriveComparison lit_mixed = compareOnDrive(map, drive, 240, kRuns, 1.0, {}, signals);
+  const DriveComparison dark_mixed = compareOnDrive(map, drive, 240, kRuns);
+  std::printf(
+      "    with the light: fused %.2f m, 8 s prediction %.2f m (%.2f m from four lanes); "
+      "without: %.2f / %.2f m (%.2f m)\n",
+      lit.road.fused.rmse(), lit.road.predicted.rmse(), lit_mixed.road.predicted.rmse(),
+      dark.road.fused.rmse(), dark.road.predicted.rmse(), dark_mixed.road.predicted.rmse());
   // The stopped model hands over at green instead of seconds later, and the prediction holds
   // the car at the line until green and pulls it away then (measured 3.01 / 26.4 m against
-  // 3.28 / 29.1 m; the unknown turn is most of what is left of the prediction's error).
+  // 3.28 / 29.2 m; from four lanes 24.7 against 25.9 m; the unknown turn is most of what is left
+  // of the prediction's error).
   EXPECT_LT(lit.road.fused.rmse(), 0.95 * dark.road.fused.rmse());
   EXPECT_LT(lit.road.predicted.rmse(), 0.95 * dark.road.predicted.rmse());
+  EXPECT_LT(lit_mixed.road.predicted.rmse(), dark_mixed.road.predicted.rmse());
 }
 
 TEST(RoadTracker, PullingAwayFromAQueueTheTrackKeepsUpWithTheCar) {
