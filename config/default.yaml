@@ -11,6 +11,7 @@ tracking:
   route_history: true  # the fastest routes' turn shares also depend on the road the car came from
   exit_free_flow: 0.6  # the least free-flow (speeding up) probability of a car leaving a junction below its exit lane's limit
   prediction_lanes: 4  # the road prediction is a mixture over at most this many of the lanes the car may be on (1: the likeliest lane only)
+  learn_speed_factor: true  # the road tracker learns the car's cruising speed over the lanes' limits (SUMO's speedFactor); its free-flow model and prediction speed the car up to that
 target_model:
   alpha: 0.6  # Singer correlation, 1/s
   sigma_a: 0.66  # Singer acceleration sigma, m/s^2

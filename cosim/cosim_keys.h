@@ -88,6 +88,11 @@ struct TrackingSection {
   // 10 routes x 420 s on five networks (docs/contract.md): the 8 s prediction is 3-8 % lower on
   // every network with 4 (queue grid 31.9 -> 29.8 m).
   int prediction_lanes = 4;
+  // The road tracker learns the car's speed factor, its cruising speed over the lanes' limits
+  // (tracking/road_tracker.h). Measured false / true in batches of 10 routes x 420 s on five
+  // networks (docs/contract.md): fused RMSE, 8 s prediction and both laws' standoff errors
+  // lower on every network (bundled fused 3.80 -> 3.54 m, 8 s 26.2 -> 24.9 m).
+  bool learn_speed_factor = true;
 
   static const std::vector<options::Key<TrackingSection>>& keys() {
     using S = TrackingSection;
@@ -114,9 +119,13 @@ struct TrackingSection {
         {"exit_free_flow", &S::exit_free_flow, options::closed(0, 1),
          "the least probability of the road tracker's free-flow model (speeding up towards the "
          "limit) for a car leaving a junction below its exit lane's limit"},
-        {"prediction_lanes", &S::prediction_lanes, options::closed(1, 4),
+        {"prediction_lanes", &S::prediction_lanes, options::closed(1, 8),
          "the road prediction is a mixture over at most this many of the lanes the road tracker "
          "holds the car may be on (1: the likeliest lane only)"},
+        {"learn_speed_factor", &S::learn_speed_factor,
+         "the road tracker learns the car's cruising speed over the lanes' limits (SUMO's "
+         "speedFactor); its free-flow model and its prediction speed the car up to that instead "
+         "of to the limits"},
     };
     return k;
   }

@@ -27,6 +27,7 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
   c.road_tracker.fold_back_margin_m = s.tracker.fold_back_m;
   c.road_tracker.exit_free_flow = s.tracker.exit_free_flow;
   c.road_tracker.prediction_lanes = s.tracker.prediction_lanes;
+  c.road_tracker.learn_speed_factor = s.tracker.learn_speed_factor;
   c.id = id;
   c.team_size = s.uav.count;
   c.timeout_steps = s.link.timeout_steps;

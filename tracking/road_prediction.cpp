@@ -51,7 +51,7 @@ int successorWeights(const RoadMap& map, const RoadHypotheses& hypotheses, int l
 
 namespace {
 
-constexpr int kMaxBranches = 24;
+constexpr int kMaxBranches = 32;
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
 struct Branch {
@@ -107,9 +107,11 @@ double stoppedGoAt(const RoadSignals* signals, const RoadPredictionOptions& opti
   }
 }
 
-// The per-period decay of the acceleration of both kinds of driver.
+// The per-period decay of the acceleration of both kinds of driver, and the car's speed
+// factor (RoadPredictionStart::speed_factor).
 struct Decays {
   double singer, free;
+  double speed_factor = 1.0;
 };
 
 void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays& decay, double t,
@@ -126,14 +128,15 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays
     }
     br.hold_next = -1;
   }
-  const double limit = map.lane(br.lane).speed_limit_mps;
+  // The car's own limit: the lane's times its speed factor (as SUMO drives it).
+  const double limit = decay.speed_factor * map.lane(br.lane).speed_limit_mps;
   if (br.launching) {
     br.v += options.launch_accel_mps2 * options.Ts;
     if (br.v >= limit) br.v = limit, br.launching = false;
     br.s += br.v * options.Ts;
     return;
   }
-  const double cap = options.speed_limit_factor * limit;
+  const double cap = options.speed_limit_factor * map.lane(br.lane).speed_limit_mps;
   br.v = std::max(0.0, br.v + br.a * options.Ts);
   // Over the limit (entering a slower lane or a turn): the driver brakes towards it.
   if (br.v > cap) br.v = cap + 0.5 * (br.v - cap), br.a = std::min(br.a, 0.0);
@@ -200,7 +203,8 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
   }
   const double t0 = starts[0].t_s;
   const Decays decay{std::exp(-options.alpha * options.Ts),
-                     std::exp(-options.free_flow.alpha * options.Ts)};
+                     std::exp(-options.free_flow.alpha * options.Ts),
+                     std::clamp(starts[0].speed_factor, 0.1, 3.0)};
   const double offset_decay = std::exp(-options.Ts / options.offset_decay_s);
   for (Eigen::Index k = 0; k < positions.cols(); ++k) {
     const double t = t0 + static_cast<double>(k) * options.Ts;

@@ -25,10 +25,14 @@ struct RoadPredictionStart {
   double t_s = 0;  // chase time of the start (what the traffic lights show then)
   // The probability of this start among several (predictAlongRoad's mixture over lanes).
   double weight = 1;
+  // The car's cruising speed over the lanes' limits (SUMO's speedFactor: a car drives at most
+  // limit x factor on every lane): free drivers and pull-aways speed up to that. The same for
+  // every start of one prediction (starts[0]'s is used).
+  double speed_factor = 1;
 };
 
 // At most this many starts (lanes the car may be on now) in one prediction.
-inline constexpr int kMaxPredictionStarts = 4;
+inline constexpr int kMaxPredictionStarts = 8;
 
 struct RoadPredictionOptions {
   double Ts = 0.5;

@@ -118,6 +118,10 @@ std::string RoadTrackerOptions::validate() const {
   if (!probability(p_stop_to_move_at_green)) return "p_stop_to_move_at_green must be in [0, 1]";
   if (!(start_wave_mps > 0 && start_wave_mps <= 100)) return "start_wave_mps must be in (0, 100]";
   if (!probability(reseed_road_probability)) return "reseed_road_probability must be in [0, 1]";
+  if (!(speed_factor_prior_s > 0 && std::isfinite(speed_factor_prior_s)))
+    return "speed_factor_prior_s must be finite and > 0";
+  if (!(speed_factor_memory_s > 0 && std::isfinite(speed_factor_memory_s)))
+    return "speed_factor_memory_s must be finite and > 0";
   if (prediction_lanes < 1 || prediction_lanes > kMaxPredictionStarts)
     return "prediction_lanes must be in [1, " + std::to_string(kMaxPredictionStarts) + "]";
   if (!probability(predict_on_road_probability))
@@ -216,7 +220,9 @@ bool RoadTracker::step(const std::optional<Measurement>& z, const Eigen::Vector2
   }
   off_road_.predict();
   for (int i = 0; i < hypotheses_.size(); ++i)
-    predictHypothesis(along_, hypotheses_[i], map_->lane(hypotheses_[i].lane).speed_limit_mps,
+    // The free-flow model speeds up towards the car's own limit (speedFactor() x the lane's).
+    predictHypothesis(along_, hypotheses_[i],
+                      speed_factor_ * map_->lane(hypotheses_[i].lane).speed_limit_mps,
                       stopToMoveProbability(hypotheses_[i]));
   hypotheses_.splitAtLaneEnds(*map_, options_.merge_distance_m, options_.p_stop_at_line,
                               options_.turn_sigma_rad, options_.exit_free_flow);
@@ -252,7 +258,39 @@ bool RoadTracker::step(const std::optional<Measurement>& z, const Eigen::Vector2
       (road_probability_ < options_.reseed_road_probability && !nearestLaneIsHypothesised()))
     seedFromOffRoad();
   updateMoments();
+  if (options_.learn_speed_factor && used) learnSpeedFactor();
   return used;
+}
+
+namespace {
+// Cruising, for the speed factor: the likeliest hypothesis sure of a moving car (not stopped,
+// not accelerating) on a normal lane, its speed known to this and between these shares of the
+// limit (slower: a queue; faster: a map whose limit is wrong).
+constexpr double kCruiseMaxAcceleration = 0.3;  // m/s^2
+constexpr double kCruiseMaxSpeedSigma = 2.5;    // m/s: one UAV's estimate; the mean averages it
+constexpr double kCruiseMaxStopped = 0.05;
+constexpr double kCruiseMinShare = 0.6, kCruiseMaxShare = 1.5;
+}  // namespace
+
+void RoadTracker::learnSpeedFactor() {
+  const int best = hypotheses_.heaviest();
+  if (best < 0 || road_probability_ < options_.predict_on_road_probability) return;
+  const RoadHypothesis& h = hypotheses_[best];
+  const RoadLane& lane = map_->lane(h.lane);
+  if (lane.internal || !(lane.speed_limit_mps > 0) || h.probability[kStopped] > kCruiseMaxStopped)
+    return;
+  const AlongEstimate e = h.combined();
+  const double share = e.x(1) / lane.speed_limit_mps;
+  if (std::fabs(e.x(2)) > kCruiseMaxAcceleration ||
+      e.P(1, 1) > kCruiseMaxSpeedSigma * kCruiseMaxSpeedSigma || share < kCruiseMinShare ||
+      share > kCruiseMaxShare)
+    return;
+  // A running mean with the prior's weight, then an exponential memory.
+  const double Ts = options_.off_road.Ts;
+  cruising_s_ += Ts;
+  const double weight = std::max(Ts / (cruising_s_ + options_.speed_factor_prior_s),
+                                 Ts / options_.speed_factor_memory_s);
+  speed_factor_ += weight * (share - speed_factor_);
 }
 
 void RoadTracker::mixIntoOffRoad() {
@@ -543,6 +581,7 @@ void RoadTracker::predictPositions(const TargetVector& x,
     start.free_flow = h.probability[kFreeFlow];
     start.t_s = chaseTime();
     start.weight = std::exp(lanes[k].log_sum - lanes[0].log_sum);
+    start.speed_factor = speed_factor_;
   }
   predictAlongRoad(*map_, hypotheses_, signals_.get(), starts.data(), count, prediction_,
                    positions);

@@ -121,6 +121,16 @@ struct RoadTrackerOptions {
   // 10 routes x 420 s on five networks: the 8 s prediction 3-8 % lower on every one; committing
   // to one lane predicted the wrong way out of a junction whose branch the filter had not settled.
   int prediction_lanes = 4;
+  // Learn the car's speed factor (its cruising speed over the lanes' limits; SUMO draws one per
+  // car, ~N(1, 0.1), and drives it at limit x factor on every lane) from the returns, and speed
+  // the free-flow model and the prediction's free drivers and pull-aways up to that instead of
+  // up to the limits. The prior (1) weighs as much as speed_factor_prior_s of cruising; later
+  // cruising counts with a memory of speed_factor_memory_s. Measured (docs/contract.md,
+  // tracking.learn_speed_factor), 10 routes x 420 s on five networks: fused RMSE, 8 s
+  // prediction and both laws' standoff errors lower on every network.
+  bool learn_speed_factor = true;
+  double speed_factor_prior_s = 10.0;
+  double speed_factor_memory_s = 60.0;
   // Hypotheses the returns put more than this before the start of their lane go back onto the
   // lane they came from (RoadHypotheses::foldBackBeforeLaneStarts); 0: never (the behaviour
   // before the option existed). 15 m measured neutral in still air and fixes a track left in a
@@ -153,6 +163,8 @@ class RoadTracker : public TargetTracker {
                         Eigen::Ref<Eigen::Matrix2Xd> positions) const override;
 
   double roadProbability() const { return road_probability_; }
+  // The learnt speed factor (1 until the car has been seen cruising, or without learning).
+  double speedFactor() const { return speed_factor_; }
   const RoadHypotheses& hypotheses() const { return hypotheses_; }
   const RoadMap& map() const { return *map_; }
 
@@ -163,6 +175,7 @@ class RoadTracker : public TargetTracker {
   void changeLanes();
   void seedFromOffRoad();
   void updateMoments();
+  void learnSpeedFactor();
   double lateralVariance(int lane) const;
   // The stopped-to-moving probability of h this period by the light in front of it; -1 for the
   // models' default (no light known).
@@ -184,6 +197,8 @@ class RoadTracker : public TargetTracker {
   RoadHypotheses hypotheses_;
   double road_probability_ = 0;
   long long steps_ = 0;  // step() calls so far: the chase clock (chaseTime())
+  double speed_factor_ = 1.0;
+  double cruising_s_ = 0;  // time the car was seen cruising, for learnSpeedFactor()
   Track road_track_, local_track_;
   std::vector<Track> partners_;
   mutable std::vector<Track> fusion_scratch_;  // partners without the common lateral error

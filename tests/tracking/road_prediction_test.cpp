@@ -75,6 +75,21 @@ TEST(RoadPrediction, AFreeDriverSpeedsUpTowardsTheLimitAndNotPastIt) {
   EXPECT_LT(free(0, 40) - 100, 20 * 13.89);
 }
 
+TEST(RoadPrediction, AFreeDriverSpeedsUpToHisOwnSpeedFactorTimesTheLimit) {
+  auto map = test::straightMap();  // limit 13.89 m/s
+  RoadHypotheses hypotheses;
+  hypotheses.add(movingOn(*map, "east", 100, 5));
+  RoadPredictionStart start;
+  start.lane = map->findLane("east");
+  start.s = 100;
+  start.v = 5;
+  start.free_flow = 1.0;
+  start.speed_factor = 0.8;
+  Eigen::Matrix2Xd free(2, 41);
+  predictAlongRoad(*map, hypotheses, nullptr, start, RoadPredictionOptions{}, free);
+  EXPECT_NEAR((free(0, 40) - free(0, 39)) / 0.5, 0.8 * 13.89, 0.1);
+}
+
 TEST(RoadPrediction, HeadingPriorPrefersStraightOnAndSumsToOne) {
   auto map = test::junctionMap();
   RoadHypotheses none;

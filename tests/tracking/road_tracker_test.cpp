@@ -234,6 +234,56 @@ TEST(RoadTracker, SpeedingUpAfterATurnTheFreeFlowModelKeepsUpWithTheCar) {
   EXPECT_LT(c.road.predicted.rmse(), 0.95 * without.road.predicted.rmse());
 }
 
+// A slow driver (SUMO's speedFactor 0.8): cruising at 0.8 x the limit, slowing for a turn every
+// 40 s and speeding back up to his own cruising speed, not to the limit.
+double slowDriverSpeed(double t, double) {
+  const double cruise = 0.8 * 13.89;
+  const double cycle = std::fmod(t, 40.0);
+  const double braked = 15 + (cruise - 4) / 3, held = braked + 3;
+  if (cycle < 15) return cruise;
+  if (cycle < braked) return cruise - 3 * (cycle - 15);
+  if (cycle < held) return 4.0;
+  return std::min(cruise, 4 + 2.5 * (cycle - held));
+}
+
+TEST(RoadTracker, LearnsTheSpeedFactorOfACarCruisingBelowTheLimit) {
+  auto map = test::straightMap();  // limit 13.89 m/s
+  PathDrive drive({{test::lanePoints(*map, {"east"})}}, slowDriverSpeed);
+  RoadTrackerOptions options;
+  options.learn_speed_factor = true;
+  drive.sample(options.off_road.Ts, 400, 0.5);
+  Radar radar(test::paperRadar(0), 7);
+  RoadTrackerOptions fixed_options;
+  fixed_options.learn_speed_factor = false;
+  RoadTracker learning(map, options, 1);
+  RoadTracker fixed(map, fixed_options, 1);
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector2d uav = test::orbitingUavs(drive.truth[k], 0.3, 0.5, k).first;
+    const auto z = radar.sample(drive.truth[k], uav);
+    learning.step(z, uav, radar.noiseCovariance());
+    fixed.step(z, uav, radar.noiseCovariance());
+  }
+  std::printf("    learnt speed factor %.3f (true 0.8)\n", learning.speedFactor());
+  EXPECT_NEAR(learning.speedFactor(), 0.8, 0.05);
+  EXPECT_EQ(fixed.speedFactor(), 1.0);
+}
+
+TEST(RoadTracker, WithItsSpeedFactorLearntASlowDriverIsPredictedBetter) {
+  auto map = test::straightMap();
+  PathDrive drive({{test::lanePoints(*map, {"east"})}}, slowDriverSpeed);
+  RoadTrackerOptions learning, fixed_factor;
+  learning.learn_speed_factor = true;
+  fixed_factor.learn_speed_factor = false;
+  const DriveComparison learnt = compareOnDrive(map, drive, 480, kRuns, 1.0, learning);
+  const DriveComparison fixed = compareOnDrive(map, drive, 480, kRuns, 1.0, fixed_factor);
+  std::printf("    fused %.2f m, 8 s prediction %.2f m; speed factor 1: %.2f / %.2f m\n",
+              learnt.road.fused.rmse(), learnt.road.predicted.rmse(), fixed.road.fused.rmse(),
+              fixed.road.predicted.rmse());
+  // Speeding up, the free-flow model and the prediction aim at 11.1 m/s instead of 13.9.
+  EXPECT_LT(learnt.road.predicted.rmse(), 0.9 * fixed.road.predicted.rmse());
+  EXPECT_LT(learnt.road.fused.rmse(), fixed.road.fused.rmse());
+}
+
 TEST(RoadTracker, CarLeavingTheMapStaysBoundedAndIsTrackedOnTheRoadAgain) {
   auto map = test::straightMap();
   // On the road to x = 400, through a car park north of the road and back onto it at x = 520.
