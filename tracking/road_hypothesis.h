@@ -119,7 +119,8 @@ AlongVector freeFlowStep(const AlongModels& models, const AlongVector& x, double
 // IMM interaction and prediction of the models of h. p_stop_to_move >= 0 replaces the models'
 // stopped-to-moving probability for this period (a known light in front of the car: it cannot
 // start at red, and starts soon once its queue moves at green).
-// v_limit: the speed limit of h's lane, which the free-flow model speeds up towards.
+// v_limit: the car's own limit on h's lane (the lane's times the car's speed factor), which the
+// free-flow model speeds up towards.
 void predictHypothesis(const AlongModels& models, RoadHypothesis& h, double v_limit,
                        double p_stop_to_move = -1);
 

@@ -62,7 +62,7 @@ struct Branch {
   // hold_next >= 0, the car enters that successor from the line. Not waiting: go_at_s = -inf.
   double go_at_s = -kNever;
   int hold_next = -1;
-  bool launching = false;  // pulling away: constant acceleration up to the lane's limit
+  bool launching = false;  // pulling away: constant acceleration up to the car's own limit
   // The probability that the car drives freely (RoadPredictionStart::free_flow).
   double free_flow = 0;
 };
@@ -140,8 +140,8 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays
   br.v = std::max(0.0, br.v + br.a * options.Ts);
   // Over the limit (entering a slower lane or a turn): the driver brakes towards it.
   if (br.v > cap) br.v = cap + 0.5 * (br.v - cap), br.a = std::min(br.a, 0.0);
-  // Free drivers' acceleration settles on the free-road one towards this lane's limit (as the
-  // filter's free-flow model has it), the others' on 0.
+  // Free drivers' acceleration settles on the free-road one towards the car's own limit on this
+  // lane (as the filter's free-flow model has it), the others' on 0.
   const double a_max = options.free_flow.accel_mps2;
   const double free_target = std::max(-a_max, freeRoadAcceleration(a_max, br.v, limit));
   br.a = br.free_flow * (free_target + (br.a - free_target) * decay.free) +
@@ -191,12 +191,13 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
   Branch branches[kMaxBranches];
   double start_total = 0;
   for (int i = 0; i < n_starts; ++i) start_total += std::max(0.0, starts[i].weight);
+  // Weights that say nothing (all 0, or not finite): every start alike.
+  const bool weighted = std::isfinite(start_total) && start_total > 0;
   int count = 0;
   // The starts' lateral offsets by their weights (fading out).
   Eigen::Vector2d offset(0, 0);
   for (int i = 0; i < n_starts; ++i) {
-    const double w =
-        start_total > 0 ? std::max(0.0, starts[i].weight) / start_total : 1.0 / n_starts;
+    const double w = weighted ? std::max(0.0, starts[i].weight) / start_total : 1.0 / n_starts;
     if (!(w > 0)) continue;
     branches[count++] = startBranch(map, signals, options, starts[i], w);
     offset += w * starts[i].offset;
@@ -204,7 +205,10 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
   const double t0 = starts[0].t_s;
   const Decays decay{std::exp(-options.alpha * options.Ts),
                      std::exp(-options.free_flow.alpha * options.Ts),
-                     std::clamp(starts[0].speed_factor, 0.1, 3.0)};
+                     // Not past the cap on every lane (below), which a pull-away would cross.
+                     std::isfinite(starts[0].speed_factor)
+                         ? std::clamp(starts[0].speed_factor, 0.1, options.speed_limit_factor)
+                         : 1.0};
   const double offset_decay = std::exp(-options.Ts / options.offset_decay_s);
   for (Eigen::Index k = 0; k < positions.cols(); ++k) {
     const double t = t0 + static_cast<double>(k) * options.Ts;

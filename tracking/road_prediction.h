@@ -26,8 +26,8 @@ struct RoadPredictionStart {
   // The probability of this start among several (predictAlongRoad's mixture over lanes).
   double weight = 1;
   // The car's cruising speed over the lanes' limits (SUMO's speedFactor: a car drives at most
-  // limit x factor on every lane): free drivers and pull-aways speed up to that. The same for
-  // every start of one prediction (starts[0]'s is used).
+  // limit x factor on every lane): free drivers and pull-aways speed up to that, at most
+  // speed_limit_factor. The same for every start of one prediction (starts[0]'s is used).
   double speed_factor = 1;
 };
 
@@ -50,7 +50,8 @@ struct RoadPredictionOptions {
   // yellow too late to pass (it could still brake at yellow_decel_mps2), waits there for green;
   // a stopped car waits for green and for the queue in front of it, which starts from the line
   // at start_wave_mps (the start-up shock wave of a signal queue is 4-6 m/s). Both then pull
-  // away at launch_accel_mps2 up to the lane's limit (SUMO's passenger car: 2.6 accel, 4.5 decel).
+  // away at launch_accel_mps2 up to the car's own limit (the lane's x RoadPredictionStart::
+  // speed_factor; SUMO's passenger car: 2.6 accel, 4.5 decel).
   double launch_accel_mps2 = 2.6;
   double yellow_decel_mps2 = 4.5;
   double start_wave_mps = 5.0;

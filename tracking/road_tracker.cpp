@@ -281,15 +281,17 @@ void RoadTracker::learnSpeedFactor() {
     return;
   const AlongEstimate e = h.combined();
   const double share = e.x(1) / lane.speed_limit_mps;
-  if (std::fabs(e.x(2)) > kCruiseMaxAcceleration ||
-      e.P(1, 1) > kCruiseMaxSpeedSigma * kCruiseMaxSpeedSigma || share < kCruiseMinShare ||
-      share > kCruiseMaxShare)
-    return;
-  // A running mean with the prior's weight, then an exponential memory.
+  // Written so that a NaN anywhere fails the test and never reaches the mean.
+  const bool cruising = std::fabs(e.x(2)) <= kCruiseMaxAcceleration &&
+                        e.P(1, 1) <= kCruiseMaxSpeedSigma * kCruiseMaxSpeedSigma &&
+                        share >= kCruiseMinShare && share <= kCruiseMaxShare;
+  if (!cruising) return;
+  // A running mean with the prior's weight, then an exponential memory (a memory shorter than
+  // a period is the last share alone).
   const double Ts = options_.off_road.Ts;
   cruising_s_ += Ts;
-  const double weight = std::max(Ts / (cruising_s_ + options_.speed_factor_prior_s),
-                                 Ts / options_.speed_factor_memory_s);
+  const double weight = std::min(1.0, std::max(Ts / (cruising_s_ + options_.speed_factor_prior_s),
+                                               Ts / options_.speed_factor_memory_s));
   speed_factor_ += weight * (share - speed_factor_);
 }
 

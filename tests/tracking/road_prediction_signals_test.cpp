@@ -99,5 +99,16 @@ TEST(RoadPredictionAtLights, AStoppedHypothesisCarriedIntoTheJunctionWaitsAtItsL
   EXPECT_NEAR(p(0, 24), 0.0, 1e-9);  // back at the line, waiting
 }
 
+TEST(RoadPredictionAtLights, AStoppedCarPullsAwayUpToItsOwnSpeedFactorTimesTheLimit) {
+  // Green at once, the car at the line: it pulls away at 2.6 m/s^2 up to its own limit, 0.7 x
+  // the approach's (a slow driver) instead of up to the limit.
+  LitJunction j({{30, "G"}}, 0, 30);
+  RoadPredictionStart start = j.on("in", 600, 0.0, true);
+  start.speed_factor = 0.7;
+  const double own_limit = 0.7 * j.map->lane(j.map->findLane(":j_s")).speed_limit_mps;
+  const Eigen::Matrix2Xd p = j.predict(start);
+  EXPECT_NEAR((p(0, 24) - p(0, 23)) / 0.5, own_limit, 1e-6);
+}
+
 }  // namespace
 }  // namespace standoff::tracking

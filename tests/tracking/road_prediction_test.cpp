@@ -2,6 +2,8 @@
 // junction (approach "in", internal lanes straight / left / right, exits east / north / south).
 #include "tracking/road_prediction.h"
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "tracking/road_hypotheses.h"
@@ -149,6 +151,27 @@ TEST(RoadPrediction, StartsOnSeveralLanesMixByTheirWeights) {
   predictAlongRoad(*map, hypotheses, nullptr, starts, 2, options, mixed);
   EXPECT_TRUE(mixed.isApprox(0.75 * left + 0.25 * straight, 1e-12));
   EXPECT_GT((left.col(16) - straight.col(16)).norm(), 30.0);  // the two ways really part
+}
+
+TEST(RoadPrediction, StartsWhoseWeightsSayNothingCountAlike) {
+  auto map = test::junctionMap();
+  RoadHypotheses hypotheses;
+  hypotheses.add(movingOn(*map, ":j_l", 2, 6, 0.5));
+  hypotheses.add(movingOn(*map, ":j_s", 2, 6, 0.5));
+  RoadPredictionStart starts[2];
+  starts[0].lane = map->findLane(":j_l");
+  starts[1].lane = map->findLane(":j_s");
+  for (RoadPredictionStart& start : starts) start.s = 2, start.v = 6;
+  Eigen::Matrix2Xd alike(2, 17), zero(2, 17), infinite(2, 17);
+  const RoadPredictionOptions options;
+  predictAlongRoad(*map, hypotheses, nullptr, starts, 2, options, alike);
+  for (RoadPredictionStart& start : starts) start.weight = 0;
+  predictAlongRoad(*map, hypotheses, nullptr, starts, 2, options, zero);
+  starts[0].weight = starts[1].weight = std::numeric_limits<double>::infinity();
+  predictAlongRoad(*map, hypotheses, nullptr, starts, 2, options, infinite);
+  EXPECT_TRUE(zero.allFinite());
+  EXPECT_TRUE(zero.isApprox(alike, 1e-12));
+  EXPECT_TRUE(infinite.isApprox(alike, 1e-12));
 }
 
 TEST(RoadPrediction, StoppedCarStays) {
