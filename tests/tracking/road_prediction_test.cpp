@@ -56,7 +56,7 @@ TEST(RoadPrediction, FollowsTheTurnAndItsSlowerLane) {
   EXPECT_LT(positions(1, 16), 12.0 + 8 * 12.0 - 10.0);
 }
 
-TEST(RoadPrediction, AFreeDriverSpeedsUpTowardsTheLimitAndNotPastIt) {
+TEST(RoadPrediction, AFreeDriverSpeedsUpTowardsHisOwnLimitAndNotPastIt) {
   auto map = test::straightMap();  // limit 13.89 m/s
   RoadHypotheses hypotheses;
   hypotheses.add(movingOn(*map, "east", 100, 5));
@@ -75,19 +75,8 @@ TEST(RoadPrediction, AFreeDriverSpeedsUpTowardsTheLimitAndNotPastIt) {
   EXPECT_NEAR(last_speed, 13.89, 0.1);
   EXPECT_GT(free(0, 40) - 100, 20 * 13.89 - 25.0);
   EXPECT_LT(free(0, 40) - 100, 20 * 13.89);
-}
-
-TEST(RoadPrediction, AFreeDriverSpeedsUpToHisOwnSpeedFactorTimesTheLimit) {
-  auto map = test::straightMap();  // limit 13.89 m/s
-  RoadHypotheses hypotheses;
-  hypotheses.add(movingOn(*map, "east", 100, 5));
-  RoadPredictionStart start;
-  start.lane = map->findLane("east");
-  start.s = 100;
-  start.v = 5;
-  start.free_flow = 1.0;
+  // A slow driver (speed factor 0.8) speeds up to 0.8 x the limit, his own.
   start.speed_factor = 0.8;
-  Eigen::Matrix2Xd free(2, 41);
   predictAlongRoad(*map, hypotheses, nullptr, start, RoadPredictionOptions{}, free);
   EXPECT_NEAR((free(0, 40) - free(0, 39)) / 0.5, 0.8 * 13.89, 0.1);
 }
@@ -130,17 +119,27 @@ TEST(RoadPrediction, BranchMixtureAveragesTheUnknownTurn) {
   EXPECT_TRUE(mixed.col(2).isApprox(single.col(2), 1e-12));
 }
 
+// A car 2 m into the junction at 6 m/s, held on the left turn (with weight left_weight) and on
+// straight on: the hypotheses and one prediction start on each of the two lanes.
+struct TwoWays {
+  std::shared_ptr<const RoadMap> map = test::junctionMap();
+  RoadHypotheses hypotheses;
+  RoadPredictionStart starts[2];
+
+  explicit TwoWays(double left_weight) {
+    hypotheses.add(movingOn(*map, ":j_l", 2, 6, left_weight));
+    hypotheses.add(movingOn(*map, ":j_s", 2, 6, 1.0 - left_weight));
+    starts[0].lane = map->findLane(":j_l");
+    starts[1].lane = map->findLane(":j_s");
+    for (RoadPredictionStart& start : starts) start.s = 2, start.v = 6;
+  }
+};
+
 TEST(RoadPrediction, StartsOnSeveralLanesMixByTheirWeights) {
   // The car is on the left turn or straight on (3 : 1): the prediction is the weighted mean of
   // the predictions from each lane, whose branches are carried on independently.
-  auto map = test::junctionMap();
-  RoadHypotheses hypotheses;
-  hypotheses.add(movingOn(*map, ":j_l", 2, 6, 0.75));
-  hypotheses.add(movingOn(*map, ":j_s", 2, 6, 0.25));
-  RoadPredictionStart starts[2];
-  starts[0].lane = map->findLane(":j_l");
-  starts[1].lane = map->findLane(":j_s");
-  for (RoadPredictionStart& start : starts) start.s = 2, start.v = 6;
+  TwoWays ways(0.75);
+  auto& [map, hypotheses, starts] = ways;
   starts[0].weight = 3;
   starts[1].weight = 1;
   starts[1].free_flow = 1.0;  // each start keeps its own models
@@ -154,14 +153,8 @@ TEST(RoadPrediction, StartsOnSeveralLanesMixByTheirWeights) {
 }
 
 TEST(RoadPrediction, StartsWhoseWeightsSayNothingCountAlike) {
-  auto map = test::junctionMap();
-  RoadHypotheses hypotheses;
-  hypotheses.add(movingOn(*map, ":j_l", 2, 6, 0.5));
-  hypotheses.add(movingOn(*map, ":j_s", 2, 6, 0.5));
-  RoadPredictionStart starts[2];
-  starts[0].lane = map->findLane(":j_l");
-  starts[1].lane = map->findLane(":j_s");
-  for (RoadPredictionStart& start : starts) start.s = 2, start.v = 6;
+  TwoWays ways(0.5);
+  auto& [map, hypotheses, starts] = ways;
   Eigen::Matrix2Xd alike(2, 17), zero(2, 17), infinite(2, 17);
   const RoadPredictionOptions options;
   predictAlongRoad(*map, hypotheses, nullptr, starts, 2, options, alike);
