@@ -63,8 +63,10 @@ struct Branch {
   double go_at_s = -kNever;
   int hold_next = -1;
   bool launching = false;  // pulling away: constant acceleration up to the car's own limit
-  // The probability that the car drives freely (RoadPredictionStart::free_flow).
+  // The probability that the car drives freely, and its speed factor (RoadPredictionStart):
+  // the car's, carried into every branch it splits into.
   double free_flow = 0;
+  double speed_factor = 1;
 };
 
 // Whether a car reaching the end of `lane` towards `next` at chase time t, at speed v, must
@@ -85,8 +87,13 @@ bool mustWait(const RoadSignals* signals, const RoadPredictionOptions& options, 
 
 // Branch `at`, with `weight`, standing at the end of its lane until go_at, then entering `next`.
 Branch waitingAtLine(const RoadMap& map, const Branch& at, double weight, double go_at, int next) {
-  Branch waiting{at.lane, map.lane(at.lane).length_m, 0, 0, weight, at.from_road, go_at, next};
-  waiting.free_flow = at.free_flow;
+  Branch waiting = at;
+  waiting.s = map.lane(at.lane).length_m;
+  waiting.v = waiting.a = 0;
+  waiting.weight = weight;
+  waiting.go_at_s = go_at;
+  waiting.hold_next = next;
+  waiting.launching = false;
   return waiting;
 }
 
@@ -107,11 +114,9 @@ double stoppedGoAt(const RoadSignals* signals, const RoadPredictionOptions& opti
   }
 }
 
-// The per-period decay of the acceleration of both kinds of driver, and the car's speed
-// factor (RoadPredictionStart::speed_factor).
+// The per-period decay of the acceleration of both kinds of driver.
 struct Decays {
   double singer, free;
-  double speed_factor = 1.0;
 };
 
 void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays& decay, double t,
@@ -129,7 +134,7 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays
     br.hold_next = -1;
   }
   // The car's own limit: the lane's times its speed factor (as SUMO drives it).
-  const double limit = decay.speed_factor * map.lane(br.lane).speed_limit_mps;
+  const double limit = br.speed_factor * map.lane(br.lane).speed_limit_mps;
   if (br.launching) {
     br.v += options.launch_accel_mps2 * options.Ts;
     if (br.v >= limit) br.v = limit, br.launching = false;
@@ -162,6 +167,10 @@ Branch startBranch(const RoadMap& map, const RoadSignals* signals,
             weight,
             start.from_road};
   br.free_flow = std::clamp(start.free_flow, 0.0, 1.0);
+  // Not past the cap on every lane (move()), which a pull-away would cross.
+  br.speed_factor = std::isfinite(start.speed_factor)
+                        ? std::clamp(start.speed_factor, 0.1, options.speed_limit_factor)
+                        : 1.0;
   if (signals && (start.stopped || start.v < options.queue_speed_mps)) {
     const LightAhead ahead = lightAhead(map, *signals, start.lane, start.s);
     const double go_at = stoppedGoAt(signals, options, ahead, start.t_s);
@@ -204,11 +213,7 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
   }
   const double t0 = starts[0].t_s;
   const Decays decay{std::exp(-options.alpha * options.Ts),
-                     std::exp(-options.free_flow.alpha * options.Ts),
-                     // Not past the cap on every lane (below), which a pull-away would cross.
-                     std::isfinite(starts[0].speed_factor)
-                         ? std::clamp(starts[0].speed_factor, 0.1, options.speed_limit_factor)
-                         : 1.0};
+                     std::exp(-options.free_flow.alpha * options.Ts)};
   const double offset_decay = std::exp(-options.Ts / options.offset_decay_s);
   for (Eigen::Index k = 0; k < positions.cols(); ++k) {
     const double t = t0 + static_cast<double>(k) * options.Ts;
@@ -236,9 +241,12 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
           double spawned = 0;
           for (int i = 0; i < n && options.branch_mixture; ++i) {
             if (i == best || count >= kMaxBranches) continue;
-            Branch spawn{next[i], br.s - length, br.v, br.a, br.weight * weight[i], from_road};
-            spawn.launching = br.launching;
-            spawn.free_flow = br.free_flow;
+            // The same car on another way: everything but where it goes and its weight.
+            Branch spawn = br;
+            spawn.lane = next[i];
+            spawn.s -= length;
+            spawn.weight *= weight[i];
+            spawn.from_road = from_road;
             double go_at = 0;
             if (mustWait(signals, options, br.lane, next[i], t, br.v, &go_at))
               spawn = waitingAtLine(map, br, spawn.weight, go_at, next[i]);

@@ -27,7 +27,7 @@ struct RoadPredictionStart {
   double weight = 1;
   // The car's cruising speed over the lanes' limits (SUMO's speedFactor: a car drives at most
   // limit x factor on every lane): free drivers and pull-aways speed up to that, at most
-  // speed_limit_factor. The same for every start of one prediction (starts[0]'s is used).
+  // speed_limit_factor.
   double speed_factor = 1;
 };
 
