@@ -12,6 +12,7 @@ tracking:
   exit_free_flow: 0.6  # the least free-flow (speeding up) probability of a car leaving a junction below its exit lane's limit
   prediction_lanes: 4  # the road prediction is a mixture over at most this many of the lanes the car may be on (1: the likeliest lane only)
   learn_speed_factor: true  # the road tracker learns the car's cruising speed over the lanes' limits (SUMO's speedFactor); its free-flow model and prediction speed the car up to that
+  junction_approach: true  # the road prediction brakes before a junction for the way out it takes: to a turn's limit, on a link without the right of way to the speed SUMO's drivers approach one at, to a stop at a stop sign
 target_model:
   alpha: 0.6  # Singer correlation, 1/s
   sigma_a: 0.66  # Singer acceleration sigma, m/s^2

@@ -93,6 +93,10 @@ struct TrackingSection {
   // networks (docs/contract.md): fused RMSE, 8 s prediction and both laws' standoff errors
   // lower on every network (bundled fused 3.80 -> 3.54 m, 8 s 26.2 -> 24.9 m).
   bool learn_speed_factor = true;
+  // The road prediction brakes before a junction for the way out it takes (a turn's limit; a
+  // link without the right of way as SUMO's drivers approach one; a stop sign)
+  // (tracking/road_prediction.h).
+  bool junction_approach = true;
 
   static const std::vector<options::Key<TrackingSection>>& keys() {
     using S = TrackingSection;
@@ -126,6 +130,10 @@ struct TrackingSection {
          "the road tracker learns the car's cruising speed over the lanes' limits (SUMO's "
          "speedFactor); its free-flow model and its prediction speed the car up to that instead "
          "of to the limits"},
+        {"junction_approach", &S::junction_approach,
+         "the road prediction brakes before a junction for the way out it takes: to a turn's "
+         "limit, on a link without the right of way to the speed SUMO's drivers approach one "
+         "at, to a stop at a stop sign (false: it slows only once in the turn)"},
     };
     return k;
   }

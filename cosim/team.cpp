@@ -28,6 +28,7 @@ AgentConfig agentConfig(const Scenario& s, Law law, int id,
   c.road_tracker.exit_free_flow = s.tracker.exit_free_flow;
   c.road_tracker.prediction_lanes = s.tracker.prediction_lanes;
   c.road_tracker.learn_speed_factor = s.tracker.learn_speed_factor;
+  c.road_tracker.junction_approach = s.tracker.junction_approach;
   c.id = id;
   c.team_size = s.uav.count;
   c.timeout_steps = s.link.timeout_steps;

@@ -20,6 +20,21 @@ bool hasTwoDistinctPoints(const std::vector<Eigen::Vector2d>& shape) {
   return false;
 }
 
+// SUMO's link states (the connection's state attribute) as the trackers see them. A light's
+// links (o, O) count as major: while the light runs, it says who goes (road_signals.h).
+tracking::LinkPriority priorityOf(char state) {
+  switch (state) {
+    case 'm':
+    case '=':
+      return tracking::LinkPriority::Minor;
+    case 's':
+    case 'w':
+      return tracking::LinkPriority::Stop;
+    default:
+      return tracking::LinkPriority::Major;
+  }
+}
+
 // ":J1_0" -> "J1": SUMO names internal edges after their junction and a link index.
 std::string junctionOfInternal(const std::string& edge_id) {
   const std::size_t underscore = edge_id.rfind('_');
@@ -64,9 +79,13 @@ tracking::RoadMap buildRoadMap(const RoadNetwork& net) {
   if (lanes.empty())
     throw std::runtime_error("road network '" + net.path + "': no lane a passenger car may use");
 
-  auto link = [&](int from, int to) {
-    std::vector<int>& next = lanes[from].successors;
-    if (std::find(next.begin(), next.end(), to) == next.end()) next.push_back(to);
+  // A link joined twice (networks without internal lanes) keeps its first connection's state.
+  auto link = [&](int from, int to, char state) {
+    tracking::RoadLane& lane = lanes[from];
+    if (std::find(lane.successors.begin(), lane.successors.end(), to) != lane.successors.end())
+      return;
+    lane.successors.push_back(to);
+    lane.link_priority.push_back(priorityOf(state));
   };
   for (const Connection& c : net.connections) {
     const auto from = lane_index.find(c.fromLaneId());
@@ -74,10 +93,15 @@ tracking::RoadMap buildRoadMap(const RoadNetwork& net) {
     const auto via = c.via.empty() ? lane_index.end() : lane_index.find(c.via);
     const auto to = lane_index.find(c.toLaneId());
     if (via != lane_index.end())
-      link(from->second, via->second);
+      link(from->second, via->second, c.state);
     else if (to != lane_index.end())
-      link(from->second, to->second);
+      link(from->second, to->second, c.state);
   }
+  // Every link major: say nothing (RoadLane::link_priority empty).
+  for (tracking::RoadLane& lane : lanes)
+    if (std::all_of(lane.link_priority.begin(), lane.link_priority.end(),
+                    [](tracking::LinkPriority p) { return p == tracking::LinkPriority::Major; }))
+      lane.link_priority.clear();
   return tracking::RoadMap(std::move(lanes), std::move(junctions));
 }
 

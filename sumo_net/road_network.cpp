@@ -209,6 +209,7 @@ class NetParser {
     connection.from_lane = static_cast<int>(number(a, "connection", "fromLane", 0));
     connection.to_lane = static_cast<int>(number(a, "connection", "toLane", 0));
     if (const char* via = a.get("via")) connection.via = via;
+    if (const char* state = a.get("state"); state && state[0] != '\0') connection.state = state[0];
     if (const char* tl = a.get("tl")) {
       connection.tl = tl;
       connection.link_index = static_cast<int>(number(a, "connection", "linkIndex", -1));

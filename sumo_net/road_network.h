@@ -48,6 +48,9 @@ struct Connection {
   // for an uncontrolled connection.
   std::string tl;
   int link_index = -1;
+  // SUMO's link state when no light runs it: M (major: has the right of way), m (minor: yields),
+  // = (equal: right before left), s (stop sign), w (all-way stop), o / O (a light's links).
+  char state = 'M';
 
   // The ids of the lanes it joins (SUMO names a lane <edge>_<index>).
   std::string fromLaneId() const { return from + "_" + std::to_string(from_lane); }

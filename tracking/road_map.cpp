@@ -44,6 +44,8 @@ void prepare(RoadLane& lane, int lane_count, int junction_count) {
     fail(lane, "end junction index out of range");
   for (int next : lane.successors)
     if (next < 0 || next >= lane_count) fail(lane, "successor index out of range");
+  if (!lane.link_priority.empty() && lane.link_priority.size() != lane.successors.size())
+    fail(lane, "link priorities must be one per successor");
   checkTurnShares(lane, lane.turn_share, lane.turn_share_from);
   std::vector<Eigen::Vector2d> points;
   points.reserve(lane.points.size());

@@ -14,6 +14,13 @@
 
 namespace standoff::tracking {
 
+// Who has the right of way on the link from a lane into one of its successors.
+enum class LinkPriority : unsigned char {
+  Major,  // the car drives on (or obeys a traffic light)
+  Minor,  // the car yields: it may go only once it sees no foe (SUMO's m, =)
+  Stop,   // the car stops at the line before it goes (a stop sign, an all-way stop)
+};
+
 struct RoadLane {
   std::string id;
   std::vector<Eigen::Vector2d> points;  // >= 2, in driving order, metres
@@ -22,6 +29,8 @@ struct RoadLane {
   bool internal = false;        // a junction's internal lane
   int end_junction = -1;        // index into the junctions the lane ends at, or -1
   std::vector<int> successors;  // lane indices
+  // The priority of the link into each successor (same order); empty when every link is major.
+  std::vector<LinkPriority> link_priority;
   // The road (a SUMO edge) the lane is one of: lanes of one road run side by side and a car
   // changes between them; -1 when unknown (the lane is a road of its own).
   int road = -1;
@@ -43,6 +52,10 @@ struct RoadLane {
   double length_m = 0;
   std::vector<int> predecessors;
 };
+
+inline LinkPriority linkPriority(const RoadLane& lane, int successor_slot) {
+  return lane.link_priority.empty() ? LinkPriority::Major : lane.link_priority[successor_slot];
+}
 
 struct RoadJunction {
   Eigen::Vector2d position{0, 0};
@@ -85,7 +98,8 @@ JunctionPath junctionPath(const RoadMap& map, int next);
 class RoadMap {
  public:
   // Validates every lane (>= 2 finite points, positive length, speed limit and width, successor
-  // and junction indices in range; repeated consecutive points are dropped) and throws
+  // and junction indices in range, link priorities and turn shares one per successor; repeated
+  // consecutive points are dropped) and throws
   // std::invalid_argument naming the first bad lane. cell_size_m <= 0 picks the index's cell.
   RoadMap(std::vector<RoadLane> lanes, std::vector<RoadJunction> junctions, double cell_size_m = 0);
 

@@ -67,7 +67,76 @@ struct Branch {
   // the car's, carried into every branch it splits into.
   double free_flow = 0;
   double speed_factor = 1;
+  // The successor the branch takes at its lane's end, once chosen (-1: not yet); whether it
+  // has reached the point its braking for that link aimed at, and whether it braked for a link
+  // (then it speeds up again as a pulling-away car does, up to its limit beyond the junction).
+  int next = -1;
+  bool approach_done = false;
+  bool slowed = false;
 };
+
+// Where (before the line) and how fast at most a car arrives for the link from its lane into
+// `next` (RoadPredictionOptions::junction_approach).
+struct LinkTarget {
+  double before_line_m = 0;
+  double speed_mps = 0;
+  // The link, not the next lane's limit, asks for the speed: from the target point the car
+  // speeds up again (it sees the way is clear, or has stopped at the sign).
+  bool link_bound = false;
+};
+
+LinkTarget linkTarget(const RoadMap& map, const RoadPredictionOptions& options, const Branch& br) {
+  const RoadLane& lane = map.lane(br.lane);
+  const double next_limit = br.speed_factor * map.lane(br.next).speed_limit_mps;
+  int slot = 0;
+  while (slot < static_cast<int>(lane.successors.size()) && lane.successors[slot] != br.next)
+    ++slot;
+  switch (slot < static_cast<int>(lane.successors.size()) ? linkPriority(lane, slot)
+                                                          : LinkPriority::Major) {
+    case LinkPriority::Minor: {
+      // The speed it can stop from within the visibility distance (SUMO's vehicles approach a
+      // minor link so: MSVehicle::planMoveInternal's "couldBrakeForMinor").
+      const double stop_from =
+          std::sqrt(2.0 * options.approach_decel_mps2 * options.foe_visibility_m);
+      return {options.foe_visibility_m, std::min(stop_from, next_limit), stop_from < next_limit};
+    }
+    case LinkPriority::Stop:
+      return {0.0, 0.0, true};
+    case LinkPriority::Major:
+      break;
+  }
+  return {0.0, next_limit, false};
+}
+
+// The distance before its lane's end at which a branch chooses its way out: where braking for
+// a stop beyond the visibility distance would begin (no link asks for more), one period ahead.
+double commitDistance(const RoadPredictionOptions& options, const Branch& br) {
+  if (!options.junction_approach) return 0;
+  return br.v * br.v / (2.0 * options.approach_decel_mps2) + br.v * options.Ts +
+         options.foe_visibility_m;
+}
+
+// Brakes a branch that has chosen its way out so that it reaches its link's target point at
+// most at the target speed; from there on it speeds up again.
+void brakeForLink(const RoadMap& map, const RoadPredictionOptions& options, Branch& br) {
+  if (!options.junction_approach || br.next < 0 || br.approach_done) return;
+  const LinkTarget target = linkTarget(map, options, br);
+  const double to_point = map.lane(br.lane).length_m - target.before_line_m - br.s;
+  const double after_step = std::max(0.0, to_point - br.v * options.Ts);
+  const double allowed = std::sqrt(target.speed_mps * target.speed_mps +
+                                   2.0 * options.approach_decel_mps2 * after_step);
+  if (br.v > allowed) {
+    br.v = allowed;
+    br.a = std::min(br.a, 0.0);
+    br.launching = false;
+    br.slowed = true;
+  }
+  // Within a metre counts as there: braking to a stop would otherwise only ever close in on it.
+  if (to_point - br.v * options.Ts <= 1.0) {
+    br.approach_done = true;
+    if (br.slowed && target.link_bound) br.launching = true;
+  }
+}
 
 // Whether a car reaching the end of `lane` towards `next` at chase time t, at speed v, must
 // wait there, and until when.
@@ -88,6 +157,8 @@ bool mustWait(const RoadSignals* signals, const RoadPredictionOptions& options, 
 // Branch `at`, with `weight`, standing at the end of its lane until go_at, then entering `next`.
 Branch waitingAtLine(const RoadMap& map, const Branch& at, double weight, double go_at, int next) {
   Branch waiting = at;
+  waiting.next = -1;
+  waiting.approach_done = waiting.slowed = false;
   waiting.s = map.lane(at.lane).length_m;
   waiting.v = waiting.a = 0;
   waiting.weight = weight;
@@ -134,10 +205,16 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays
     br.hold_next = -1;
   }
   // The car's own limit: the lane's times its speed factor (as SUMO drives it).
-  const double limit = br.speed_factor * map.lane(br.lane).speed_limit_mps;
+  const RoadLane& lane = map.lane(br.lane);
+  const double limit = br.speed_factor * lane.speed_limit_mps;
   if (br.launching) {
     br.v += options.launch_accel_mps2 * options.Ts;
-    if (br.v >= limit) br.v = limit, br.launching = false;
+    if (br.v >= limit) {
+      br.v = limit, br.launching = false;
+      // Up to speed beyond the junction: done with the braking for it.
+      if (!lane.internal) br.slowed = false;
+    }
+    brakeForLink(map, options, br);
     br.s += br.v * options.Ts;
     return;
   }
@@ -151,6 +228,7 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays
   const double free_target = std::max(-a_max, freeRoadAcceleration(a_max, br.v, limit));
   br.a = br.free_flow * (free_target + (br.a - free_target) * decay.free) +
          (1.0 - br.free_flow) * br.a * decay.singer;
+  brakeForLink(map, options, br);
   br.s += br.v * options.Ts;
 }
 
@@ -223,45 +301,49 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
       // Lane ends, for the branches spawned here too (count grows inside the loop).
       for (int b = 0; b < count; ++b) {
         Branch& br = branches[b];
-        while (br.hold_next < 0 && br.s > map.lane(br.lane).length_m) {
-          int next[kMaxTurnSuccessors];
-          double weight[kMaxTurnSuccessors];
-          const int n = successorWeights(map, hypotheses, br.lane, options.turn_sigma_rad,
-                                         kMaxTurnSuccessors, next, weight, br.from_road);
-          if (n == 0) break;  // dead end: pointAt extends the last segment
+        while (br.hold_next < 0) {
           const RoadLane& ending = map.lane(br.lane);
           const double length = ending.length_m;
-          const int from_road = fromRoadAfter(ending, br.from_road);
-          int best = 0;
-          for (int i = 1; i < n; ++i)
-            if (weight[i] > weight[best]) best = i;
-          // The most likely branch continues this one; with the mixture on, the others become
-          // branches of their own while there is room (without room their weight stays here).
-          // A branch whose light says wait stays at the line.
-          double spawned = 0;
-          for (int i = 0; i < n && options.branch_mixture; ++i) {
-            if (i == best || count >= kMaxBranches) continue;
-            // The same car on another way: everything but where it goes and its weight.
-            Branch spawn = br;
-            spawn.lane = next[i];
-            spawn.s -= length;
-            spawn.weight *= weight[i];
-            spawn.from_road = from_road;
-            double go_at = 0;
-            if (mustWait(signals, options, br.lane, next[i], t, br.v, &go_at))
-              spawn = waitingAtLine(map, br, spawn.weight, go_at, next[i]);
-            branches[count++] = spawn;
-            spawned += weight[i];
+          if (br.next < 0) {
+            // Not yet chosen its way out: it does so where it would begin to brake for it.
+            if (br.s <= length - commitDistance(options, br)) break;
+            int next[kMaxTurnSuccessors];
+            double weight[kMaxTurnSuccessors];
+            const int n = successorWeights(map, hypotheses, br.lane, options.turn_sigma_rad,
+                                           kMaxTurnSuccessors, next, weight, br.from_road);
+            if (n == 0) break;  // dead end: pointAt extends the last segment
+            int best = 0;
+            for (int i = 1; i < n; ++i)
+              if (weight[i] > weight[best]) best = i;
+            // The most likely way continues this branch; with the mixture on, the others become
+            // branches of their own while there is room (without room their weight stays here).
+            double spawned = 0;
+            for (int i = 0; i < n && options.branch_mixture; ++i) {
+              if (i == best || count >= kMaxBranches) continue;
+              // The same car on another way: everything but where it goes and its weight.
+              Branch spawn = br;
+              spawn.next = next[i];
+              spawn.weight *= weight[i];
+              branches[count++] = spawn;
+              spawned += weight[i];
+            }
+            br.weight *= 1.0 - spawned;
+            br.next = next[best];
           }
-          br.weight *= 1.0 - spawned;
+          if (br.s <= length) break;
+          // Over the line. A branch whose light says wait stays there.
           double go_at = 0;
-          if (mustWait(signals, options, br.lane, next[best], t, br.v, &go_at)) {
-            br = waitingAtLine(map, br, br.weight, go_at, next[best]);
+          if (mustWait(signals, options, br.lane, br.next, t, br.v, &go_at)) {
+            br = waitingAtLine(map, br, br.weight, go_at, br.next);
             break;
           }
+          br.from_road = fromRoadAfter(ending, br.from_road);
           br.s -= length;
-          br.lane = next[best];
-          br.from_road = from_road;
+          br.lane = br.next;
+          br.next = -1;
+          br.approach_done = false;
+          // It braked for the junction: it speeds up again beyond it.
+          if (br.slowed) br.launching = true;
         }
       }
     }

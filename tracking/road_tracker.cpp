@@ -167,6 +167,7 @@ RoadTracker::RoadTracker(std::shared_ptr<const RoadMap> map, const RoadTrackerOp
   prediction_.turn_sigma_rad = options.turn_sigma_rad;
   prediction_.start_wave_mps = options.start_wave_mps;
   prediction_.free_flow = options.free_flow;
+  prediction_.junction_approach = options.junction_approach;
   partners_.reserve(std::max(0, max_partners));
   fusion_scratch_.reserve(std::max(0, max_partners));
   disagreeing_.reserve(std::max(0, max_partners) + 1);

@@ -121,6 +121,10 @@ struct RoadTrackerOptions {
   // 10 routes x 420 s on five networks: the 8 s prediction 3-8 % lower on every one; committing
   // to one lane predicted the wrong way out of a junction whose branch the filter had not settled.
   int prediction_lanes = 4;
+  // The prediction brakes before a junction for the way out it takes: down to a turn's limit,
+  // and on a link without the right of way to the speed SUMO's drivers approach one at
+  // (RoadPredictionOptions::junction_approach; docs/contract.md, tracking.junction_approach).
+  bool junction_approach = true;
   // Learn the car's speed factor (its cruising speed over the lanes' limits; SUMO draws one per
   // car, ~N(1, 0.1), and drives it at limit x factor on every lane) from the returns, and speed
   // the free-flow model and the prediction's free drivers and pull-aways up to that instead of

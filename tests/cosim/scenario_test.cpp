@@ -111,6 +111,7 @@ TEST(Scenario, EveryKeyWrittenToScenarioYamlReadsBackAsTheSameValue) {
       {"tracking.exit_free_flow", "0.2"},
       {"tracking.prediction_lanes", "2"},
       {"tracking.learn_speed_factor", "false"},
+      {"tracking.junction_approach", "false"},
       {"standoff.rd", "450"},
       {"standoff.rc", "25"},
       {"nmpc.horizon", "8"},

@@ -75,6 +75,29 @@ TEST(RoadMapBuilder, GridLanesChainThroughInternalLanes) {
   EXPECT_TRUE(reaches);
 }
 
+TEST(RoadMapBuilder, LinksKeepWhoHasTheRightOfWay) {
+  // netgenerate's grid without lights: priority junctions, where the links of the roads that do
+  // not have the right of way are minor (state "m"); every SUMO link state maps to one priority.
+  test::TempDir dir;
+  const RoadNetwork net = generatedGrid(dir, 3, 100.0);
+  int minor_states = 0;
+  for (const Connection& c : net.connections) minor_states += c.state == 'm' ? 1 : 0;
+  ASSERT_GT(minor_states, 0);
+  const tracking::RoadMap map = buildRoadMap(net);
+  int minor = 0, major = 0;
+  for (const tracking::RoadLane& lane : map.lanes()) {
+    if (lane.link_priority.empty()) {
+      major += static_cast<int>(lane.successors.size());
+      continue;
+    }
+    ASSERT_EQ(lane.link_priority.size(), lane.successors.size()) << lane.id;
+    for (std::size_t i = 0; i < lane.successors.size(); ++i)
+      (lane.link_priority[i] == tracking::LinkPriority::Minor ? minor : major) += 1;
+  }
+  EXPECT_GT(minor, 0);
+  EXPECT_GT(major, 0);
+}
+
 TEST(RoadMapBuilder, ShippedNetworkLoadsWithSignalsAndSuccessors) {
   const RoadNetwork net =
       loadRoadNetwork(std::string(STANDOFF_SOURCE_DIR) + "/sumo_net/default/urban.net.xml.gz");

@@ -111,6 +111,10 @@ TEST(RoadMap, InvalidLanesAreRefusedByName) {
   RoadLane junction = straightLane("bad", {0, 0}, {1, 0});
   junction.end_junction = 0;
   expectRefused(junction, "junction out of range");
+  RoadLane priority = straightLane("bad", {0, 0}, {1, 0});
+  priority.successors = {0};
+  priority.link_priority = {LinkPriority::Minor, LinkPriority::Major};
+  expectRefused(priority, "a link priority without its successor");
 }
 
 TEST(RoadMap, NearestMatchesBruteForceOnManyLanes) {

@@ -81,6 +81,88 @@ TEST(RoadPrediction, AFreeDriverSpeedsUpTowardsHisOwnLimitAndNotPastIt) {
   EXPECT_NEAR((free(0, 40) - free(0, 39)) / 0.5, 0.8 * 13.89, 0.1);
 }
 
+// A 300 m approach east ending at x = 0, one link into a 12 m internal lane (limit
+// internal_speed) and a road beyond; the link has the given priority.
+std::shared_ptr<const RoadMap> approachMap(LinkPriority priority, double internal_speed) {
+  std::vector<RoadLane> lanes{test::makeLane("in", {{-300, 0}, {0, 0}}),
+                              test::makeLane(":j", {{0, 0}, {12, 0}}, true, internal_speed),
+                              test::makeLane("out", {{12, 0}, {800, 0}})};
+  lanes[0].successors = {1};
+  lanes[0].link_priority = {priority};
+  lanes[1].successors = {2};
+  return std::make_shared<const RoadMap>(std::move(lanes), std::vector<RoadJunction>{});
+}
+
+// The speeds of a prediction (one per period) and where it was slowest.
+struct SpeedProfile {
+  std::vector<double> v;
+  double slowest_mps = 1e9, slowest_x = 0;
+};
+SpeedProfile profileOf(const Eigen::Matrix2Xd& positions, double Ts) {
+  SpeedProfile p;
+  for (Eigen::Index k = 1; k < positions.cols(); ++k) {
+    const double v = (positions(0, k) - positions(0, k - 1)) / Ts;
+    p.v.push_back(v);
+    if (v < p.slowest_mps) p.slowest_mps = v, p.slowest_x = positions(0, k);
+  }
+  return p;
+}
+
+Eigen::Matrix2Xd predictApproach(const RoadMap& map, bool junction_approach) {
+  RoadHypotheses hypotheses;
+  hypotheses.add(movingOn(map, "in", 150, 13.89));
+  RoadPredictionStart start;
+  start.lane = map.findLane("in");
+  start.s = 150;
+  start.v = 13.89;
+  RoadPredictionOptions options;
+  options.junction_approach = junction_approach;
+  Eigen::Matrix2Xd positions(2, 41);
+  predictAlongRoad(map, hypotheses, nullptr, start, options, positions);
+  return positions;
+}
+
+TEST(RoadPrediction, AtAMinorLinkTheCarSlowsToWhereItCouldStopAndThenSpeedsUp) {
+  auto map = approachMap(LinkPriority::Minor, 13.89);
+  const SpeedProfile p = profileOf(predictApproach(*map, true), 0.5);
+  // SUMO's rule: down to sqrt(2 b d) = sqrt(2 x 4.5 x 4.5) = 6.36 m/s by 4.5 m before the line
+  // (one period's travel of slack), braking no harder than 4.5 m/s^2 ...
+  EXPECT_NEAR(p.slowest_mps, 6.36, 0.8);
+  EXPECT_NEAR(p.slowest_x, 0.0, 8.0);
+  for (std::size_t k = 1; k < p.v.size(); ++k) EXPECT_GT(p.v[k] - p.v[k - 1], -4.5 * 0.5 - 0.3);
+  // ... then back at the limit beyond the junction, at the pull-away's 2.6 m/s^2.
+  EXPECT_NEAR(p.v.back(), 13.89, 0.05);
+  // Without the approach model it never slows.
+  EXPECT_GT(profileOf(predictApproach(*map, false), 0.5).slowest_mps, 13.8);
+  // With the right of way it does not slow either.
+  EXPECT_GT(
+      profileOf(predictApproach(*approachMap(LinkPriority::Major, 13.89), true), 0.5).slowest_mps,
+      13.8);
+}
+
+TEST(RoadPrediction, ATurnIsEnteredAtItsLimitAndAStopSignWithAStop) {
+  // A major link into a 6 m/s turn: braked to 6 m/s before the line, not in the turn.
+  const SpeedProfile turn =
+      profileOf(predictApproach(*approachMap(LinkPriority::Major, 6.0), true), 0.5);
+  EXPECT_NEAR(turn.slowest_mps, 6.0, 0.3);
+  // It reaches the line at the turn's speed (without the model at full speed), and is back at
+  // the limit beyond the junction.
+  auto speedAtLine = [](const Eigen::Matrix2Xd& x) {
+    for (Eigen::Index k = 1; k < x.cols(); ++k)
+      if (x(0, k) >= 0) return (x(0, k) - x(0, k - 1)) / 0.5;
+    return -1.0;
+  };
+  EXPECT_LT(speedAtLine(predictApproach(*approachMap(LinkPriority::Major, 6.0), true)), 6.3);
+  EXPECT_GT(speedAtLine(predictApproach(*approachMap(LinkPriority::Major, 6.0), false)), 13.0);
+  EXPECT_NEAR(turn.v.back(), 13.89, 0.05);
+  // A stop sign: (almost) stopped at the line, then on.
+  const SpeedProfile stop =
+      profileOf(predictApproach(*approachMap(LinkPriority::Stop, 13.89), true), 0.5);
+  EXPECT_LT(stop.slowest_mps, 2.5);
+  EXPECT_NEAR(stop.slowest_x, 0.0, 3.0);
+  EXPECT_GT(stop.v.back(), 10.0);
+}
+
 TEST(RoadPrediction, HeadingPriorPrefersStraightOnAndSumsToOne) {
   auto map = test::junctionMap();
   RoadHypotheses none;
