@@ -79,13 +79,32 @@ tracking::RoadMap buildRoadMap(const RoadNetwork& net) {
   if (lanes.empty())
     throw std::runtime_error("road network '" + net.path + "': no lane a passenger car may use");
 
-  // A link joined twice (networks without internal lanes) keeps its first connection's state.
+  // A link joined twice (networks without internal lanes) takes the stricter of the two states
+  // (LinkPriority's order: Major, Minor, Stop), whatever the order of the connections.
   auto link = [&](int from, int to, char state) {
     tracking::RoadLane& lane = lanes[from];
-    if (std::find(lane.successors.begin(), lane.successors.end(), to) != lane.successors.end())
+    const auto known = std::find(lane.successors.begin(), lane.successors.end(), to);
+    if (known != lane.successors.end()) {
+      tracking::LinkPriority& priority = lane.link_priority[known - lane.successors.begin()];
+      priority = std::max(priority, priorityOf(state));
       return;
+    }
     lane.successors.push_back(to);
     lane.link_priority.push_back(priorityOf(state));
+  };
+  // The state of the link into each internal lane. A car that entered the junction with the
+  // right of way (or under a light) does not brake again at an internal junction's minor link
+  // (SUMO: MSLink::lastWasContMajor): only one that entered yielding does.
+  std::unordered_map<std::string, char> entry_state;
+  for (const Connection& c : net.connections)
+    if (!c.via.empty()) entry_state.emplace(c.via, c.state);
+  auto stateOf = [&](const Connection& c) {
+    if (priorityOf(c.state) == tracking::LinkPriority::Major || c.from.empty() || c.from[0] != ':')
+      return c.state;
+    const auto entry = entry_state.find(c.fromLaneId());
+    return entry == entry_state.end() || priorityOf(entry->second) != tracking::LinkPriority::Major
+               ? c.state
+               : 'M';
   };
   for (const Connection& c : net.connections) {
     const auto from = lane_index.find(c.fromLaneId());
@@ -93,9 +112,9 @@ tracking::RoadMap buildRoadMap(const RoadNetwork& net) {
     const auto via = c.via.empty() ? lane_index.end() : lane_index.find(c.via);
     const auto to = lane_index.find(c.toLaneId());
     if (via != lane_index.end())
-      link(from->second, via->second, c.state);
+      link(from->second, via->second, stateOf(c));
     else if (to != lane_index.end())
-      link(from->second, to->second, c.state);
+      link(from->second, to->second, stateOf(c));
   }
   // Every link major: say nothing (RoadLane::link_priority empty).
   for (tracking::RoadLane& lane : lanes)

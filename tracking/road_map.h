@@ -14,7 +14,8 @@
 
 namespace standoff::tracking {
 
-// Who has the right of way on the link from a lane into one of its successors.
+// Who has the right of way on the link from a lane into one of its successors (in order of
+// strictness).
 enum class LinkPriority : unsigned char {
   Major,  // the car drives on (or obeys a traffic light)
   Minor,  // the car yields: it may go only once it sees no foe (SUMO's m, =)

@@ -117,23 +117,40 @@ double commitDistance(const RoadPredictionOptions& options, const Branch& br) {
 }
 
 // Brakes a branch that has chosen its way out so that it reaches its link's target point at
-// most at the target speed; from there on it speeds up again.
-void brakeForLink(const RoadMap& map, const RoadPredictionOptions& options, Branch& br) {
+// most at the target speed; from there on it speeds up again (from a stop sign, after a halt).
+void brakeForLink(const RoadMap& map, const RoadPredictionOptions& options, double t, Branch& br) {
   if (!options.junction_approach || br.next < 0 || br.approach_done) return;
   const LinkTarget target = linkTarget(map, options, br);
   const double to_point = map.lane(br.lane).length_m - target.before_line_m - br.s;
-  const double after_step = std::max(0.0, to_point - br.v * options.Ts);
-  const double allowed = std::sqrt(target.speed_mps * target.speed_mps +
-                                   2.0 * options.approach_decel_mps2 * after_step);
-  if (br.v > allowed) {
-    br.v = allowed;
-    br.a = std::min(br.a, 0.0);
-    br.launching = false;
-    br.slowed = true;
+  const double b = options.approach_decel_mps2, Ts = options.Ts;
+  if (to_point > 0) {
+    // The speed from which one period's drive and then braking at b reach the point at the
+    // target speed: v Ts + (v^2 - target^2) / (2 b) = to_point. Never 0 short of the point, so a
+    // branch cannot halt before it. At most twice b (SUMO's emergency braking) per period: a
+    // branch that chose its way out late (a short junction lane) cannot brake in time anyway.
+    const double vt = target.speed_mps;
+    // At the target speed itself the car may pass the point within the period.
+    const double allowed =
+        std::max(vt, -b * Ts + std::sqrt(b * b * Ts * Ts + vt * vt + 2.0 * b * to_point));
+    if (br.v > allowed) {
+      br.v = std::max(allowed, br.v - 2.0 * b * Ts);
+      br.a = std::min(br.a, 0.0);
+      br.launching = false;
+      br.slowed = true;
+    }
   }
   // Within a metre counts as there: braking to a stop would otherwise only ever close in on it.
-  if (to_point - br.v * options.Ts <= 1.0) {
+  if (to_point - br.v * Ts <= 1.0) {
     br.approach_done = true;
+    if (target.speed_mps <= 0) {
+      // The halt at a stop sign: at the line (at most a metre and a period's drive on), for
+      // stop_sign_wait_s, then the pull-away (move()'s end of a wait).
+      br.s += std::max(0.0, to_point);
+      br.v = br.a = 0;
+      br.launching = false;
+      br.go_at_s = t + options.stop_sign_wait_s;
+      return;
+    }
     if (br.slowed && target.link_bound) br.launching = true;
   }
 }
@@ -214,7 +231,7 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays
       // Up to speed beyond the junction: done with the braking for it.
       if (!lane.internal) br.slowed = false;
     }
-    brakeForLink(map, options, br);
+    brakeForLink(map, options, t, br);
     br.s += br.v * options.Ts;
     return;
   }
@@ -228,7 +245,7 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays
   const double free_target = std::max(-a_max, freeRoadAcceleration(a_max, br.v, limit));
   br.a = br.free_flow * (free_target + (br.a - free_target) * decay.free) +
          (1.0 - br.free_flow) * br.a * decay.singer;
-  brakeForLink(map, options, br);
+  brakeForLink(map, options, t, br);
   br.s += br.v * options.Ts;
 }
 
@@ -293,10 +310,44 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
   const Decays decay{std::exp(-options.alpha * options.Ts),
                      std::exp(-options.free_flow.alpha * options.Ts)};
   const double offset_decay = std::exp(-options.Ts / options.offset_decay_s);
+  // A branch that has not yet chosen its way out at its lane's end does so where it would begin
+  // to brake for it (RoadPredictionOptions::junction_approach; else once over the line): the
+  // likeliest way continues it and, with the mixture on, the others become branches of their
+  // own while there is room (without room their weight stays with it). False when it has not
+  // chosen (not there yet, or a dead end: pointAt extends the lane's last segment).
+  auto chooseWayOut = [&](Branch& br) {
+    if (br.s <= map.lane(br.lane).length_m - commitDistance(options, br)) return false;
+    int next[kMaxTurnSuccessors];
+    double weight[kMaxTurnSuccessors];
+    const int n = successorWeights(map, hypotheses, br.lane, options.turn_sigma_rad,
+                                   kMaxTurnSuccessors, next, weight, br.from_road);
+    if (n == 0) return false;
+    int best = 0;
+    for (int i = 1; i < n; ++i)
+      if (weight[i] > weight[best]) best = i;
+    double spawned = 0;
+    for (int i = 0; i < n && options.branch_mixture; ++i) {
+      if (i == best || count >= kMaxBranches) continue;
+      // The same car on another way: everything but where it goes and its weight.
+      Branch spawn = br;
+      spawn.next = next[i];
+      spawn.weight *= weight[i];
+      branches[count++] = spawn;
+      spawned += weight[i];
+    }
+    br.weight *= 1.0 - spawned;
+    br.next = next[best];
+    return true;
+  };
   for (Eigen::Index k = 0; k < positions.cols(); ++k) {
     const double t = t0 + static_cast<double>(k) * options.Ts;
     if (k > 0) {
       offset *= offset_decay;
+      // Ways out chosen before the move, so that a branch starting (or spawned) close to the line
+      // brakes for its link in this period already (a no-op without the junction approach: a
+      // branch is over its line only after a move).
+      for (int b = 0, n = count; b < n; ++b)
+        if (branches[b].hold_next < 0 && branches[b].next < 0) chooseWayOut(branches[b]);
       for (int b = 0; b < count; ++b) move(map, options, decay, t, branches[b]);
       // Lane ends, for the branches spawned here too (count grows inside the loop).
       for (int b = 0; b < count; ++b) {
@@ -304,32 +355,7 @@ void predictAlongRoad(const RoadMap& map, const RoadHypotheses& hypotheses,
         while (br.hold_next < 0) {
           const RoadLane& ending = map.lane(br.lane);
           const double length = ending.length_m;
-          if (br.next < 0) {
-            // Not yet chosen its way out: it does so where it would begin to brake for it.
-            if (br.s <= length - commitDistance(options, br)) break;
-            int next[kMaxTurnSuccessors];
-            double weight[kMaxTurnSuccessors];
-            const int n = successorWeights(map, hypotheses, br.lane, options.turn_sigma_rad,
-                                           kMaxTurnSuccessors, next, weight, br.from_road);
-            if (n == 0) break;  // dead end: pointAt extends the last segment
-            int best = 0;
-            for (int i = 1; i < n; ++i)
-              if (weight[i] > weight[best]) best = i;
-            // The most likely way continues this branch; with the mixture on, the others become
-            // branches of their own while there is room (without room their weight stays here).
-            double spawned = 0;
-            for (int i = 0; i < n && options.branch_mixture; ++i) {
-              if (i == best || count >= kMaxBranches) continue;
-              // The same car on another way: everything but where it goes and its weight.
-              Branch spawn = br;
-              spawn.next = next[i];
-              spawn.weight *= weight[i];
-              branches[count++] = spawn;
-              spawned += weight[i];
-            }
-            br.weight *= 1.0 - spawned;
-            br.next = next[best];
-          }
+          if (br.next < 0 && !chooseWayOut(br)) break;
           if (br.s <= length) break;
           // Over the line. A branch whose light says wait stays there.
           double go_at = 0;

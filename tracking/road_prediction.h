@@ -58,15 +58,19 @@ struct RoadPredictionOptions {
   // Slower than this (and not stopped) in front of a known light, the car is taken as in its
   // queue: the filter lags a pull-away by seconds (radar cross-range noise is ~20 m at 500 m).
   double queue_speed_mps = 2.0;
-  // true: a branch brakes before the end of its lane for the link it takes there, as SUMO's
-  // drivers do: so as to enter the next lane (a junction's turn) at most at its limit, and on a
-  // link without the right of way (LinkPriority::Minor) to be down, foe_visibility_m before the
-  // line, to the speed it could still stop from there (after which it sees the way is clear and
-  // speeds up); at a stop sign to a stop. The branches split where the braking for the slowest
-  // way out begins. false: the car drives on to the line and only then slows for a turn.
+  // true: a branch brakes (at approach_decel_mps2) before the end of its lane for the link it
+  // takes there, as SUMO's drivers do: so as to enter the next lane (a junction's turn) at most
+  // at its limit, and on a link without the right of way (LinkPriority::Minor) to be down,
+  // foe_visibility_m before the line, to the speed it could still stop from there (after which
+  // it sees the way is clear and speeds up); at a stop sign to a halt at the line for
+  // stop_sign_wait_s. A branch braked so pulls away at launch_accel_mps2. Branches choose their
+  // way out (and split) where braking from their speed to a stop would begin, plus the
+  // visibility distance and one period. false: the car drives on to the line and only then
+  // slows for a turn (the behaviour before the option).
   bool junction_approach = true;
   double approach_decel_mps2 = 4.5;  // SUMO's passenger car: decel 4.5 m/s^2
   double foe_visibility_m = 4.5;     // SUMO's default for a link without the right of way
+  double stop_sign_wait_s = 1.0;     // the halt at a stop sign before the car goes on
 };
 
 // The successor a car at the end of `lane` most likely takes: the one the hypotheses already

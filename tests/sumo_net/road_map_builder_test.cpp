@@ -3,9 +3,11 @@
 // against brute force.
 #include "sumo_net/road_map_builder.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <random>
 #include <string>
+#include <unordered_map>
 
 #include <gtest/gtest.h>
 
@@ -114,6 +116,37 @@ TEST(RoadMapBuilder, ShippedNetworkLoadsWithSignalsAndSuccessors) {
     (lane.successors.empty() ? dead_ends : continuing) += 1;
   }
   EXPECT_GT(continuing, 20 * dead_ends);
+}
+
+TEST(RoadMapBuilder, AnInternalJunctionYieldsOnlyForACarThatEnteredYielding) {
+  // netconvert marks every internal junction's link minor ("m"); SUMO's cars brake there only
+  // when they entered the junction by a minor link (MSLink::lastWasContMajor). The shipped
+  // network has both kinds.
+  const RoadNetwork net =
+      loadRoadNetwork(std::string(STANDOFF_SOURCE_DIR) + "/sumo_net/default/urban.net.xml.gz");
+  const tracking::RoadMap map = buildRoadMap(net);
+  std::unordered_map<std::string, char> entry;
+  for (const Connection& c : net.connections)
+    if (!c.via.empty()) entry.emplace(c.via, c.state);
+  int after_major = 0, after_minor = 0;
+  for (const Connection& c : net.connections) {
+    if (c.from[0] != ':' || c.state != 'm' || !entry.count(c.fromLaneId())) continue;
+    const int from = map.findLane(c.fromLaneId());
+    const int to = map.findLane(c.via.empty() ? c.toLaneId() : c.via);
+    if (from < 0 || to < 0) continue;
+    const tracking::RoadLane& lane = map.lane(from);
+    const int slot = static_cast<int>(
+        std::find(lane.successors.begin(), lane.successors.end(), to) - lane.successors.begin());
+    ASSERT_LT(slot, static_cast<int>(lane.successors.size())) << c.fromLaneId();
+    const char in = entry[c.fromLaneId()];
+    const bool entered_yielding = in == 'm' || in == '=' || in == 's' || in == 'w';
+    EXPECT_EQ(tracking::linkPriority(lane, slot),
+              entered_yielding ? tracking::LinkPriority::Minor : tracking::LinkPriority::Major)
+        << c.fromLaneId() << " entered by '" << in << "'";
+    (entered_yielding ? after_minor : after_major) += 1;
+  }
+  EXPECT_GT(after_major, 0);
+  EXPECT_GT(after_minor, 0);
 }
 
 TEST(RoadMapBuilder, NearestLaneOnALargeGridMatchesBruteForce) {

@@ -158,9 +158,31 @@ TEST(RoadPrediction, ATurnIsEnteredAtItsLimitAndAStopSignWithAStop) {
   // A stop sign: (almost) stopped at the line, then on.
   const SpeedProfile stop =
       profileOf(predictApproach(*approachMap(LinkPriority::Stop, 13.89), true), 0.5);
-  EXPECT_LT(stop.slowest_mps, 2.5);
-  EXPECT_NEAR(stop.slowest_x, 0.0, 3.0);
+  EXPECT_NEAR(stop.slowest_mps, 0.0, 1e-9);
+  EXPECT_NEAR(stop.slowest_x, 0.0, 1.5);
   EXPECT_GT(stop.v.back(), 10.0);
+}
+
+TEST(RoadPrediction, ASlowCarJustBeforeAStopSignHaltsAtItAndGoesOn) {
+  // Wherever a slow car chooses its way out just before the line, it halts at the line once and
+  // then crosses it (a braking rule that stopped it short would keep it there for good).
+  auto map = approachMap(LinkPriority::Stop, 13.89);
+  for (double before = 2.0; before <= 6.0; before += 0.1) {
+    RoadHypotheses hypotheses;
+    hypotheses.add(movingOn(*map, "in", 300 - before, 4.4));
+    RoadPredictionStart start;
+    start.lane = map->findLane("in");
+    start.s = 300 - before;
+    start.v = 4.4;
+    Eigen::Matrix2Xd positions(2, 21);
+    predictAlongRoad(*map, hypotheses, nullptr, start, RoadPredictionOptions{}, positions);
+    const SpeedProfile p = profileOf(positions, 0.5);
+    EXPECT_NEAR(p.slowest_mps, 0.0, 1e-9) << before << " m before the line";
+    // Halted within 1.5 m before the line.
+    EXPECT_GT(p.slowest_x, -1.5) << before << " m before the line";
+    EXPECT_LE(p.slowest_x, 1e-6) << before << " m before the line";
+    EXPECT_GT(positions(0, 20), 20.0) << before << " m before the line";
+  }
 }
 
 TEST(RoadPrediction, HeadingPriorPrefersStraightOnAndSumsToOne) {
