@@ -88,11 +88,10 @@ struct LinkTarget {
 LinkTarget linkTarget(const RoadMap& map, const RoadPredictionOptions& options, const Branch& br) {
   const RoadLane& lane = map.lane(br.lane);
   const double next_limit = br.speed_factor * map.lane(br.next).speed_limit_mps;
-  int slot = 0;
-  while (slot < static_cast<int>(lane.successors.size()) && lane.successors[slot] != br.next)
-    ++slot;
-  switch (slot < static_cast<int>(lane.successors.size()) ? linkPriority(lane, slot)
-                                                          : LinkPriority::Major) {
+  const auto slot = std::find(lane.successors.begin(), lane.successors.end(), br.next);
+  switch (slot != lane.successors.end()
+              ? linkPriority(lane, static_cast<int>(slot - lane.successors.begin()))
+              : LinkPriority::Major) {
     case LinkPriority::Minor: {
       // The speed it can stop from within the visibility distance (SUMO's vehicles approach a
       // minor link so: MSVehicle::planMoveInternal's "couldBrakeForMinor").
@@ -235,7 +234,7 @@ void move(const RoadMap& map, const RoadPredictionOptions& options, const Decays
     br.s += br.v * options.Ts;
     return;
   }
-  const double cap = options.speed_limit_factor * map.lane(br.lane).speed_limit_mps;
+  const double cap = options.speed_limit_factor * lane.speed_limit_mps;
   br.v = std::max(0.0, br.v + br.a * options.Ts);
   // Over the limit (entering a slower lane or a turn): the driver brakes towards it.
   if (br.v > cap) br.v = cap + 0.5 * (br.v - cap), br.a = std::min(br.a, 0.0);

@@ -525,10 +525,9 @@ void RoadTracker::predictPositions(const TargetVector& x,
     return;
   }
   // The fused estimate on the road: on the likeliest hypothesis lanes (prediction_lanes of them),
-  // weighted by the hypotheses and by
-  // how well the lane explains the estimate. Committing to the likeliest lane alone predicted
-  // the wrong branch whenever the car was in a junction whose way out the filter had not yet
-  // settled (docs/contract.md, tracking.prediction_lanes).
+  // weighted by the hypotheses and by how well the lane explains the estimate. Committing to the
+  // likeliest lane alone predicted the wrong branch whenever the car was in a junction whose way
+  // out the filter had not yet settled (docs/contract.md, tracking.prediction_lanes).
   const Eigen::Vector2d p = positionOf(x);
   const Eigen::Vector2d v = velocityOf(x);
   const Eigen::Vector2d a(x(kPosX + 2), x(kPosY + 2));
